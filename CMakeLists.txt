@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(ptnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PTNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PTNAV_BUILD_BENCH "Build the Google Benchmark binaries under tests/bench" ON)
+
+# One warning set for every target of ours (STYLE.md §1). Dependencies come in as SYSTEM.
+function(ptnav_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+endfunction()
+
+if(PTNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (../shared/DEPENDENCIES.md) ----
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(Bullet REQUIRED)            # CMake's FindBullet: absolute paths, float build
+find_package(assimp 5.2 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(civetweb REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# OMPL and Bullet give variables only: wrap them as SYSTEM interface targets (gotcha 11).
+add_library(ptnav_ompl INTERFACE)
+target_include_directories(ptnav_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ptnav_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
+add_library(ptnav_bullet INTERFACE)
+target_include_directories(ptnav_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(ptnav_bullet INTERFACE ${BULLET_LIBRARIES})
+add_library(ptnav_octomap INTERFACE)
+target_include_directories(ptnav_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(ptnav_octomap INTERFACE ${OCTOMAP_LIBRARIES})
+
+add_subdirectory(core)
+add_subdirectory(physics)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,154 @@
+#include "app/app_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <fmt/format.h>
+
+namespace ptnav::app {
+namespace {
+
+// Fills fields from a YAML mapping, rejecting unknown keys.
+struct Reader {
+  MapReader* map;
+  template <class T> void field(const char* key, T* value, const char* /*doc*/) { map->read(key, value); }
+  template <class S> void section(const char* key, S* sub) {
+    MapReader child(map->child(key), map->file(), map->key_path(key));
+    Reader r{&child};
+    describe_fields(r, sub);
+    child.finish();
+  }
+};
+
+// Writes every field to an emitter.
+struct Writer {
+  YAML::Emitter* out;
+  void field(const char* key, double* v, const char*) { *out << YAML::Key << key << YAML::Value << format_double(*v); }
+  void field(const char* key, int* v, const char*) { *out << YAML::Key << key << YAML::Value << *v; }
+  void field(const char* key, bool* v, const char*) { *out << YAML::Key << key << YAML::Value << (*v ? "true" : "false"); }
+  void field(const char* key, std::string* v, const char*) { *out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *v; }
+  template <class S> void section(const char* key, S* sub) {
+    *out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    describe_fields(*this, sub);
+    *out << YAML::EndMap;
+  }
+};
+
+// Finds one dotted key and sets it from text.
+struct Setter {
+  std::vector<std::string> parts;
+  std::size_t depth{0};
+  std::string text;
+  bool done{false};
+  template <class T> void field(const char* key, T* value, const char*) {
+    if (done || depth + 1 != parts.size() || parts[depth] != key) return;
+    const YAML::Node node = load_yaml_string(fmt::format("{{{}: {}}}", key, text), "--set");
+    MapReader r(node, "--set", join(depth));
+    r.read(key, value, true);
+    done = true;
+  }
+  template <class S> void section(const char* key, S* sub) {
+    if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
+    ++depth;
+    describe_fields(*this, sub);
+    --depth;
+  }
+  std::string join(std::size_t n) const {
+    std::string s;
+    for (std::size_t i = 0; i < n; ++i) s += (i ? "." : "") + parts[i];
+    return s;
+  }
+};
+
+}  // namespace
+
+std::string validate(const AppConfig& c) {
+  const ReactiveParams& r = c.reactive;
+  if (!(r.pt.prescribed_time_s > 0.0)) return "reactive.pt.prescribed_time_s: must be positive";
+  if (!(r.pt.k_r > 0.0)) return "reactive.pt.k_r: must be positive";
+  if (!(r.pt.k_delta > 0.0)) return "reactive.pt.k_delta: must be positive";
+  if (r.pt.m < 1) return "reactive.pt.m: must be a positive integer";
+  if (!(r.clf.k_r1 > 0.0)) return "reactive.clf.k_r1: must be positive";
+  if (!(r.clf.k_r2 > 0.0)) return "reactive.clf.k_r2: must be positive";
+  if (!(r.clf.k_delta1 > 0.0)) return "reactive.clf.k_delta1: must be positive";
+  if (!(r.clf.k_delta2 > 0.0)) return "reactive.clf.k_delta2: must be positive";
+  if (!(r.alpha > 0.0)) return "reactive.alpha: must be positive";
+  if (!(r.limits.vx_max > 0.0)) return "reactive.limits.vx_max: must be positive";
+  if (!(r.limits.vy_max > 0.0)) return "reactive.limits.vy_max: must be positive";
+  if (!(r.limits.wz_max > 0.0)) return "reactive.limits.wz_max: must be positive";
+  if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
+  if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
+  if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  return {};
+}
+
+AppConfig parse_app_config(const std::string& text, const std::string& file) {
+  const YAML::Node root = load_yaml_string(text, file);
+  AppConfig config;
+  MapReader top(root, file, "");
+  Reader reader{&top};
+  describe_fields(reader, &config);
+  top.finish();
+  const std::string problem = validate(config);
+  if (!problem.empty()) {
+    // Find the line of the offending key by walking the dotted path.
+    const std::string key = problem.substr(0, problem.find(':'));
+    YAML::Node node = root;
+    int line = line_of(root);
+    std::size_t pos = 0;
+    while (pos <= key.size()) {
+      const std::size_t dot = key.find('.', pos);
+      const std::string part = key.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
+      if (!node.IsMap() || !node[part].IsDefined()) break;
+      node = node[part];
+      if (line_of(node)) line = line_of(node);
+      if (dot == std::string::npos) break;
+      pos = dot + 1;
+    }
+    throw LoadError(file, line, key, problem.substr(problem.find(':') + 2));
+  }
+  return config;
+}
+
+AppConfig load_app_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_app_config(text.str(), path);
+}
+
+std::string app_config_to_yaml(const AppConfig& config) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  Writer w{&out};
+  AppConfig copy = config;
+  describe_fields(w, &copy);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void apply_override(AppConfig* config, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw LoadError("--set", 0, assignment, "expected KEY=VALUE, e.g. reactive.pt.k_r=0.05");
+  }
+  Setter s;
+  const std::string key = assignment.substr(0, eq);
+  s.text = assignment.substr(eq + 1);
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', pos);
+    s.parts.push_back(key.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos));
+    if (dot == std::string::npos) break;
+    pos = dot + 1;
+  }
+  describe_fields(s, config);
+  if (!s.done) throw LoadError("--set", 0, key, "unknown key");
+  const std::string problem = validate(*config);
+  if (!problem.empty()) throw LoadError("--set", 0, key, problem.substr(problem.find(':') + 2));
+}
+
+std::string default_config_path() { return std::string(PTNAV_SOURCE_DIR) + "/config/ptnav.yaml"; }
+
+}  // namespace ptnav::app

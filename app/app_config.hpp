@@ -1,0 +1,66 @@
+#pragma once
+// The single application configuration: defaults (the structs' own), then a YAML file
+// (config/ptnav.yaml by default), then command-line overrides. Each module's sub-struct is handed
+// down by const& (STYLE.md §6). The list of fields comes from one place, describe_fields() below,
+// which the reader, the writer and the editor all use.
+#include <string>
+
+#include "app/yaml_io.hpp"
+#include "core/control/reactive_params.hpp"
+
+namespace ptnav::app {
+
+// Everything tunable in ptnav, by module.
+struct AppConfig {
+  ReactiveParams reactive;  // the reactive planner, Section III-B
+  bool operator==(const AppConfig&) const = default;
+};
+
+// Visits every field of a parameter struct: v.field(key, &value, "unit/comment") and
+// v.section(key, [&]{...}) for nested structs. One list, used for load, save and listing.
+template <class V> void describe_fields(V& v, PtLawParams* p) {
+  v.field("prescribed_time_s", &p->prescribed_time_s, "T of eq. (7) [s]");
+  v.field("k_r", &p->k_r, "k_r of eq. (7a) [1/s]");
+  v.field("k_delta", &p->k_delta, "k_delta of eq. (7b) [1/s]");
+  v.field("m", &p->m, "m of eq. (7), positive integer");
+}
+template <class V> void describe_fields(V& v, ClfLawParams* p) {
+  v.field("k_r1", &p->k_r1, "k_r1 of eq. (9a) [m/s]");
+  v.field("k_r2", &p->k_r2, "k_r2 of eq. (9a) [m]");
+  v.field("k_delta1", &p->k_delta1, "k_delta1 of eq. (9b) [m/s]");
+  v.field("k_delta2", &p->k_delta2, "k_delta2 of eq. (9b) [m]");
+}
+template <class V> void describe_fields(V& v, VelocityLimits* p) {
+  v.field("enabled", &p->enabled, "apply the limits");
+  v.field("vx_max", &p->vx_max, "[m/s]");
+  v.field("vy_max", &p->vy_max, "[m/s]");
+  v.field("wz_max", &p->wz_max, "[rad/s]");
+}
+template <class V> void describe_fields(V& v, ReactiveParams* p) {
+  v.section("pt", &p->pt);
+  v.section("clf", &p->clf);
+  v.field("alpha", &p->alpha, "weight of omega^2 in eq. (6) [m^2]");
+  v.section("limits", &p->limits);
+  v.field("control_rate_hz", &p->control_rate_hz, "[Hz]");
+  v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
+  v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
+}
+template <class V> void describe_fields(V& v, AppConfig* c) {
+  v.section("reactive", &c->reactive);
+}
+
+// Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".
+std::string validate(const AppConfig& config);
+
+// Loads `path` on top of the defaults. Unknown key, wrong type, missing file: LoadError naming file, line, key.
+AppConfig load_app_config(const std::string& path);
+// Parses config YAML text on top of the defaults; `file` names it in errors.
+AppConfig parse_app_config(const std::string& text, const std::string& file);
+// The YAML text of a config, every field written out.
+std::string app_config_to_yaml(const AppConfig& config);
+// Applies one override "reactive.pt.k_r=0.05" (from --set); throws LoadError with file "--set".
+void apply_override(AppConfig* config, const std::string& assignment);
+// Default config file: <source>/config/ptnav.yaml.
+std::string default_config_path();
+
+}  // namespace ptnav::app

@@ -1,0 +1,9 @@
+# ptnav_core: pure algorithms (control, planning, mapping, scenario model).
+# Links only Eigen, OMPL and OctoMap; no file or socket I/O, threads, wall clock or global RNG.
+add_library(ptnav_core)
+target_sources(ptnav_core PRIVATE
+  scenario/scenario.cpp
+)
+target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)
+ptnav_warnings(ptnav_core)

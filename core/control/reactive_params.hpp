@@ -1,0 +1,49 @@
+#pragma once
+// Tunables of the reactive planner (Section III-B of the paper). Defaults are the paper's
+// (Section IV-A: T = 4 s, k_r = k_delta = 0.01, alpha = m = k_r1 = k_r2 = k_delta1 = k_delta2 = 1).
+// Velocity limits are the A1's (../shared/a1/A1-FACTS.md §1.7, §2.4): Unitree's reference
+// controller uses vx ±0.4, vy ±0.3, yaw ±0.5; the body reaches far more (spec: up to 3.3 m/s), and
+// our simulated trot tracks 1.0 m/s forward, 0.4 m/s sideways and 1.0 rad/s, which we adopt.
+
+namespace ptnav {
+
+// Gains of the prescribed-time law, eq. (7).
+struct PtLawParams {
+  double prescribed_time_s{4.0};  // T: the target is reached exactly at t = T [s]
+  double k_r{0.01};               // k_r of eq. (7a) [1/s]
+  double k_delta{0.01};           // k_delta of eq. (7b) [1/s]
+  int m{1};                       // m of eq. (7), a positive integer
+  bool operator==(const PtLawParams&) const = default;
+};
+
+// Gains of the CLF law, eq. (9); the extension of (7) for t >= T and the baseline controller.
+struct ClfLawParams {
+  double k_r1{1.0};      // k_r1 of eq. (9a) [m/s]
+  double k_r2{1.0};      // k_r2 of eq. (9a) [m]
+  double k_delta1{1.0};  // k_delta1 of eq. (9b) [m/s]
+  double k_delta2{1.0};  // k_delta2 of eq. (9b) [m]
+  bool operator==(const ClfLawParams&) const = default;
+};
+
+// Body-frame command limits applied after the allocation (6), by one common scale factor.
+struct VelocityLimits {
+  bool enabled{true};   // apply the limits at all
+  double vx_max{1.0};   // |v_x| [m/s]
+  double vy_max{0.4};   // |v_y| [m/s]
+  double wz_max{1.0};   // |omega| [rad/s]
+  bool operator==(const VelocityLimits&) const = default;
+};
+
+// Everything the reactive planner needs.
+struct ReactiveParams {
+  PtLawParams pt;                 // eq. (7)
+  ClfLawParams clf;               // eq. (9)
+  double alpha{1.0};              // weight of omega^2 in Proposition 1, eq. (6) [m^2]
+  VelocityLimits limits;          // command saturation
+  double control_rate_hz{500.0};  // rate of the discrete control loop [Hz]
+  double r_stop{0.03};            // below this distance translation stops and delta is frozen [m]
+  double delta_hysteresis{0.1};   // near delta = ±pi keep the previous side within this band [rad]
+  bool operator==(const ReactiveParams&) const = default;
+};
+
+}  // namespace ptnav

@@ -1,0 +1,9 @@
+# ptnav_physics: the Bullet world, the A1 model (URDF via urdfdom, meshes via assimp), locomotion and
+# simulated sensors. Bullet, assimp and urdfdom stay PRIVATE; headers speak Eigen and core types.
+add_library(ptnav_physics)
+target_sources(ptnav_physics PRIVATE
+  physics_info.cpp
+)
+target_link_libraries(ptnav_physics PUBLIC ptnav_core
+  PRIVATE ptnav_bullet assimp::assimp urdfdom::urdfdom_model)
+ptnav_warnings(ptnav_physics)

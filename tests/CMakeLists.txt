@@ -1,0 +1,37 @@
+# Each test file is one gtest executable, declared with one line (STYLE.md §9).
+# Labels: "unit" (fast, also run under ASan+UBSan), "integration", "browser", "golden".
+include(GoogleTest)
+
+add_library(ptnav_test_main STATIC test_main.cpp)
+target_link_libraries(ptnav_test_main PUBLIC GTest::gtest GTest::gmock ptnav_app)
+
+# add_ptnav_test(name source LABEL label [TIMEOUT s])
+function(add_ptnav_test name source)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ptnav_test_main)
+  ptnav_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(T_TIMEOUT)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
+
+# add_ptnav_bench(name source): a Google Benchmark binary, built but not run by ctest.
+function(add_ptnav_bench name source)
+  if(PTNAV_BUILD_BENCH)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE benchmark::benchmark ptnav_app)
+    ptnav_warnings(${name})
+  endif()
+endfunction()
+
+add_ptnav_test(scenario_test core/scenario/scenario_test.cpp)
+add_ptnav_test(scenario_io_test app/scenario_io_test.cpp)
+add_ptnav_test(app_config_test app/app_config_test.cpp)
+add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
+set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")

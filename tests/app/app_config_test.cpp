@@ -1,0 +1,74 @@
+// Tests app/app_config.hpp: defaults are the paper's, strict loading, overrides, round trip.
+#include "app/app_config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ptnav::app {
+namespace {
+
+void expect_error(const std::string& text, int line, const std::string& key, const std::string& reason) {
+  try {
+    (void)parse_app_config(text, "c.yaml");
+    FAIL() << "expected a LoadError for " << key;
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "c.yaml");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(AppConfig, DefaultsAreThePapers) {
+  const AppConfig c;
+  EXPECT_EQ(c.reactive.pt.prescribed_time_s, 4.0);
+  EXPECT_EQ(c.reactive.pt.k_r, 0.01);
+  EXPECT_EQ(c.reactive.pt.k_delta, 0.01);
+  EXPECT_EQ(c.reactive.pt.m, 1);
+  EXPECT_EQ(c.reactive.alpha, 1.0);
+  EXPECT_EQ(c.reactive.clf.k_r1, 1.0);
+  EXPECT_EQ(c.reactive.clf.k_r2, 1.0);
+  EXPECT_EQ(c.reactive.clf.k_delta1, 1.0);
+  EXPECT_EQ(c.reactive.clf.k_delta2, 1.0);
+  EXPECT_EQ(validate(c), "");
+}
+
+TEST(AppConfig, TheShippedFileLoadsAndRoundTrips) {
+  const AppConfig c = load_app_config("config/ptnav.yaml");
+  EXPECT_EQ(validate(c), "");
+  EXPECT_EQ(parse_app_config(app_config_to_yaml(c), "saved.yaml"), c);
+}
+
+TEST(AppConfig, PartialFilesKeepDefaults) {
+  const AppConfig c = parse_app_config("reactive:\n  pt: {k_r: 0.5}\n", "c.yaml");
+  EXPECT_EQ(c.reactive.pt.k_r, 0.5);
+  EXPECT_EQ(c.reactive.pt.prescribed_time_s, 4.0);
+}
+
+TEST(AppConfig, BadInputNamesFileLineAndKey) {
+  expect_error("reactive:\n  pt:\n    k_rr: 1\n", 3, "reactive.pt.k_rr", "unknown key");
+  expect_error("reactive:\n  pt:\n    k_r: fast\n", 3, "reactive.pt.k_r", "expected a number");
+  expect_error("reactive:\n  pt:\n    m: 1.5\n", 3, "reactive.pt.m", "expected an integer");
+  expect_error("reactive:\n  limits: {enabled: yes}\n", 2, "reactive.limits.enabled", "expected true or false");
+  expect_error("reactive:\n  alpha: .nan\n", 2, "reactive.alpha", "must be finite");
+  expect_error("reactive:\n  pt:\n    prescribed_time_s: -1\n", 3, "reactive.pt.prescribed_time_s", "must be positive");
+  expect_error("reactive: 3\n", 1, "reactive", "expected a mapping");
+}
+
+TEST(AppConfig, MissingFileIsAnError) {
+  EXPECT_THROW((void)load_app_config("/nonexistent/ptnav.yaml"), LoadError);
+}
+
+TEST(AppConfig, OverridesSetOneKeyOrFailClearly) {
+  AppConfig c;
+  apply_override(&c, "reactive.pt.k_r=0.05");
+  EXPECT_EQ(c.reactive.pt.k_r, 0.05);
+  apply_override(&c, "reactive.limits.enabled=false");
+  EXPECT_FALSE(c.reactive.limits.enabled);
+  EXPECT_THROW(apply_override(&c, "reactive.pt.nope=1"), LoadError);
+  EXPECT_THROW(apply_override(&c, "reactive.pt.k_r=abc"), LoadError);
+  EXPECT_THROW(apply_override(&c, "reactive.pt.m=0"), LoadError);
+  EXPECT_THROW(apply_override(&c, "novalue"), LoadError);
+}
+
+}  // namespace
+}  // namespace ptnav::app

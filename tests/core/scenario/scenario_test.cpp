@@ -1,0 +1,72 @@
+// Tests core/scenario/scenario.hpp: terrain heights and semantic validation.
+#include "core/scenario/scenario.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace ptnav {
+namespace {
+
+Scenario minimal() {
+  Scenario s;
+  s.name = "t";
+  return s;
+}
+
+TEST(TerrainHeight, RampRisesLinearlyAndPlankIsFlat) {
+  Scenario s = minimal();
+  s.terrain.push_back(Ramp{{0, 0}, {2, 0}, 1.0, 0.3});
+  s.terrain.push_back(Plank{{2, 0}, {5, 0}, 0.35, 0.3});
+  EXPECT_DOUBLE_EQ(terrain_height(s, 0.0, 0.0), 0.0);
+  EXPECT_NEAR(terrain_height(s, 1.0, 0.2), 0.15, 1e-12);
+  EXPECT_NEAR(terrain_height(s, 2.0, 0.0), 0.3, 1e-12);
+  EXPECT_NEAR(terrain_height(s, 3.5, 0.17), 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(terrain_height(s, 3.5, 0.18), 0.0);  // beside the plank
+  EXPECT_DOUBLE_EQ(terrain_height(s, 1.0, 0.6), 0.0);   // beside the ramp
+  EXPECT_DOUBLE_EQ(terrain_height(s, -0.1, 0.0), 0.0);  // before the ramp
+}
+
+TEST(TerrainHeight, RoughIsBoundedSeededAndZeroAtItsBorder) {
+  Scenario s = minimal();
+  const Rough r{{-2, -2}, {2, 2}, 0.04, 0.5, 7};
+  s.terrain.push_back(r);
+  double max_abs = 0.0, sum_sq = 0.0;
+  int n = 0;
+  for (double x = -2; x <= 2; x += 0.05) {
+    for (double y = -2; y <= 2; y += 0.05) {
+      const double h = terrain_height(s, x, y);
+      max_abs = std::max(max_abs, std::abs(h));
+      sum_sq += h * h;
+      ++n;
+    }
+  }
+  EXPECT_LE(max_abs, 0.04 + 1e-12);
+  EXPECT_GT(std::sqrt(sum_sq / n), 0.005);  // really rough, not flat
+  EXPECT_DOUBLE_EQ(rough_height(r, -2.0, 0.3), 0.0);
+  EXPECT_DOUBLE_EQ(rough_height(r, 2.5, 0.3), 0.0);
+  Rough other = r;
+  other.seed = 8;
+  EXPECT_EQ(rough_height(r, 0.3, 0.7), rough_height(r, 0.3, 0.7));
+  EXPECT_NE(rough_height(r, 0.3, 0.7), rough_height(other, 0.3, 0.7));
+}
+
+TEST(Validate, NamesTheFailingField) {
+  Scenario s = minimal();
+  EXPECT_EQ(validate(s), "");
+  s.obstacles.push_back(BoxObstacle{});
+  s.obstacles.push_back(BoxObstacle{{0, 0, 0}, {1, -1, 1}, 0});
+  EXPECT_EQ(validate(s), "obstacles[1].box.size: must be positive");
+  s = minimal();
+  s.goals.push_back(Goal{{20, 0}, std::nullopt});
+  EXPECT_EQ(validate(s), "goals[0]: outside the bounds");
+  s = minimal();
+  s.disturbances.push_back(Drag{5.0, 4.0, {1, 0, 0}});
+  EXPECT_EQ(validate(s), "disturbances[0].drag.end: must exceed start");
+  s = minimal();
+  s.robot.start.x() = std::nan("");
+  EXPECT_EQ(validate(s), "robot.start: must be finite");
+}
+
+}  // namespace
+}  // namespace ptnav
