@@ -63,9 +63,9 @@ case "$mode" in
     build release
     echo "[setup] running the test suite (release)"
     ctest --preset release "$@"
-    echo "[setup] building and running the unit tests under ASan+UBSan (label 'unit')"
-    build asan
-    ctest --preset asan -L unit "$@"
+    echo "[setup] building and running the unit tests under ASan+UBSan (label 'asan': the unit tests listed in tests/CMakeLists.txt PTNAV_ASAN_TESTS)"
+    build asan --target asan_unit_tests
+    ctest --preset asan -L asan "$@"
     ;;
   *) echo "usage: bash app/setup.sh demo|test|deps" >&2; exit 2 ;;
 esac
