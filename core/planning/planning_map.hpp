@@ -1,0 +1,38 @@
+#pragma once
+// What the high-level planner asks of a map. The mapping module implements it from an OctoMap
+// occupancy tree plus a 2.5-D elevation/terrain-cost map; tests implement it from analytic shapes.
+// Const methods are thread-safe for concurrent readers (no mutation after construction).
+#include <Eigen/Core>
+
+namespace ptnav {
+
+// The nearest obstacle surface point s and the unit direction v from s toward free space at p,
+// as used by the virtual collision force J_o of eq. (13) (EGO-Planner style {p, v} pair).
+struct ObstaclePair {
+  Eigen::Vector2d surface{0.0, 0.0};    // s: closest occupied surface point in W [m]
+  Eigen::Vector2d direction{1.0, 0.0};  // v: unit vector, pointing from the obstacle into free space
+  double distance{0.0};                 // (p - s)·v: signed distance, negative inside [m]
+};
+
+class PlanningMap {
+ public:
+  virtual ~PlanningMap() = default;
+  // Lower and upper corner of the mapped area in W [m].
+  virtual Eigen::Vector2d min_corner() const = 0;
+  virtual Eigen::Vector2d max_corner() const = 0;
+  // Map resolution [m].
+  virtual double resolution() const = 0;
+  // True when the robot's centre at p (footprint inflated by the safety margin) collides, or p is
+  // outside the bounds, or p is untraversable terrain.
+  virtual bool in_collision(const Eigen::Vector2d& p) const = 0;
+  // Distance from p to the nearest obstacle surface, uninflated [m] (capped at some max range).
+  virtual double clearance(const Eigen::Vector2d& p) const = 0;
+  // The {s, v} pair for p; false when no obstacle lies within `max_range` of p.
+  virtual bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const = 0;
+  // Terrain cost h(p) in [0, 1] (0 = flat and smooth, 1 = at the limit), and its gradient if asked.
+  virtual double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const = 0;
+  // Fraction of occupied cells within a disc of radius d_s around p, in [0, 1] (m_o(d_s) of eq. (12)).
+  virtual double obstacle_density(const Eigen::Vector2d& p, double d_s) const = 0;
+};
+
+}  // namespace ptnav

@@ -1,0 +1,44 @@
+#pragma once
+// A planar trajectory made of polynomial pieces (degree <= 5), the common currency of the
+// high-level planner: the kinodynamic A* path (quadratic pieces), the MINCO result (quintic
+// pieces), the OMPL baselines (time-parameterised), and the local-target rule all use it.
+// Positions are in the world frame W [m], time since the trajectory's start [s].
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ptnav {
+
+// One piece: p(s) = sum_k coeffs.col(k) * s^k for s in [0, duration].
+struct PolyPiece {
+  double duration{0.0};                                    // [s], > 0
+  Eigen::Matrix<double, 2, 6> coeffs{Eigen::Matrix<double, 2, 6>::Zero()};  // column k = coefficient of s^k
+  bool operator==(const PolyPiece&) const = default;
+};
+
+// A sequence of pieces, continuous where its producer made it so. Empty means "no trajectory".
+struct Trajectory {
+  std::vector<PolyPiece> pieces;  // in time order
+  double start_time{0.0};         // time of the first piece's start on the caller's clock [s]
+  bool operator==(const Trajectory&) const = default;
+
+  bool empty() const { return pieces.empty(); }
+  double duration() const;                    // sum of piece durations [s]
+  // Derivative `order` (0 = position … 3 = jerk) at time t in [0, duration()] since the start;
+  // t is clamped to that range.
+  Eigen::Vector2d eval(double t, int order = 0) const;
+  Eigen::Vector2d position(double t) const { return eval(t, 0); }
+  Eigen::Vector2d velocity(double t) const { return eval(t, 1); }
+  Eigen::Vector2d acceleration(double t) const { return eval(t, 2); }
+  Eigen::Vector2d jerk(double t) const { return eval(t, 3); }
+  // Positions at the piece junctions, first start to last end (pieces.size() + 1 points).
+  std::vector<Eigen::Vector2d> junctions() const;
+  // Arc length by sampling every dt [m].
+  double length(double dt = 0.01) const;
+};
+
+// A piece of constant acceleration from (p0, v0) over duration tau.
+PolyPiece constant_acceleration_piece(const Eigen::Vector2d& p0, const Eigen::Vector2d& v0,
+                                      const Eigen::Vector2d& a, double tau);
+
+}  // namespace ptnav
