@@ -4,6 +4,11 @@ add_library(ptnav_core)
 target_sources(ptnav_core PRIVATE
   scenario/scenario.cpp
   planning/trajectory.cpp
+  control/polar_model.cpp
+  control/reactive_laws.cpp
+  control/reactive_controller.cpp
+  control/closed_loop_sim.cpp
+  control/ptc_study.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

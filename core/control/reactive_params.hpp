@@ -7,6 +7,12 @@
 
 namespace ptnav {
 
+// Which law drives the robot to its local target.
+enum class ReactiveController {
+  kPtc,  // prescribed-time law (7) on [t0, t0 + T), then the extension (9) (the paper's method)
+  kClf,  // the CLF law (9) from the start (the paper's baseline, Section IV-A)
+};
+
 // Gains of the prescribed-time law, eq. (7).
 struct PtLawParams {
   double prescribed_time_s{4.0};  // T: the target is reached exactly at t = T [s]
@@ -36,13 +42,19 @@ struct VelocityLimits {
 
 // Everything the reactive planner needs.
 struct ReactiveParams {
+  ReactiveController controller{ReactiveController::kPtc};  // ptc | clf
   PtLawParams pt;                 // eq. (7)
   ClfLawParams clf;               // eq. (9)
   double alpha{1.0};              // weight of omega^2 in Proposition 1, eq. (6) [m^2]
   VelocityLimits limits;          // command saturation
   double control_rate_hz{500.0};  // rate of the discrete control loop [Hz]
-  double r_stop{0.03};            // below this distance translation stops and delta is frozen [m]
-  double delta_hysteresis{0.1};   // near delta = ±pi keep the previous side within this band [rad]
+  // Below r_stop the robot stops (zero command, delta control frozen: delta is undefined at r = 0
+  // and its noise grows like sigma_p / r); it resumes above 2 r_stop. A few cm on the robot; the
+  // numerical study uses <= 1e-4 m so that its r(T) < 1e-3 m checks mean something.
+  double r_stop{0.03};            // [m]
+  // Near delta = ±pi, (7b) flips sign with the wrap. Within this band of ±pi the controller keeps
+  // the side it came from (uses the unwrapped delta, up to pi + band) [rad].
+  double delta_hysteresis{0.1};
   bool operator==(const ReactiveParams&) const = default;
 };
 
