@@ -6,6 +6,7 @@ target_sources(ptnav_core PRIVATE
   planning/trajectory.cpp
   planning/minco.cpp
   planning/lbfgs.cpp
+  planning/trajectory_optimizer.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

@@ -40,11 +40,13 @@ add_ptnav_test(scenario_io_test app/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
 add_ptnav_test(lbfgs_test core/planning/lbfgs_test.cpp LIBS ptnav_core)
+add_ptnav_test(trajectory_optimizer_test core/planning/trajectory_optimizer_test.cpp LIBS ptnav_core)
 add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
 set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
-set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test minco_test lbfgs_test)
+set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test minco_test lbfgs_test
+    trajectory_optimizer_test)
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")

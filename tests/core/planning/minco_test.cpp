@@ -4,6 +4,7 @@
 #include "core/planning/minco.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <Eigen/Dense>
@@ -11,6 +12,13 @@
 
 namespace ptnav {
 namespace {
+
+// %g text of a number for RecordProperty.
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 using Pva = Eigen::Matrix<double, 2, 3>;
 
@@ -210,8 +218,8 @@ TEST(MincoS3, EnergyGradientsMatchFiniteDifferences) {
       worst_t = std::max(worst_t, (ft - gt).norm() / gt.norm());
     }
   }
-  RecordProperty("worst_relative_error_q", std::to_string(worst_q));
-  RecordProperty("worst_relative_error_T", std::to_string(worst_t));
+  RecordProperty("worst_relative_error_q", fmt_g(worst_q));
+  RecordProperty("worst_relative_error_T", fmt_g(worst_t));
   EXPECT_LT(worst_q, 1e-6);
   EXPECT_LT(worst_t, 1e-6);
 }

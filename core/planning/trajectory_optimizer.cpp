@@ -1,0 +1,380 @@
+#include "core/planning/trajectory_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ptnav {
+namespace {
+
+// Cubic of a positive violation x (C2), 0 otherwise. Returns f, *df.
+double cubic_violation(double x, double* df) {
+  if (x <= 0.0) {
+    *df = 0.0;
+    return 0.0;
+  }
+  *df = 3.0 * x * x;
+  return x * x * x;
+}
+
+// EGO-Planner's collision penalty of c = d_c - d: c^3 on (0, d_c], C2 quadratic beyond. Returns f, *df/dc.
+double collision_penalty(double c, double dc, double* df) {
+  if (c <= 0.0) {
+    *df = 0.0;
+    return 0.0;
+  }
+  if (c <= dc) {
+    *df = 3.0 * c * c;
+    return c * c * c;
+  }
+  *df = 6.0 * dc * c - 3.0 * dc * dc;
+  return (3.0 * dc * c - 3.0 * dc * dc) * c + dc * dc * dc;
+}
+
+// Penalty of a limit on one derivative vector `d` (2-D): the cubic of the relative violation
+// x = d_k^2 / limit^2 - 1 per axis, or x = ||d||^2 / limit^2 - 1 on the norm. Relative, so the
+// v, a and jerk terms weigh a 1 % excess alike. Adds d(penalty)/d(d) to *grad; returns the penalty.
+double limit_penalty(const Eigen::Vector2d& d, double limit, bool per_axis, Eigen::Vector2d* grad) {
+  const double inv2 = 1.0 / (limit * limit);
+  double df = 0.0;
+  if (!per_axis) {
+    const double f = cubic_violation(d.squaredNorm() * inv2 - 1.0, &df);
+    *grad += 2.0 * inv2 * df * d;
+    return f;
+  }
+  double f = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    f += cubic_violation(d(a) * d(a) * inv2 - 1.0, &df);
+    (*grad)(a) += 2.0 * inv2 * df * d(a);
+  }
+  return f;
+}
+
+// Smoothing of ||p_dot|| in the terrain integral [m/s].
+constexpr double kSpeedEps = 1e-6;
+
+bool finite_input(const OptimizerInput& in) {
+  return in.head.allFinite() && in.tail.allFinite() && in.waypoints.allFinite() && in.durations.allFinite();
+}
+
+std::string input_problem(const TrajectoryOptimizerParams& p, const OptimizerInput& in) {
+  const Eigen::Index n = in.durations.size();
+  if (n < 1) return "no pieces (durations is empty)";
+  if (in.waypoints.cols() != n - 1)
+    return "expected " + std::to_string(n - 1) + " inner waypoints for " + std::to_string(n) + " pieces, got " +
+           std::to_string(in.waypoints.cols());
+  if (!finite_input(in)) return "non-finite number in the boundary conditions, waypoints or durations";
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(in.durations(i) > 0.0)) return "duration " + std::to_string(i) + " is " + std::to_string(in.durations(i)) + ", must be > 0";
+  if (!(p.max_vel > 0.0) || !(p.max_acc > 0.0) || !(p.max_jerk > 0.0)) return "limits must be positive";
+  if (p.samples_per_piece < 1) return "samples_per_piece must be >= 1";
+  if (!(p.check_dt > 0.0)) return "check_dt must be positive";
+  if (!(p.clearance > 0.0)) return "clearance must be positive";
+  return {};
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Input from a trajectory
+
+OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length) {
+  if (guess.empty()) throw std::invalid_argument("make_optimizer_input: empty trajectory");
+  if (!(piece_length > 0.0))
+    throw std::invalid_argument("make_optimizer_input: piece_length must be > 0, got " + std::to_string(piece_length));
+  const double total = guess.duration();
+  if (!(total > 0.0)) throw std::invalid_argument("make_optimizer_input: trajectory duration must be > 0");
+  OptimizerInput in;
+  for (int k = 0; k < 3; ++k) {
+    in.head.col(k) = guess.eval(0.0, k);
+    in.tail.col(k) = guess.eval(total, k);
+  }
+  // Cumulative arc length on a fine time grid.
+  const int samples = std::max(100, static_cast<int>(std::ceil(total / 0.01)));
+  std::vector<double> arc(static_cast<std::size_t>(samples) + 1, 0.0);
+  Eigen::Vector2d prev = guess.eval(0.0);
+  for (int s = 1; s <= samples; ++s) {
+    const Eigen::Vector2d p = guess.eval(total * s / samples);
+    arc[static_cast<std::size_t>(s)] = arc[static_cast<std::size_t>(s) - 1] + (p - prev).norm();
+    prev = p;
+  }
+  const double length = arc.back();
+  const int n = std::max(1, static_cast<int>(std::lround(length / piece_length)));
+  // Junction times at equal arc length, blended 9:1 with equal time so no piece gets a
+  // vanishing duration where the guess stands still.
+  std::vector<double> times(static_cast<std::size_t>(n) + 1, 0.0);
+  times.back() = total;
+  std::size_t s = 0;
+  for (int k = 1; k < n; ++k) {
+    const double target = length * k / n;
+    while (s + 1 < arc.size() && arc[s + 1] < target) ++s;
+    const double seg = arc[s + 1] - arc[s];
+    const double frac = seg > 0.0 ? (target - arc[s]) / seg : 0.0;
+    const double t_arc = total * (static_cast<double>(s) + frac) / samples;
+    times[static_cast<std::size_t>(k)] = 0.9 * t_arc + 0.1 * total * k / n;
+  }
+  in.durations.resize(n);
+  in.waypoints.resize(2, n - 1);
+  for (int k = 0; k < n; ++k) {
+    in.durations(k) = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+    if (k + 1 < n) in.waypoints.col(k) = guess.eval(times[static_cast<std::size_t>(k) + 1]);
+  }
+  return in;
+}
+
+// ---------------------------------------------------------------------------------------------
+// TrajectoryCost
+
+TrajectoryCost::TrajectoryCost(const TrajectoryOptimizerParams& params, const PlanningMap& map,
+                               const OptimizerInput& input)
+    : params_(params), map_(map), n_(static_cast<int>(input.durations.size())) {
+  if (n_ < 1 || input.waypoints.cols() != n_ - 1)
+    throw std::invalid_argument("TrajectoryCost: " + std::to_string(n_) + " durations need " +
+                                std::to_string(std::max(0, n_ - 1)) + " waypoints, got " +
+                                std::to_string(input.waypoints.cols()));
+  minco_ = MincoS3(input.head, input.tail, n_);
+  grad_c_ = Eigen::MatrixX2d::Zero(6 * n_, 2);
+  grad_t_ = Eigen::VectorXd::Zero(n_);
+  q_ = input.waypoints;
+  grad_q_ = Eigen::Matrix2Xd::Zero(2, n_ - 1);
+  t_ = input.durations;
+}
+
+void TrajectoryCost::set_weights(double weight_obstacle, double weight_dynamics) {
+  params_.weight_obstacle = weight_obstacle;
+  params_.weight_dynamics = weight_dynamics;
+}
+
+Eigen::VectorXd TrajectoryCost::pack(const Eigen::Matrix2Xd& q, const Eigen::VectorXd& durations) const {
+  Eigen::VectorXd x(2 * (n_ - 1) + n_);
+  for (int i = 0; i + 1 < n_; ++i) x.segment<2>(2 * i) = q.col(i);
+  for (int i = 0; i < n_; ++i) x(2 * (n_ - 1) + i) = tau_from_duration(durations(i));
+  return x;
+}
+
+void TrajectoryCost::unpack(const Eigen::VectorXd& x, Eigen::Matrix2Xd* q, Eigen::VectorXd* durations) const {
+  q->resize(2, n_ - 1);
+  durations->resize(n_);
+  for (int i = 0; i + 1 < n_; ++i) q->col(i) = x.segment<2>(2 * i);
+  for (int i = 0; i < n_; ++i) (*durations)(i) = duration_from_tau(x(2 * (n_ - 1) + i));
+}
+
+double TrajectoryCost::evaluate_x(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
+  unpack(x, &q_, &t_);
+  const double f = evaluate(q_, t_, &grad_q_, &grad_t_);
+  for (int i = 0; i + 1 < n_; ++i) grad->segment<2>(2 * i) = grad_q_.col(i);
+  for (int i = 0; i < n_; ++i)
+    (*grad)(2 * (n_ - 1) + i) = grad_t_(i) * duration_from_tau_derivative(x(2 * (n_ - 1) + i));
+  return f;
+}
+
+double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd& durations, Eigen::Matrix2Xd* grad_q,
+                                Eigen::VectorXd* grad_t, CostBreakdown* breakdown) {
+  const TrajectoryOptimizerParams& p = params_;
+  minco_.set_parameters(q, durations);
+  grad_c_.setZero();
+  grad_t_.setZero();
+
+  // Time and energy.
+  CostBreakdown b;
+  b.time = durations.sum();
+  b.energy = minco_.energy();
+  if (p.weight_energy != 0.0) {
+    minco_.add_energy_gradient(&grad_c_, &grad_t_);
+    grad_c_ *= p.weight_energy;
+    grad_t_ *= p.weight_energy;
+  }
+  grad_t_.array() += p.weight_time;
+
+  // Sampled penalties (trapezoid rule on N_t intervals per piece).
+  const Eigen::MatrixX2d& coeffs = minco_.coeffs();
+  const int nt = p.samples_per_piece;
+  const double dc = p.clearance;
+  double j_o = 0.0, j_d = 0.0, j_h = 0.0, weighted = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const Eigen::Matrix<double, 6, 2> c = coeffs.block<6, 2>(6 * i, 0);
+    const double step = durations(i) / nt;
+    Eigen::Matrix<double, 6, 2> gc = Eigen::Matrix<double, 6, 2>::Zero();
+    double gt = 0.0;
+    for (int j = 0; j <= nt; ++j) {
+      const double alpha = static_cast<double>(j) / nt;
+      const double s1 = alpha * durations(i), s2 = s1 * s1, s3 = s2 * s1, s4 = s3 * s1, s5 = s4 * s1;
+      Eigen::Matrix<double, 6, 1> b0, b1, b2, b3, b4;
+      b0 << 1.0, s1, s2, s3, s4, s5;
+      b1 << 0.0, 1.0, 2.0 * s1, 3.0 * s2, 4.0 * s3, 5.0 * s4;
+      b2 << 0.0, 0.0, 2.0, 6.0 * s1, 12.0 * s2, 20.0 * s3;
+      b3 << 0.0, 0.0, 0.0, 6.0, 24.0 * s1, 60.0 * s2;
+      b4 << 0.0, 0.0, 0.0, 0.0, 24.0, 120.0 * s1;
+      const Eigen::Vector2d pos = c.transpose() * b0, vel = c.transpose() * b1, acc = c.transpose() * b2,
+                            jer = c.transpose() * b3, snp = c.transpose() * b4;
+      Eigen::Vector2d gp = Eigen::Vector2d::Zero(), gv = Eigen::Vector2d::Zero(), ga = Eigen::Vector2d::Zero(),
+                      gj = Eigen::Vector2d::Zero();
+      double f = 0.0;  // weighted integrand
+
+      // J_o: virtual collision force.
+      ObstaclePair pair;
+      if (p.weight_obstacle != 0.0 && map_.nearest_obstacle(pos, dc, &pair)) {
+        const double d = (pos - pair.surface).dot(pair.direction);
+        double dpen = 0.0;
+        const double pen = collision_penalty(dc - d, dc, &dpen);
+        if (pen > 0.0) {
+          j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
+          f += p.weight_obstacle * pen;
+          gp -= p.weight_obstacle * dpen * pair.direction;
+        }
+      }
+      // J_d: velocity, acceleration and jerk limits.
+      if (p.weight_dynamics != 0.0) {
+        Eigen::Vector2d gv_d = Eigen::Vector2d::Zero(), ga_d = Eigen::Vector2d::Zero(), gj_d = Eigen::Vector2d::Zero();
+        const double pen = limit_penalty(vel, p.max_vel, p.per_axis_limits, &gv_d) +
+                           limit_penalty(acc, p.max_acc, p.per_axis_limits, &ga_d) +
+                           limit_penalty(jer, p.max_jerk, p.per_axis_limits, &gj_d);
+        if (pen > 0.0) {
+          j_d += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
+          f += p.weight_dynamics * pen;
+          gv += p.weight_dynamics * gv_d;
+          ga += p.weight_dynamics * ga_d;
+          gj += p.weight_dynamics * gj_d;
+        }
+      }
+      // J_h: terrain line integral.
+      if (p.weight_terrain != 0.0) {
+        Eigen::Vector2d gh = Eigen::Vector2d::Zero();
+        const double h = map_.terrain_cost(pos, &gh);
+        if (h != 0.0 || gh.squaredNorm() > 0.0) {
+          const double speed = std::sqrt(vel.squaredNorm() + kSpeedEps * kSpeedEps);
+          j_h += (j == 0 || j == nt ? 0.5 : 1.0) * step * h * speed;
+          f += p.weight_terrain * h * speed;
+          gp += p.weight_terrain * speed * gh;
+          gv += p.weight_terrain * h / speed * vel;
+        }
+      }
+      if (f == 0.0 && gp.isZero(0.0) && gv.isZero(0.0) && ga.isZero(0.0) && gj.isZero(0.0)) continue;
+
+      // Accumulate: d/dc of w*step*f, and d/dT_i via the step (step = T_i/N_t) and the moving
+      // sample time s = alpha*T_i.
+      const double w = (j == 0 || j == nt) ? 0.5 : 1.0;
+      weighted += w * step * f;
+      gc.noalias() += w * step * (b0 * gp.transpose() + b1 * gv.transpose() + b2 * ga.transpose() + b3 * gj.transpose());
+      gt += w * (f / nt + step * alpha * (gp.dot(vel) + gv.dot(acc) + ga.dot(jer) + gj.dot(snp)));
+    }
+    grad_c_.block<6, 2>(6 * i, 0) += gc;
+    grad_t_(i) += gt;
+  }
+
+  b.obstacle = j_o;
+  b.dynamics = j_d;
+  b.terrain = j_h;
+  b.total = p.weight_time * b.time + p.weight_energy * b.energy + weighted;
+  if (breakdown != nullptr) *breakdown = b;
+  if (grad_q != nullptr && grad_t != nullptr) {
+    minco_.propagate_gradient(&grad_c_, &grad_t_, grad_q);
+    *grad_t = grad_t_;
+  }
+  return b.total;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Post-check and the optimiser
+
+const char* to_string(OptimizeStatus status) {
+  switch (status) {
+    case OptimizeStatus::kSuccess: return "success";
+    case OptimizeStatus::kCollision: return "collision";
+    case OptimizeStatus::kLimitsViolated: return "limits_violated";
+    case OptimizeStatus::kInvalidInput: return "invalid_input";
+    case OptimizeStatus::kNumericalFailure: return "numerical_failure";
+  }
+  return "unknown";
+}
+
+TrajectoryCheck check_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
+                                 const Trajectory& traj, double dt) {
+  TrajectoryCheck check;
+  check.min_clearance = std::numeric_limits<double>::infinity();
+  const double total = traj.duration();
+  const int steps = std::max(1, static_cast<int>(std::ceil(total / dt)));
+  const auto size = [&](const Eigen::Vector2d& v) { return params.per_axis_limits ? v.lpNorm<Eigen::Infinity>() : v.norm(); };
+  for (int k = 0; k <= steps; ++k) {
+    const double t = std::min(total, k * dt);
+    const Eigen::Vector2d pos = traj.position(t);
+    if (map.in_collision(pos)) ++check.collisions;
+    check.min_clearance = std::min(check.min_clearance, map.clearance(pos));
+    check.max_vel = std::max(check.max_vel, size(traj.velocity(t)));
+    check.max_acc = std::max(check.max_acc, size(traj.acceleration(t)));
+    check.max_jerk = std::max(check.max_jerk, size(traj.jerk(t)));
+  }
+  return check;
+}
+
+OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
+                                   const OptimizerInput& input) {
+  OptimizeResult result;
+  if (const std::string problem = input_problem(params, input); !problem.empty()) {
+    result.status = OptimizeStatus::kInvalidInput;
+    result.detail = problem;
+    return result;
+  }
+  TrajectoryCost cost(params, map, input);
+  const Eigen::VectorXd x0 = cost.pack(input.waypoints, input.durations);
+  {
+    Eigen::Matrix2Xd gq;
+    Eigen::VectorXd gt;
+    (void)cost.evaluate(input.waypoints, input.durations, &gq, &gt, &result.initial_cost);
+    if (!std::isfinite(result.initial_cost.total) || !gq.allFinite() || !gt.allFinite()) {
+      result.status = OptimizeStatus::kNumericalFailure;
+      result.detail = "the cost or its gradient is not finite at the initial guess";
+      return result;
+    }
+  }
+
+  LbfgsParams lp;
+  lp.mem_size = params.memory_size;
+  lp.g_epsilon = 0.0;  // nonsmooth-safe, as GCOPTER
+  lp.past = params.past;
+  lp.delta = params.rel_cost_tol;
+  lp.max_iterations = params.max_iterations;
+  const LbfgsCost f = [&cost](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return cost.evaluate_x(x, g); };
+
+  double w_o = params.weight_obstacle, w_d = params.weight_dynamics;
+  for (int attempt = 0; attempt <= params.max_restarts; ++attempt) {
+    result.restarts = attempt;
+    cost.set_weights(w_o, w_d);
+    Eigen::VectorXd x = x0;
+    const LbfgsResult r = lbfgs_minimize(lp, f, &x);
+    result.iterations += r.iterations;
+    result.evaluations += r.evaluations;
+    result.solver_status = r.status;
+    Eigen::Matrix2Xd q;
+    Eigen::VectorXd t;
+    cost.unpack(x, &q, &t);
+    (void)cost.evaluate(q, t, nullptr, nullptr, &result.cost);
+    result.trajectory = cost.trajectory();
+    result.check = check_trajectory(params, map, result.trajectory, params.check_dt);
+    const TrajectoryCheck& c = result.check;
+    const double tol = 1.0 + params.limit_tolerance;
+    const bool collides = c.collisions > 0;
+    const bool over = c.max_vel > tol * params.max_vel || c.max_acc > tol * params.max_acc ||
+                      c.max_jerk > tol * params.max_jerk;
+    if (!collides && !over) {
+      result.status = OptimizeStatus::kSuccess;
+      break;
+    }
+    result.status = collides ? OptimizeStatus::kCollision : OptimizeStatus::kLimitsViolated;
+    if (collides) w_o *= params.weight_growth;
+    if (over) w_d *= params.weight_growth;
+  }
+  const TrajectoryCheck& c = result.check;
+  result.detail = std::string(to_string(result.status)) + " after " + std::to_string(result.restarts + 1) +
+                  " solve(s), " + std::to_string(result.iterations) + " iterations (last: " +
+                  lbfgs_strerror(result.solver_status) + "); duration " + std::to_string(result.trajectory.duration()) +
+                  " s, " + std::to_string(c.collisions) + " colliding samples, max v/a/j " + std::to_string(c.max_vel) +
+                  "/" + std::to_string(c.max_acc) + "/" + std::to_string(c.max_jerk) + ", min clearance " +
+                  std::to_string(c.min_clearance) + " m";
+  return result;
+}
+
+}  // namespace ptnav

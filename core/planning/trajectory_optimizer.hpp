@@ -1,0 +1,166 @@
+#pragma once
+// Spatiotemporal trajectory optimisation, Section III-C-2 of the paper: a MINCO s = 3
+// trajectory (minco.hpp) whose inner waypoints q and piece durations T minimise
+//   lambda_t * sum T + lambda_o * J_o + lambda_d * J_d + lambda_h * J_h + lambda_e * J_e   (13)
+// with L-BFGS (lbfgs.hpp). The decisions the paper leaves open (planning-anchors.md §10.14–15):
+// - J_e = sum_i int ||jerk||^2 (MINCO closed form) is added: (13) alone leaves q unregularised.
+// - Every penalty is a time integral sampled on each piece at N_t + 1 points with trapezoid
+//   weights (GCOPTER attachPenaltyFunctional), not only at the waypoints q_i as in the paper:
+//   a piece can otherwise cut a corner through an obstacle or peak in speed between waypoints.
+// - J_o: EGO-Planner's virtual collision force. At each sample p the map gives the nearest
+//   obstacle surface point s and free-space direction v; with d = (p - s)·v and c = d_c - d,
+//   the penalty is c^3 for 0 < c <= d_c (the paper's cubic) and EGO's C2 continuation
+//   3 d_c c^2 - 3 d_c^2 c + d_c^3 for c > d_c (inside the obstacle), so deep penetrations keep a
+//   bounded (linear) gradient. s and v are held fixed in the gradient (EGO); for a Euclidean
+//   distance field this is the exact gradient, since grad d = v.
+// - J_d: per-axis limits by default (|v_x|, |v_y| <= v_max, likewise a and jerk), the same box
+//   as the kinodynamic A*, so the optimiser refines inside the set the search used;
+//   `per_axis_limits = false` switches to norm limits (GCOPTER). The penalty is the cubic of the
+//   relative violation, max{v_k^2 / v_max^2 - 1, 0}^3 (C2, instead of the paper's C0
+//   max{v^2 - v_m^2, 0}). GCOPTER's smoothed L1 (mu = 1e-2) was tried first: it is an almost exact
+//   penalty, and its stiffness made L-BFGS crawl (200 iterations without straightening a path);
+//   the cubic converges in about half the iterations and leaves ~1 % excess at lambda_d = 1e4.
+// - J_h: the line integral int h(p) ||p_dot|| dt (the paper's h~(q_i)||p_i^v|| T_k^i read with
+//   the sample point p_i(t_k), §10.14), using the map's terrain_cost and its gradient;
+//   ||p_dot|| is smoothed as sqrt(||v||^2 + eps^2) so a start from rest has a finite gradient.
+// - Durations T = T(tau) through GCOPTER's C2 rational map (minco.hpp), so they stay positive.
+// After the solve the result is sampled every check_dt: if it collides (map.in_collision) or
+// breaks a limit by more than limit_tolerance, the offending weight is multiplied by
+// weight_growth and the solve restarts from the input guess (EGO: <= 3 restarts, x2).
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/planning/lbfgs.hpp"
+#include "core/planning/minco.hpp"
+#include "core/planning/planning_map.hpp"
+#include "core/planning/trajectory.hpp"
+
+namespace ptnav {
+
+// Tunables of optimize_trajectory(). Sources: GCOPTER global_planning.yaml and gcopter.hpp
+// (WeightT 20, ChiVec 1e4, IntegralIntervs 16, SmoothingEps 1e-2, RelCostTol 1e-5, past 3),
+// EGO-Planner advanced_param.xml (dist0 0.5 m, max_iter 200, mem 16, 3 restarts with x2) as
+// recorded in shared/research/planning-anchors.md §2–3, and the A1 forward speed limit
+// (core/control/reactive_params.hpp). Set the limits to the kinodynamic A*'s.
+struct TrajectoryOptimizerParams {
+  double weight_time{20.0};        // lambda_t, per second of total time (GCOPTER WeightT)
+  double weight_obstacle{1e4};     // lambda_o, on int penalty dt [1/(m^3 s)] (GCOPTER ChiVec scale)
+  double weight_dynamics{1e4};     // lambda_d, on int (relative violation)^3 dt (GCOPTER ChiVec scale)
+  double weight_terrain{20.0};     // lambda_h, per metre travelled at h = 1 (calibrate on the bridges, §10.16)
+  double weight_energy{1.0};       // lambda_e, on int ||jerk||^2 dt (GCOPTER's implicit 1)
+  double clearance{0.5};           // d_c: wanted distance to obstacle surfaces [m] (EGO dist0); > the map's inflation
+  double max_vel{1.0};             // v_max per axis (or norm) [m/s] (A1 vx_max)
+  double max_acc{1.0};             // a_max [m/s^2]
+  double max_jerk{4.0};            // j_max [m/s^3] (EGO max_jerk)
+  bool per_axis_limits{true};      // box limits like the A*; false = limits on the norm
+  int samples_per_piece{16};       // N_t: trapezoid intervals per piece (GCOPTER IntegralIntervs)
+  int memory_size{16};             // L-BFGS pairs (EGO 16; GCOPTER 256)
+  int max_iterations{200};         // L-BFGS iterations per solve (EGO max_iter, §9.3)
+  double rel_cost_tol{1e-5};       // L-BFGS relative decrease test over `past` iterations (GCOPTER)
+  int past{3};                     // L-BFGS past (GCOPTER)
+  int max_restarts{3};             // re-solves after a failed post-check (EGO)
+  double weight_growth{2.0};       // weight multiplier per restart (EGO lambda_collision x2)
+  double check_dt{0.01};           // post-check sampling step [s] (<= 0.05)
+  double limit_tolerance{0.05};    // allowed relative limit excess in the post-check (§9.3: 5 %)
+  bool operator==(const TrajectoryOptimizerParams&) const = default;
+};
+
+// Boundary conditions and initial guess. N = durations.size() pieces, waypoints 2 x (N-1).
+struct OptimizerInput {
+  Eigen::Matrix<double, 2, 3> head{Eigen::Matrix<double, 2, 3>::Zero()};  // start p, v, a [m, m/s, m/s^2]
+  Eigen::Matrix<double, 2, 3> tail{Eigen::Matrix<double, 2, 3>::Zero()};  // goal p, v, a
+  Eigen::Matrix2Xd waypoints;  // initial inner waypoints q [m]
+  Eigen::VectorXd durations;   // initial piece durations [s], all > 0
+};
+
+// Builds the input from a trajectory (e.g. the kinodynamic A* path): head and tail p, v, a from
+// its ends, and its primitives merged/split into max(1, round(length / piece_length)) pieces of
+// equal arc length (§10.15: about one piece per 0.5–1 m), keeping the total duration.
+// Throws std::invalid_argument for an empty trajectory or piece_length <= 0.
+OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length = 0.75);
+
+// The terms of (13) at one (q, T). Unweighted values; `total` is the weighted sum.
+struct CostBreakdown {
+  double time{0.0};      // sum T [s]
+  double obstacle{0.0};  // J_o [m^3 s]
+  double dynamics{0.0};  // J_d
+  double terrain{0.0};   // J_h [m]
+  double energy{0.0};    // J_e [m^2/s^5]
+  double total{0.0};     // the weighted cost (13) + lambda_e J_e
+  bool operator==(const CostBreakdown&) const = default;
+};
+
+// The cost (13) and its analytic gradient, for the optimiser, tests and benchmarks.
+// Holds a reference to the map (which must outlive it) and work buffers; not thread-safe.
+class TrajectoryCost final {
+ public:
+  // Throws std::invalid_argument for inconsistent sizes in `input`.
+  TrajectoryCost(const TrajectoryOptimizerParams& params, const PlanningMap& map, const OptimizerInput& input);
+  int pieces() const { return n_; }
+  // Cost at (q, T) (T > 0); writes dK/dq (2 x (N-1)) and dK/dT (N) when both are non-null.
+  double evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd& durations, Eigen::Matrix2Xd* grad_q,
+                  Eigen::VectorXd* grad_t, CostBreakdown* breakdown = nullptr);
+  // The same in the solver's variables x = [q column-major; tau], T_i = duration_from_tau(tau_i).
+  double evaluate_x(const Eigen::VectorXd& x, Eigen::VectorXd* grad);
+  Eigen::VectorXd pack(const Eigen::Matrix2Xd& q, const Eigen::VectorXd& durations) const;
+  void unpack(const Eigen::VectorXd& x, Eigen::Matrix2Xd* q, Eigen::VectorXd* durations) const;
+  // Changes lambda_o / lambda_d (restarts).
+  void set_weights(double weight_obstacle, double weight_dynamics);
+  // The trajectory at the last evaluated parameters.
+  Trajectory trajectory() const { return minco_.trajectory(); }
+
+ private:
+  TrajectoryOptimizerParams params_;
+  const PlanningMap& map_;
+  int n_{0};
+  MincoS3 minco_;
+  Eigen::MatrixX2d grad_c_;
+  Eigen::VectorXd grad_t_;
+  Eigen::Matrix2Xd q_, grad_q_;
+  Eigen::VectorXd t_;
+};
+
+enum class OptimizeStatus {
+  kSuccess,          // collision-free and within limits (up to limit_tolerance) when sampled
+  kCollision,        // still collides after max_restarts (trajectory = the last attempt)
+  kLimitsViolated,   // collision-free but a limit is exceeded beyond tolerance after max_restarts
+  kInvalidInput,     // sizes, non-positive durations or non-finite numbers in the input
+  kNumericalFailure, // the cost was not finite at the initial guess
+};
+
+// Name of a status, e.g. "collision".
+const char* to_string(OptimizeStatus status);
+
+// What the post-check measured on the sampled result.
+struct TrajectoryCheck {
+  int collisions{0};          // samples in collision
+  double max_vel{0.0};        // largest |v| per axis (or norm, as the limits) [m/s]
+  double max_acc{0.0};        // [m/s^2]
+  double max_jerk{0.0};       // [m/s^3]
+  double min_clearance{0.0};  // smallest map clearance [m]
+  bool operator==(const TrajectoryCheck&) const = default;
+};
+
+// Samples `traj` every dt (and at its end) against the map and the limits of `params`.
+TrajectoryCheck check_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
+                                 const Trajectory& traj, double dt);
+
+struct [[nodiscard]] OptimizeResult {
+  OptimizeStatus status{OptimizeStatus::kInvalidInput};
+  Trajectory trajectory;          // the optimised trajectory (empty for kInvalidInput/kNumericalFailure)
+  std::string detail;             // why, in words
+  int iterations{0};              // L-BFGS iterations, all solves
+  int evaluations{0};             // cost evaluations, all solves
+  int restarts{0};                // solves after the first
+  LbfgsStatus solver_status{LbfgsStatus::kInvalidParameters};  // of the last solve
+  CostBreakdown initial_cost;     // (13) at the input guess (first weights)
+  CostBreakdown cost;             // at the result (final weights)
+  TrajectoryCheck check;          // post-check of the result
+};
+
+// Optimises the input guess on `map`. Never throws for bad input: returns kInvalidInput.
+OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
+                                   const OptimizerInput& input);
+
+}  // namespace ptnav

@@ -1,0 +1,395 @@
+// Tests core/planning/trajectory_optimizer.hpp: the gradient of the full cost (13) against
+// finite differences, optimisation on small analytic disc maps (collision-free, within limits,
+// faster than the guess), the terrain detour, the post-check restarts and honest failure,
+// degenerate and invalid inputs, and make_optimizer_input.
+#include "core/planning/trajectory_optimizer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <queue>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/core/planning/disc_map.hpp"
+
+namespace ptnav {
+namespace {
+
+// %g text of a number for RecordProperty.
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+using testing::Bump;
+using testing::Disc;
+using testing::DiscMap;
+
+// A constant-speed polyline trajectory through `points` (like a coarse search result).
+Trajectory polyline(const std::vector<Eigen::Vector2d>& points, double speed) {
+  Trajectory t;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d d = points[i + 1] - points[i];
+    const double len = d.norm();
+    if (len <= 0.0) continue;
+    t.pieces.push_back(constant_acceleration_piece(points[i], d / len * speed, Eigen::Vector2d::Zero(), len / speed));
+  }
+  return t;
+}
+
+// Input from a polyline guess, starting and stopping at rest.
+OptimizerInput rest_to_rest(const Trajectory& guess, double piece_length = 0.75) {
+  OptimizerInput in = make_optimizer_input(guess, piece_length);
+  in.head.rightCols<2>().setZero();
+  in.tail.rightCols<2>().setZero();
+  return in;
+}
+
+DiscMap two_disc_map() {
+  DiscMap map;
+  map.discs = {{{3.0, 0.3}, 0.8}, {{7.0, -0.4}, 0.8}};
+  return map;
+}
+
+// Central-difference check of TrajectoryCost::evaluate in q and T; returns the worst relative error.
+double gradient_error(TrajectoryCost* cost, const Eigen::Matrix2Xd& q, const Eigen::VectorXd& t, CostBreakdown* b) {
+  Eigen::Matrix2Xd gq;
+  Eigen::VectorXd gt;
+  (void)cost->evaluate(q, t, &gq, &gt, b);
+  Eigen::Matrix2Xd fq(2, q.cols());
+  Eigen::VectorXd ft(t.size());
+  for (Eigen::Index i = 0; i < q.cols(); ++i) {
+    for (int a = 0; a < 2; ++a) {
+      const double h = 1e-6;
+      Eigen::Matrix2Xd qp = q, qm = q;
+      qp(a, i) += h;
+      qm(a, i) -= h;
+      fq(a, i) = (cost->evaluate(qp, t, nullptr, nullptr) - cost->evaluate(qm, t, nullptr, nullptr)) / (2 * h);
+    }
+  }
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    const double h = 1e-6 * t(i);
+    Eigen::VectorXd tp = t, tm = t;
+    tp(i) += h;
+    tm(i) -= h;
+    ft(i) = (cost->evaluate(q, tp, nullptr, nullptr) - cost->evaluate(q, tm, nullptr, nullptr)) / (2 * h);
+  }
+  const double eq = q.cols() > 0 ? (fq - gq).norm() / gq.norm() : 0.0;
+  return std::max(eq, (ft - gt).norm() / gt.norm());
+}
+
+TEST(TrajectoryCost, FullCostGradientMatchesFiniteDifferences) {
+  DiscMap map = two_disc_map();
+  map.bumps = {{{5.0, 1.0}, 1.0, 0.8}, {{1.5, -1.0}, 0.7, 0.5}};
+  std::mt19937 rng(21);
+  std::normal_distribution<double> nd(0.0, 0.15);
+  double worst = 0.0;
+  for (bool per_axis : {true, false}) {
+    TrajectoryOptimizerParams p;
+    p.per_axis_limits = per_axis;
+    p.max_vel = 0.6;  // low limits, so J_d is active
+    p.max_acc = 0.5;
+    p.max_jerk = 1.0;
+    for (int trial = 0; trial < 4; ++trial) {
+      // A guess that cuts through both discs (J_o in both the cubic and the continuation).
+      OptimizerInput in = rest_to_rest(polyline({{0, 0}, {10, 0}}, 0.8), 1.0);
+      in.head.col(1) << 0.3, 0.1;
+      for (Eigen::Index i = 0; i < in.waypoints.cols(); ++i) in.waypoints.col(i) += Eigen::Vector2d(nd(rng), nd(rng));
+      for (Eigen::Index i = 0; i < in.durations.size(); ++i) in.durations(i) *= 1.0 + nd(rng);
+      TrajectoryCost cost(p, map, in);
+      CostBreakdown b;
+      worst = std::max(worst, gradient_error(&cost, in.waypoints, in.durations, &b));
+      EXPECT_GT(b.obstacle, 0.0);
+      EXPECT_GT(b.dynamics, 0.0);
+      EXPECT_GT(b.terrain, 0.0);
+      EXPECT_GT(b.energy, 0.0);
+    }
+  }
+  RecordProperty("worst_relative_error", fmt_g(worst));
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(TrajectoryCost, SolverVariablesChainThroughTheTimeMap) {
+  const DiscMap map = two_disc_map();
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {3, -1.5}, {10, 0}}, 0.8));
+  TrajectoryCost cost(TrajectoryOptimizerParams{}, map, in);
+  const Eigen::VectorXd x = cost.pack(in.waypoints, in.durations);
+  Eigen::VectorXd g(x.size()), dummy(x.size());
+  (void)cost.evaluate_x(x, &g);
+  Eigen::VectorXd fd(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp(i) += 1e-6;
+    xm(i) -= 1e-6;
+    fd(i) = (cost.evaluate_x(xp, &dummy) - cost.evaluate_x(xm, &dummy)) / 2e-6;
+  }
+  EXPECT_LT((fd - g).norm() / g.norm(), 1e-6);
+}
+
+TEST(OptimizeTrajectory, AvoidsDiscsWithinLimitsAndIsFasterThanTheGuess) {
+  const DiscMap map = two_disc_map();
+  const Trajectory guess = polyline({{0, 0}, {3, -1.2}, {7, 1.0}, {10, 0}}, 0.5);
+  ASSERT_EQ(check_trajectory(TrajectoryOptimizerParams{}, map, guess, 0.01).collisions, 0);
+  const TrajectoryOptimizerParams p;
+  const OptimizeResult r = optimize_trajectory(p, map, rest_to_rest(guess));
+  ASSERT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+  const TrajectoryCheck c = check_trajectory(p, map, r.trajectory, 0.01);
+  EXPECT_EQ(c.collisions, 0);
+  EXPECT_LE(c.max_vel, 1.05 * p.max_vel);
+  EXPECT_LE(c.max_acc, 1.05 * p.max_acc);
+  EXPECT_LE(c.max_jerk, 1.05 * p.max_jerk);
+  EXPECT_LT(r.trajectory.duration(), 0.8 * guess.duration()) << r.detail;
+  EXPECT_LT(r.cost.total, r.initial_cost.total);
+  // Ends where asked, at rest.
+  EXPECT_LT((r.trajectory.position(r.trajectory.duration()) - Eigen::Vector2d(10, 0)).norm(), 1e-6);
+  EXPECT_LT(r.trajectory.velocity(r.trajectory.duration()).norm(), 1e-6);
+  EXPECT_LE(r.iterations, 4 * p.max_iterations);
+}
+
+// A coarse collision-free polyline by Dijkstra on a 0.25 m grid (8-connected) at the map's
+// inflation plus 0.1 m, then greedy line-of-sight shortcuts. Empty when no path exists.
+std::vector<Eigen::Vector2d> grid_path(const DiscMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  const double res = 0.25, margin = 0.1;
+  const int nx = static_cast<int>((map.hi.x() - map.lo.x()) / res) + 1;
+  const int ny = static_cast<int>((map.hi.y() - map.lo.y()) / res) + 1;
+  const auto cell_pos = [&](int i, int j) { return Eigen::Vector2d(map.lo.x() + i * res, map.lo.y() + j * res); };
+  const auto free_at = [&](const Eigen::Vector2d& p) {
+    if (map.in_collision(p)) return false;
+    return map.clearance(p) > map.inflation + margin;
+  };
+  const auto index = [&](int i, int j) { return j * nx + i; };
+  const int si = static_cast<int>(std::lround((start.x() - map.lo.x()) / res));
+  const int sj = static_cast<int>(std::lround((start.y() - map.lo.y()) / res));
+  const int gi = static_cast<int>(std::lround((goal.x() - map.lo.x()) / res));
+  const int gj = static_cast<int>(std::lround((goal.y() - map.lo.y()) / res));
+  std::vector<double> dist(static_cast<std::size_t>(nx * ny), 1e300);
+  std::vector<int> parent(static_cast<std::size_t>(nx * ny), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[static_cast<std::size_t>(index(si, sj))] = 0.0;
+  open.push({0.0, index(si, sj)});
+  while (!open.empty()) {
+    const auto [d, k] = open.top();
+    open.pop();
+    if (d > dist[static_cast<std::size_t>(k)]) continue;
+    if (k == index(gi, gj)) break;
+    const int i = k % nx, j = k / nx;
+    for (int di = -1; di <= 1; ++di) {
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int a = i + di, b = j + dj;
+        if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny || !free_at(cell_pos(a, b))) continue;
+        const double nd = d + res * std::hypot(di, dj);
+        if (nd < dist[static_cast<std::size_t>(index(a, b))]) {
+          dist[static_cast<std::size_t>(index(a, b))] = nd;
+          parent[static_cast<std::size_t>(index(a, b))] = k;
+          open.push({nd, index(a, b)});
+        }
+      }
+    }
+  }
+  if (parent[static_cast<std::size_t>(index(gi, gj))] < 0) return {};
+  std::vector<Eigen::Vector2d> cells;
+  for (int k = index(gi, gj); k >= 0; k = parent[static_cast<std::size_t>(k)]) cells.push_back(cell_pos(k % nx, k / nx));
+  std::reverse(cells.begin(), cells.end());
+  cells.front() = start;
+  cells.back() = goal;
+  const auto visible = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int n = static_cast<int>(std::ceil((b - a).norm() / 0.05)) + 1;
+    for (int s = 0; s <= n; ++s)
+      if (!free_at(a + (b - a) * s / n)) return false;
+    return true;
+  };
+  std::vector<Eigen::Vector2d> out{cells.front()};
+  std::size_t at = 0;
+  while (at + 1 < cells.size()) {
+    std::size_t next = at + 1;
+    for (std::size_t k = cells.size() - 1; k > at + 1; --k)
+      if (visible(cells[at], cells[k])) {
+        next = k;
+        break;
+      }
+    out.push_back(cells[next]);
+    at = next;
+  }
+  return out;
+}
+
+TEST(OptimizeTrajectory, RandomDiscMapsGiveCollisionFreeTrajectoriesWithinLimits) {
+  std::mt19937 rng(1000);
+  std::uniform_real_distribution<double> ux(2.0, 10.0), uy(-3.0, 3.0), ur(0.3, 0.8);
+  TrajectoryOptimizerParams p;
+  int solved = 0, tried = 0;
+  for (int seed = 0; seed < 12; ++seed) {
+    DiscMap map;
+    map.lo = {-2.0, -5.0};
+    map.hi = {14.0, 5.0};
+    for (int k = 0; k < 7; ++k) map.discs.push_back({{ux(rng), uy(rng)}, ur(rng)});
+    const Eigen::Vector2d start(0.0, 0.0), goal(12.0, 0.0);
+    const std::vector<Eigen::Vector2d> path = grid_path(map, start, goal);
+    if (path.empty() || map.in_collision(start) || map.in_collision(goal)) continue;
+    ++tried;
+    const Trajectory guess = polyline(path, 0.5);
+    const OptimizeResult r = optimize_trajectory(p, map, rest_to_rest(guess));
+    const TrajectoryCheck c = check_trajectory(p, map, r.trajectory, 0.01);
+    EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << "map " << seed << ": " << r.detail;
+    if (r.status != OptimizeStatus::kSuccess) continue;
+    ++solved;
+    EXPECT_EQ(c.collisions, 0) << "map " << seed;
+    EXPECT_LE(c.max_vel, 1.05 * p.max_vel) << "map " << seed;
+    EXPECT_LE(c.max_acc, 1.05 * p.max_acc) << "map " << seed;
+    EXPECT_LE(c.max_jerk, 1.05 * p.max_jerk) << "map " << seed;
+    EXPECT_LT(r.trajectory.duration(), guess.duration()) << "map " << seed;
+  }
+  EXPECT_GE(tried, 8);
+  EXPECT_EQ(solved, tried);
+}
+
+TEST(OptimizeTrajectory, TerrainTermDetoursAroundAHighCostPatch) {
+  DiscMap map;
+  map.bumps = {{{5.0, 0.2}, 0.5, 0.9}};  // a costly patch just left of the straight line
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {10, 0}}, 0.5));
+  TrajectoryOptimizerParams flat;
+  flat.weight_terrain = 0.0;
+  TrajectoryOptimizerParams aware;  // default weight_terrain
+  const OptimizeResult a = optimize_trajectory(flat, map, in);
+  const OptimizeResult b = optimize_trajectory(aware, map, in);
+  ASSERT_EQ(a.status, OptimizeStatus::kSuccess) << a.detail;
+  ASSERT_EQ(b.status, OptimizeStatus::kSuccess) << b.detail;
+  // Terrain integral of each result, measured the same way (line integral sampled at 0.01 s).
+  const auto terrain = [&](const Trajectory& t) {
+    double sum = 0.0;
+    for (double s = 0.0; s < t.duration(); s += 0.01) sum += map.terrain_cost(t.position(s), nullptr) * t.velocity(s).norm() * 0.01;
+    return sum;
+  };
+  const double ja = terrain(a.trajectory), jb = terrain(b.trajectory);
+  RecordProperty("terrain_integral_unaware", fmt_g(ja));
+  RecordProperty("terrain_integral_aware", fmt_g(jb));
+  EXPECT_LT(jb, 0.5 * ja);
+  // The aware path passes the patch on the far side (y < 0 at x = 5), the unaware one stays on the line.
+  const auto y_at_x5 = [](const Trajectory& t) {
+    for (double s = 0.0; s < t.duration(); s += 0.005)
+      if (t.position(s).x() >= 5.0) return t.position(s).y();
+    return 0.0;
+  };
+  EXPECT_LT(y_at_x5(b.trajectory), -0.4);
+  EXPECT_NEAR(y_at_x5(a.trajectory), 0.0, 0.05);
+  // The detour costs little time (with per-axis limits a sideways detour is nearly free).
+  EXPECT_LT(b.trajectory.duration(), 1.3 * a.trajectory.duration());
+}
+
+TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) {
+  DiscMap map;
+  map.discs = {{{5.0, 0.0}, 1.0}};
+  // Hugging the disc; with norm limits straightening pays, so a weak J_o lets the path cut in.
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {5, -1.6}, {10, 0}}, 0.5));
+  // A collision weight far too small even after 3 doublings: the result cuts through and says so.
+  TrajectoryOptimizerParams weak;
+  weak.per_axis_limits = false;
+  weak.weight_obstacle = 1e-3;
+  const OptimizeResult r = optimize_trajectory(weak, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kCollision);
+  EXPECT_EQ(r.restarts, 3);
+  EXPECT_GT(r.check.collisions, 0);
+  EXPECT_NE(r.detail.find("collision"), std::string::npos);
+  // A weight that is short by less than the restarts can make up is rescued by them.
+  TrajectoryOptimizerParams low;
+  low.per_axis_limits = false;
+  low.weight_obstacle = 30.0;
+  const OptimizeResult s = optimize_trajectory(low, map, in);
+  EXPECT_EQ(s.status, OptimizeStatus::kSuccess) << s.detail;
+  EXPECT_EQ(s.check.collisions, 0);
+  EXPECT_GE(s.restarts, 1);
+  RecordProperty("restarts_needed_at_30", fmt_g(s.restarts));
+}
+
+TEST(OptimizeTrajectory, DegenerateInputsGiveFiniteResults) {
+  DiscMap map;
+  const TrajectoryOptimizerParams p;
+  // A single piece, from rest.
+  {
+    OptimizerInput in;
+    in.tail.col(0) << 4.0, 1.0;
+    in.durations = Eigen::VectorXd::Constant(1, 3.0);
+    in.waypoints.resize(2, 0);
+    const OptimizeResult r = optimize_trajectory(p, map, in);
+    EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+    EXPECT_TRUE(std::isfinite(r.trajectory.duration()));
+    EXPECT_LT((r.trajectory.position(r.trajectory.duration()) - Eigen::Vector2d(4.0, 1.0)).norm(), 1e-6);
+  }
+  // Coincident waypoints and start = goal, all at rest.
+  {
+    OptimizerInput in;
+    in.head.col(0) << 1.0, 1.0;
+    in.tail.col(0) << 1.0, 1.0;
+    in.waypoints = Eigen::Matrix2Xd::Ones(2, 3);
+    in.durations = Eigen::VectorXd::Constant(4, 0.5);
+    const OptimizeResult r = optimize_trajectory(p, map, in);
+    EXPECT_NE(r.status, OptimizeStatus::kNumericalFailure) << r.detail;
+    EXPECT_NE(r.status, OptimizeStatus::kInvalidInput) << r.detail;
+    for (const PolyPiece& piece : r.trajectory.pieces) {
+      EXPECT_TRUE(piece.coeffs.allFinite());
+      EXPECT_GT(piece.duration, 0.0);
+    }
+  }
+  // Coincident waypoints on an otherwise normal problem.
+  {
+    OptimizerInput in;
+    in.tail.col(0) << 5.0, 0.0;
+    in.waypoints.resize(2, 3);
+    in.waypoints << 2.0, 2.0, 2.0, 0.0, 0.0, 0.0;
+    in.durations = Eigen::VectorXd::Constant(4, 1.5);
+    const OptimizeResult r = optimize_trajectory(p, map, in);
+    EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+  }
+}
+
+TEST(OptimizeTrajectory, InvalidInputIsReportedWithTheReason) {
+  const DiscMap map;
+  const TrajectoryOptimizerParams p;
+  OptimizerInput in;
+  in.durations = Eigen::VectorXd::Constant(2, 1.0);
+  in.waypoints.resize(2, 0);
+  OptimizeResult r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
+  EXPECT_NE(r.detail.find("expected 1 inner waypoints"), std::string::npos) << r.detail;
+  in.waypoints = Eigen::Matrix2Xd::Zero(2, 1);
+  in.durations(1) = -0.5;
+  r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
+  EXPECT_NE(r.detail.find("duration 1"), std::string::npos) << r.detail;
+  in.durations(1) = 1.0;
+  in.head(0, 1) = std::nan("");
+  r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
+  EXPECT_NE(r.detail.find("non-finite"), std::string::npos) << r.detail;
+  EXPECT_TRUE(r.trajectory.empty());
+  EXPECT_THROW((void)make_optimizer_input(Trajectory{}), std::invalid_argument);
+  EXPECT_THROW((void)make_optimizer_input(polyline({{0, 0}, {1, 0}}, 1.0), 0.0), std::invalid_argument);
+}
+
+TEST(MakeOptimizerInput, MergesPrimitivesIntoPiecesOfAboutTheRequestedLength) {
+  // 40 short primitives along an L of 10 m total.
+  std::vector<Eigen::Vector2d> pts;
+  for (int k = 0; k <= 20; ++k) pts.emplace_back(0.25 * k, 0.0);
+  for (int k = 1; k <= 20; ++k) pts.emplace_back(5.0, 0.25 * k);
+  const Trajectory guess = polyline(pts, 0.8);
+  const OptimizerInput in = make_optimizer_input(guess, 0.75);
+  EXPECT_EQ(in.durations.size(), 13);  // round(10 / 0.75)
+  EXPECT_NEAR(in.durations.sum(), guess.duration(), 1e-9);
+  EXPECT_GT(in.durations.minCoeff(), 0.0);
+  EXPECT_LT((in.head.col(0) - Eigen::Vector2d(0, 0)).norm(), 1e-12);
+  EXPECT_LT((in.head.col(1) - Eigen::Vector2d(0.8, 0)).norm(), 1e-12);
+  EXPECT_LT((in.tail.col(0) - Eigen::Vector2d(5, 5)).norm(), 1e-9);
+  // Waypoints lie on the L.
+  for (Eigen::Index i = 0; i < in.waypoints.cols(); ++i) {
+    const Eigen::Vector2d q = in.waypoints.col(i);
+    EXPECT_TRUE(std::abs(q.y()) < 1e-9 || std::abs(q.x() - 5.0) < 1e-9) << q.transpose();
+  }
+  // A guess shorter than one piece gives one piece.
+  EXPECT_EQ(make_optimizer_input(polyline({{0, 0}, {0.2, 0}}, 0.5), 0.75).durations.size(), 1);
+}
+
+}  // namespace
+}  // namespace ptnav
