@@ -79,6 +79,25 @@ std::string validate(const AppConfig& c) {
   if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
   if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  const TrajectoryOptimizerParams& o = c.planner.optimizer;
+  if (!(o.weight_time >= 0.0)) return "planner.optimizer.weight_time: must be >= 0";
+  if (!(o.weight_obstacle > 0.0)) return "planner.optimizer.weight_obstacle: must be positive";
+  if (!(o.weight_dynamics > 0.0)) return "planner.optimizer.weight_dynamics: must be positive";
+  if (!(o.weight_terrain >= 0.0)) return "planner.optimizer.weight_terrain: must be >= 0";
+  if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
+  if (!(o.clearance > 0.0)) return "planner.optimizer.clearance: must be positive";
+  if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
+  if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
+  if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
+  if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
+  if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
+  if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";
+  if (!(o.rel_cost_tol >= 0.0)) return "planner.optimizer.rel_cost_tol: must be >= 0";
+  if (o.past < 0) return "planner.optimizer.past: must be >= 0";
+  if (o.max_restarts < 0) return "planner.optimizer.max_restarts: must be >= 0";
+  if (!(o.weight_growth >= 1.0)) return "planner.optimizer.weight_growth: must be >= 1";
+  if (!(o.check_dt > 0.0 && o.check_dt <= 0.05)) return "planner.optimizer.check_dt: must be in (0, 0.05] s";
+  if (!(o.limit_tolerance >= 0.0)) return "planner.optimizer.limit_tolerance: must be >= 0";
   return {};
 }
 

@@ -7,12 +7,20 @@
 
 #include "app/yaml_io.hpp"
 #include "core/control/reactive_params.hpp"
+#include "core/planning/trajectory_optimizer.hpp"
 
 namespace ptnav::app {
+
+// The high-level planner, Section III-C (the search and maps add their structs here).
+struct PlannerConfig {
+  TrajectoryOptimizerParams optimizer;  // spatiotemporal optimisation, Section III-C-2
+  bool operator==(const PlannerConfig&) const = default;
+};
 
 // Everything tunable in ptnav, by module.
 struct AppConfig {
   ReactiveParams reactive;  // the reactive planner, Section III-B
+  PlannerConfig planner;    // the high-level planner, Section III-C
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -45,8 +53,33 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
 }
+template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
+  v.field("weight_time", &p->weight_time, "lambda_t of eq. (13), per second of total time");
+  v.field("weight_obstacle", &p->weight_obstacle, "lambda_o of eq. (13), on the sampled collision penalty [1/(m^3 s)]");
+  v.field("weight_dynamics", &p->weight_dynamics, "lambda_d of eq. (13), on the cubic relative v/a/j excess");
+  v.field("weight_terrain", &p->weight_terrain, "lambda_h of eq. (13), per metre travelled at terrain cost 1");
+  v.field("weight_energy", &p->weight_energy, "lambda_e, on the jerk energy [s^5/m^2]");
+  v.field("clearance", &p->clearance, "d_c: wanted distance to obstacle surfaces, above the map inflation [m]");
+  v.field("max_vel", &p->max_vel, "velocity limit, per axis or on the norm [m/s]");
+  v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
+  v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
+  v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
+  v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");
+  v.field("memory_size", &p->memory_size, "L-BFGS correction pairs");
+  v.field("max_iterations", &p->max_iterations, "L-BFGS iterations per solve");
+  v.field("rel_cost_tol", &p->rel_cost_tol, "L-BFGS relative cost decrease test");
+  v.field("past", &p->past, "L-BFGS iterations spanned by the decrease test");
+  v.field("max_restarts", &p->max_restarts, "re-solves with raised weights after a failed post-check");
+  v.field("weight_growth", &p->weight_growth, "weight factor per re-solve");
+  v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
+  v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
+}
+template <class V> void describe_fields(V& v, PlannerConfig* p) {
+  v.section("optimizer", &p->optimizer);
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
+  v.section("planner", &c->planner);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

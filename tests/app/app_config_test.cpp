@@ -54,6 +54,14 @@ TEST(AppConfig, BadInputNamesFileLineAndKey) {
   expect_error("reactive: 3\n", 1, "reactive", "expected a mapping");
 }
 
+TEST(AppConfig, OptimizerDefaultsAreTheStructsAndBadValuesNameTheKey) {
+  EXPECT_EQ(AppConfig{}.planner.optimizer, TrajectoryOptimizerParams{});
+  const AppConfig c = parse_app_config("planner:\n  optimizer: {max_vel: 0.8}\n", "c.yaml");
+  EXPECT_EQ(c.planner.optimizer.max_vel, 0.8);
+  EXPECT_EQ(c.planner.optimizer.weight_time, 20.0);
+  expect_error("planner:\n  optimizer:\n    clearance: -1\n", 3, "planner.optimizer.clearance", "must be positive");
+}
+
 TEST(AppConfig, MissingFileIsAnError) {
   EXPECT_THROW((void)load_app_config("/nonexistent/ptnav.yaml"), LoadError);
 }
@@ -67,6 +75,12 @@ TEST(AppConfig, OverridesSetOneKeyOrFailClearly) {
   EXPECT_THROW(apply_override(&c, "reactive.pt.nope=1"), LoadError);
   EXPECT_THROW(apply_override(&c, "reactive.pt.k_r=abc"), LoadError);
   EXPECT_THROW(apply_override(&c, "reactive.pt.m=0"), LoadError);
+  AppConfig o;  // fresh: a rejected override above leaves its value behind in c
+  apply_override(&o, "planner.optimizer.weight_time=5");
+  EXPECT_EQ(o.planner.optimizer.weight_time, 5.0);
+  apply_override(&o, "planner.optimizer.per_axis_limits=false");
+  EXPECT_FALSE(o.planner.optimizer.per_axis_limits);
+  EXPECT_THROW(apply_override(&o, "planner.optimizer.check_dt=0.2"), LoadError);
   EXPECT_THROW(apply_override(&c, "novalue"), LoadError);
 }
 

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <queue>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -26,18 +25,8 @@ std::string fmt_g(double v) {
 using testing::Bump;
 using testing::Disc;
 using testing::DiscMap;
-
-// A constant-speed polyline trajectory through `points` (like a coarse search result).
-Trajectory polyline(const std::vector<Eigen::Vector2d>& points, double speed) {
-  Trajectory t;
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Eigen::Vector2d d = points[i + 1] - points[i];
-    const double len = d.norm();
-    if (len <= 0.0) continue;
-    t.pieces.push_back(constant_acceleration_piece(points[i], d / len * speed, Eigen::Vector2d::Zero(), len / speed));
-  }
-  return t;
-}
+using testing::grid_path;
+using testing::polyline;
 
 // Input from a polyline guess, starting and stopping at rest.
 OptimizerInput rest_to_rest(const Trajectory& guess, double piece_length = 0.75) {
@@ -146,74 +135,6 @@ TEST(OptimizeTrajectory, AvoidsDiscsWithinLimitsAndIsFasterThanTheGuess) {
   EXPECT_LT((r.trajectory.position(r.trajectory.duration()) - Eigen::Vector2d(10, 0)).norm(), 1e-6);
   EXPECT_LT(r.trajectory.velocity(r.trajectory.duration()).norm(), 1e-6);
   EXPECT_LE(r.iterations, 4 * p.max_iterations);
-}
-
-// A coarse collision-free polyline by Dijkstra on a 0.25 m grid (8-connected) at the map's
-// inflation plus 0.1 m, then greedy line-of-sight shortcuts. Empty when no path exists.
-std::vector<Eigen::Vector2d> grid_path(const DiscMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
-  const double res = 0.25, margin = 0.1;
-  const int nx = static_cast<int>((map.hi.x() - map.lo.x()) / res) + 1;
-  const int ny = static_cast<int>((map.hi.y() - map.lo.y()) / res) + 1;
-  const auto cell_pos = [&](int i, int j) { return Eigen::Vector2d(map.lo.x() + i * res, map.lo.y() + j * res); };
-  const auto free_at = [&](const Eigen::Vector2d& p) {
-    if (map.in_collision(p)) return false;
-    return map.clearance(p) > map.inflation + margin;
-  };
-  const auto index = [&](int i, int j) { return j * nx + i; };
-  const int si = static_cast<int>(std::lround((start.x() - map.lo.x()) / res));
-  const int sj = static_cast<int>(std::lround((start.y() - map.lo.y()) / res));
-  const int gi = static_cast<int>(std::lround((goal.x() - map.lo.x()) / res));
-  const int gj = static_cast<int>(std::lround((goal.y() - map.lo.y()) / res));
-  std::vector<double> dist(static_cast<std::size_t>(nx * ny), 1e300);
-  std::vector<int> parent(static_cast<std::size_t>(nx * ny), -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[static_cast<std::size_t>(index(si, sj))] = 0.0;
-  open.push({0.0, index(si, sj)});
-  while (!open.empty()) {
-    const auto [d, k] = open.top();
-    open.pop();
-    if (d > dist[static_cast<std::size_t>(k)]) continue;
-    if (k == index(gi, gj)) break;
-    const int i = k % nx, j = k / nx;
-    for (int di = -1; di <= 1; ++di) {
-      for (int dj = -1; dj <= 1; ++dj) {
-        const int a = i + di, b = j + dj;
-        if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny || !free_at(cell_pos(a, b))) continue;
-        const double nd = d + res * std::hypot(di, dj);
-        if (nd < dist[static_cast<std::size_t>(index(a, b))]) {
-          dist[static_cast<std::size_t>(index(a, b))] = nd;
-          parent[static_cast<std::size_t>(index(a, b))] = k;
-          open.push({nd, index(a, b)});
-        }
-      }
-    }
-  }
-  if (parent[static_cast<std::size_t>(index(gi, gj))] < 0) return {};
-  std::vector<Eigen::Vector2d> cells;
-  for (int k = index(gi, gj); k >= 0; k = parent[static_cast<std::size_t>(k)]) cells.push_back(cell_pos(k % nx, k / nx));
-  std::reverse(cells.begin(), cells.end());
-  cells.front() = start;
-  cells.back() = goal;
-  const auto visible = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const int n = static_cast<int>(std::ceil((b - a).norm() / 0.05)) + 1;
-    for (int s = 0; s <= n; ++s)
-      if (!free_at(a + (b - a) * s / n)) return false;
-    return true;
-  };
-  std::vector<Eigen::Vector2d> out{cells.front()};
-  std::size_t at = 0;
-  while (at + 1 < cells.size()) {
-    std::size_t next = at + 1;
-    for (std::size_t k = cells.size() - 1; k > at + 1; --k)
-      if (visible(cells[at], cells[k])) {
-        next = k;
-        break;
-      }
-    out.push_back(cells[next]);
-    at = next;
-  }
-  return out;
 }
 
 TEST(OptimizeTrajectory, RandomDiscMapsGiveCollisionFreeTrajectoriesWithinLimits) {
