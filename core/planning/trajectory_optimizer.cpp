@@ -73,6 +73,19 @@ std::string input_problem(const TrajectoryOptimizerParams& p, const OptimizerInp
   if (p.samples_per_piece < 1) return "samples_per_piece must be >= 1";
   if (!(p.check_dt > 0.0)) return "check_dt must be positive";
   if (!(p.clearance > 0.0)) return "clearance must be positive";
+  // Fixed boundary states beyond the limits cannot be repaired by the optimiser.
+  const auto size = [&](const Eigen::Vector2d& v) { return p.per_axis_limits ? v.lpNorm<Eigen::Infinity>() : v.norm(); };
+  const double tol = 1.0 + p.limit_tolerance;
+  const char* names[2] = {"start", "goal"};
+  const Eigen::Matrix<double, 2, 3>* ends[2] = {&in.head, &in.tail};
+  for (int e = 0; e < 2; ++e) {
+    if (size(ends[e]->col(1)) > tol * p.max_vel)
+      return std::string(names[e]) + " velocity " + std::to_string(size(ends[e]->col(1))) + " m/s exceeds max_vel " +
+             std::to_string(p.max_vel) + " m/s";
+    if (size(ends[e]->col(2)) > tol * p.max_acc)
+      return std::string(names[e]) + " acceleration " + std::to_string(size(ends[e]->col(2))) +
+             " m/s^2 exceeds max_acc " + std::to_string(p.max_acc) + " m/s^2";
+  }
   return {};
 }
 

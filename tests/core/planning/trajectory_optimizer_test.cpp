@@ -286,6 +286,15 @@ TEST(OptimizeTrajectory, InvalidInputIsReportedWithTheReason) {
   EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
   EXPECT_NE(r.detail.find("non-finite"), std::string::npos) << r.detail;
   EXPECT_TRUE(r.trajectory.empty());
+  in.head(0, 1) = 1.5;  // faster than max_vel 1.0 at the start
+  r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
+  EXPECT_NE(r.detail.find("start velocity 1.5"), std::string::npos) << r.detail;
+  in.head(0, 1) = 0.0;
+  in.tail(1, 2) = -3.0;
+  r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kInvalidInput);
+  EXPECT_NE(r.detail.find("goal acceleration 3"), std::string::npos) << r.detail;
   EXPECT_THROW((void)make_optimizer_input(Trajectory{}), std::invalid_argument);
   EXPECT_THROW((void)make_optimizer_input(polyline({{0, 0}, {1, 0}}, 1.0), 0.0), std::invalid_argument);
 }
