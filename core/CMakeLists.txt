@@ -9,6 +9,9 @@ target_sources(ptnav_core PRIVATE
   control/reactive_controller.cpp
   control/closed_loop_sim.cpp
   control/ptc_study.cpp
+  planning/minco.cpp
+  planning/lbfgs.cpp
+  planning/trajectory_optimizer.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)
