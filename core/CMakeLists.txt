@@ -4,6 +4,11 @@ add_library(ptnav_core)
 target_sources(ptnav_core PRIVATE
   scenario/scenario.cpp
   planning/trajectory.cpp
+  mapping/occupancy_map.cpp
+  mapping/elevation_map.cpp
+  mapping/grid_planning_map.cpp
+  planning/obvp.cpp
+  planning/kinodynamic_astar.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

@@ -1,0 +1,223 @@
+#include "core/mapping/elevation_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include <Eigen/Dense>
+
+namespace ptnav {
+namespace {
+
+constexpr double kTouch = 1e-9;  // overlaps thinner than this do not mark a cell
+
+// True when the cell square (centre c, half-size h) and the rotated box footprint overlap (SAT).
+bool box_overlaps_cell(const BoxObstacle& box, const Eigen::Vector2d& c, double h) {
+  const double co = std::cos(box.yaw), si = std::sin(box.yaw);
+  const Eigen::Vector2d u(co, si), w(-si, co);
+  const double bx = 0.5 * box.size.x(), by = 0.5 * box.size.y();
+  const Eigen::Vector2d d = box.center.head<2>() - c;
+  const Eigen::Vector2d axes[4] = {Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitY(), u, w};
+  for (const Eigen::Vector2d& l : axes) {
+    const double ra = h * (std::abs(l.x()) + std::abs(l.y()));
+    const double rb = bx * std::abs(u.dot(l)) + by * std::abs(w.dot(l));
+    if (std::abs(d.dot(l)) >= ra + rb - kTouch) return false;
+  }
+  return true;
+}
+
+bool disc_overlaps_cell(const Eigen::Vector2d& center, double r, const Eigen::Vector2d& c, double h) {
+  const Eigen::Vector2d lo = c - Eigen::Vector2d::Constant(h), hi = c + Eigen::Vector2d::Constant(h);
+  const Eigen::Vector2d q = center.cwiseMax(lo).cwiseMin(hi);
+  return (q - center).norm() < r - kTouch;
+}
+
+}  // namespace
+
+ElevationMap::ElevationMap(const Eigen::Vector2d& min_corner, const Eigen::Vector2d& max_corner,
+                           const MappingParams& params)
+    : params_(params), origin_(min_corner), res_(params.resolution) {
+  if (!(res_ > 0.0) || !std::isfinite(res_)) {
+    throw std::invalid_argument("ElevationMap: resolution must be > 0 m, got " + std::to_string(res_));
+  }
+  if (!min_corner.allFinite() || !max_corner.allFinite() || !(max_corner.array() > min_corner.array()).all()) {
+    throw std::invalid_argument("ElevationMap: max_corner must exceed min_corner on both axes");
+  }
+  nx_ = std::max(1, static_cast<int>(std::ceil((max_corner.x() - min_corner.x()) / res_ - 1e-9)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((max_corner.y() - min_corner.y()) / res_ - 1e-9)));
+  const std::size_t n = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  ground_.assign(n, 0.0);
+  surface_.assign(n, 0.0);
+  slope_.assign(n, 0.0);
+  step_.assign(n, 0.0);
+  rough_.assign(n, 0.0);
+  trav_.assign(n, 1.0);
+  cost_.assign(n, 0.0);
+  mask_.assign(n, 1);
+}
+
+Eigen::Vector2i ElevationMap::cell_of(const Eigen::Vector2d& p) const {
+  return {static_cast<int>(std::floor((p.x() - origin_.x()) / res_)),
+          static_cast<int>(std::floor((p.y() - origin_.y()) / res_))};
+}
+
+void ElevationMap::fill_from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes) {
+  const double h = 0.5 * res_;
+  // Ground: the terrain features at each cell centre.
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i) {
+      const Eigen::Vector2d c = center(i, j);
+      const auto k = static_cast<std::size_t>(index(i, j));
+      ground_[k] = terrain_height(scenario, c.x(), c.y());
+      surface_[k] = ground_[k];
+    }
+  }
+  // Obstacles raise the surface of every cell their footprint overlaps (conservative raster),
+  // unless they float higher than body_height above the ground there (overhangs).
+  auto raise = [&](int i, int j, double bottom, double top) {
+    const auto k = static_cast<std::size_t>(index(i, j));
+    if (bottom <= ground_[k] + params_.body_height) surface_[k] = std::max(surface_[k], top);
+  };
+  auto cells_in = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, auto f) {
+    const Eigen::Vector2i a = cell_of(lo).cwiseMax(Eigen::Vector2i(0, 0));
+    const Eigen::Vector2i b = cell_of(hi).cwiseMin(Eigen::Vector2i(nx_ - 1, ny_ - 1));
+    for (int j = a.y(); j <= b.y(); ++j) {
+      for (int i = a.x(); i <= b.x(); ++i) f(i, j);
+    }
+  };
+  for (const Obstacle& obstacle : scenario.obstacles) {
+    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+      const double r = 0.5 * box->size.head<2>().norm();
+      const Eigen::Vector2d c = box->center.head<2>();
+      const double bottom = box->center.z() - 0.5 * box->size.z(), top = box->center.z() + 0.5 * box->size.z();
+      cells_in(c - Eigen::Vector2d::Constant(r), c + Eigen::Vector2d::Constant(r), [&](int i, int j) {
+        if (box_overlaps_cell(*box, center(i, j), h)) raise(i, j, bottom, top);
+      });
+    } else if (const auto* cyl = std::get_if<CylinderObstacle>(&obstacle)) {
+      cells_in(cyl->center - Eigen::Vector2d::Constant(cyl->radius), cyl->center + Eigen::Vector2d::Constant(cyl->radius), [&](int i, int j) {
+        if (disc_overlaps_cell(cyl->center, cyl->radius, center(i, j), h)) raise(i, j, 0.0, cyl->height);
+      });
+    }
+  }
+  // Meshes: sample each triangle at a third of a cell; every sample raises its cell to its height.
+  const double step = res_ / 3.0;
+  for (const TriangleMesh& mesh : meshes) {
+    for (const Eigen::Vector3i& tri : mesh.indices) {
+      const Eigen::Vector3d& a = mesh.vertices.at(static_cast<std::size_t>(tri(0)));
+      const Eigen::Vector3d& b = mesh.vertices.at(static_cast<std::size_t>(tri(1)));
+      const Eigen::Vector3d& c = mesh.vertices.at(static_cast<std::size_t>(tri(2)));
+      const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / step)));
+      for (int u = 0; u <= n; ++u) {
+        for (int v = 0; u + v <= n; ++v) {
+          const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(u) / n) + (c - a) * (static_cast<double>(v) / n);
+          const Eigen::Vector2i cell = cell_of(p.head<2>());
+          if (contains(cell.x(), cell.y())) raise(cell.x(), cell.y(), p.z(), p.z());
+        }
+      }
+    }
+  }
+  update_layers(all());
+}
+
+CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points) {
+  // Pass 1: lowest point per hit cell; pass 2: highest point within body_height of it.
+  std::unordered_map<int, std::pair<double, double>> hits;  // cell index -> (min z, surface)
+  CellBox box{nx_, ny_, -1, -1};
+  for (const Eigen::Vector3d& p : points) {
+    if (!p.allFinite()) continue;
+    const Eigen::Vector2i c = cell_of(p.head<2>());
+    if (!contains(c.x(), c.y())) continue;
+    auto [it, inserted] = hits.try_emplace(index(c.x(), c.y()), p.z(), -std::numeric_limits<double>::infinity());
+    if (!inserted) it->second.first = std::min(it->second.first, p.z());
+    box.i0 = std::min(box.i0, c.x());
+    box.j0 = std::min(box.j0, c.y());
+    box.i1 = std::max(box.i1, c.x());
+    box.j1 = std::max(box.j1, c.y());
+  }
+  for (const Eigen::Vector3d& p : points) {
+    if (!p.allFinite()) continue;
+    const Eigen::Vector2i c = cell_of(p.head<2>());
+    if (!contains(c.x(), c.y())) continue;
+    auto& cell = hits[index(c.x(), c.y())];
+    if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
+  }
+  for (const auto& [k, v] : hits) {
+    surface_[static_cast<std::size_t>(k)] = v.second;
+    ground_[static_cast<std::size_t>(k)] = v.second;
+  }
+  if (box.empty()) return box;
+  return update_layers(box);
+}
+
+CellBox ElevationMap::update_layers(const CellBox& region) {
+  if (region.empty()) return region;
+  auto clip = [&](CellBox b, int grow) {
+    return CellBox{std::max(0, b.i0 - grow), std::max(0, b.j0 - grow), std::min(nx_ - 1, b.i1 + grow),
+                   std::min(ny_ - 1, b.j1 + grow)};
+  };
+  // Slope, step and roughness from a least-squares plane over the 3 x 3 window of the ground.
+  const CellBox r1 = clip(region, 1);
+  for (int j = r1.j0; j <= r1.j1; ++j) {
+    for (int i = r1.i0; i <= r1.i1; ++i) {
+      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+      double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+      int n = 0;
+      double pts[9][3];
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          if (!contains(i + di, j + dj)) continue;
+          const double z = ground(i + di, j + dj);
+          const Eigen::Vector3d row(1.0, di * res_, dj * res_);
+          ata += row * row.transpose();
+          atb += row * z;
+          zmin = std::min(zmin, z);
+          zmax = std::max(zmax, z);
+          pts[n][0] = di * res_;
+          pts[n][1] = dj * res_;
+          pts[n][2] = z;
+          ++n;
+        }
+      }
+      const Eigen::Vector3d coef = ata.ldlt().solve(atb);
+      double ss = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double r = pts[k][2] - (coef(0) + coef(1) * pts[k][0] + coef(2) * pts[k][1]);
+        ss += r * r;
+      }
+      const auto k = static_cast<std::size_t>(index(i, j));
+      slope_[k] = std::atan(std::hypot(coef(1), coef(2)));
+      step_[k] = zmax - zmin;
+      rough_[k] = std::sqrt(ss / n);
+      const double s_slope = std::clamp(1.0 - slope_[k] / params_.slope_critical, 0.0, 1.0);
+      const double s_step = std::clamp(1.0 - step_[k] / params_.step_critical, 0.0, 1.0);
+      const double s_rough = std::clamp(1.0 - rough_[k] / params_.roughness_critical, 0.0, 1.0);
+      trav_[k] = (s_slope + s_step + s_rough) / 3.0;
+      mask_[k] = (slope_[k] < params_.slope_critical && step_[k] < params_.step_critical) ? 1 : 0;
+      if (!mask_[k]) trav_[k] = 0.0;
+    }
+  }
+  // h = 1 - mean traversability over the footprint disc.
+  const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
+  const CellBox r2 = clip(r1, fr);
+  for (int j = r2.j0; j <= r2.j1; ++j) {
+    for (int i = r2.i0; i <= r2.i1; ++i) {
+      double sum = 0.0;
+      int n = 0;
+      for (int dj = -fr; dj <= fr; ++dj) {
+        for (int di = -fr; di <= fr; ++di) {
+          if (di * di + dj * dj > fr * fr || !contains(i + di, j + dj)) continue;
+          sum += traversability(i + di, j + dj);
+          ++n;
+        }
+      }
+      cost_[static_cast<std::size_t>(index(i, j))] = std::clamp(1.0 - sum / n, 0.0, 1.0);
+    }
+  }
+  return r2;
+}
+
+}  // namespace ptnav

@@ -1,0 +1,85 @@
+#pragma once
+// The 2.5-D elevation map with terrain-cost layers (planning-anchors §6, ANYbotics style).
+//
+// Two height layers per cell (cell (i, j) covers [x0 + i·res, x0 + (i+1)·res) × [y0 + j·res, …)):
+//  - ground g: the surface the robot can stand on. Exact runs: terrain_height() of the scenario
+//    (floor, ramps, planks, rough patches). Live runs: equal to `surface` (a LiDAR cannot tell a box
+//    top from a platform; flat tops then count as ground and their edges as steps).
+//  - surface s: max(ground, top of every obstacle over the cell whose bottom is below
+//    g + body_height). Higher obstacles are overhangs and ignored (the body passes under them).
+// Terrain layers, computed from the ground over the 3 × 3 window around each cell:
+//  - slope  = atan of the least-squares plane's gradient [rad]; score 1 − slope/slope_critical;
+//  - step   = max − min ground height in the window [m];    score 1 − step/step_critical;
+//  - roughness = std of the plane-fit residuals [m];        score 1 − rough/roughness_critical;
+//  scores clamped to [0, 1]; traversability t = mean of the three (0 = untraversable);
+//  traversable mask = slope < slope_critical and step < step_critical (roughness only costs,
+//  as ANYbotics' verify_roughness_footprint = false).
+//  - terrain cost h(x) = 1 − (mean of t over the footprint disc around x), in [0, 1]: the
+//    footprint average is ANYbotics' check_footprint_path value, so a narrow plank with steep
+//    edges costs even though its top is flat (planning-anchors §10.16).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mapping/mapping_params.hpp"
+#include "core/mapping/triangle_mesh.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ptnav {
+
+// An inclusive range of cells [i0, i1] × [j0, j1]; empty when i0 > i1 or j0 > j1.
+struct CellBox {
+  int i0{0}, j0{0}, i1{-1}, j1{-1};
+  bool empty() const { return i0 > i1 || j0 > j1; }
+  bool operator==(const CellBox&) const = default;
+};
+
+class ElevationMap final {
+ public:
+  // A flat map (ground = surface = 0) covering [min_corner, max_corner] at params.resolution.
+  ElevationMap(const Eigen::Vector2d& min_corner, const Eigen::Vector2d& max_corner, const MappingParams& params);
+
+  // Exact fill from the scenario geometry and already-loaded meshes; recomputes every layer.
+  void fill_from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes);
+  // Live update from one scan (points in W [m]): each cell hit by points takes the highest point not
+  // more than body_height above the lowest point of that cell in this scan (ground = surface).
+  // Recomputes the layers around the hit cells and returns the cells whose layers changed.
+  CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points);
+  // Recomputes slope/step/roughness/traversability in `region` (dilated by one cell) and h in
+  // `region` dilated by the footprint; returns the dilated region.
+  CellBox update_layers(const CellBox& region);
+
+  int nx() const { return nx_; }                     // cells along x
+  int ny() const { return ny_; }                     // cells along y
+  double resolution() const { return res_; }         // [m]
+  const Eigen::Vector2d& origin() const { return origin_; }   // lower corner of cell (0, 0) [m]
+  Eigen::Vector2d max_corner() const { return origin_ + res_ * Eigen::Vector2d(nx_, ny_); }
+  const MappingParams& params() const { return params_; }
+  bool contains(int i, int j) const { return i >= 0 && j >= 0 && i < nx_ && j < ny_; }
+  int index(int i, int j) const { return j * nx_ + i; }
+  // Cell containing p (may lie outside the map).
+  Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
+  Eigen::Vector2d center(int i, int j) const { return origin_ + res_ * Eigen::Vector2d(i + 0.5, j + 0.5); }
+  CellBox all() const { return {0, 0, nx_ - 1, ny_ - 1}; }
+
+  // Layers, row-major (index(i, j)).
+  double ground(int i, int j) const { return ground_[static_cast<std::size_t>(index(i, j))]; }
+  double surface(int i, int j) const { return surface_[static_cast<std::size_t>(index(i, j))]; }
+  double slope(int i, int j) const { return slope_[static_cast<std::size_t>(index(i, j))]; }
+  double step(int i, int j) const { return step_[static_cast<std::size_t>(index(i, j))]; }
+  double roughness(int i, int j) const { return rough_[static_cast<std::size_t>(index(i, j))]; }
+  double traversability(int i, int j) const { return trav_[static_cast<std::size_t>(index(i, j))]; }
+  double terrain_cost(int i, int j) const { return cost_[static_cast<std::size_t>(index(i, j))]; }
+  bool traversable(int i, int j) const { return mask_[static_cast<std::size_t>(index(i, j))] != 0; }
+
+ private:
+  MappingParams params_;
+  Eigen::Vector2d origin_;
+  double res_;
+  int nx_, ny_;
+  std::vector<double> ground_, surface_, slope_, step_, rough_, trav_, cost_;
+  std::vector<std::uint8_t> mask_;
+};
+
+}  // namespace ptnav

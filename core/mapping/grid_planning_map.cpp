@@ -1,0 +1,218 @@
+#include "core/mapping/grid_planning_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ptnav {
+namespace {
+
+constexpr double kNone = 1e20;      // "no site" in the distance transform
+constexpr double kMaxClearance = 100.0;  // clearance reported when the map has no obstacle [m]
+
+// Felzenszwalb–Huttenlocher 1-D squared distance transform of f (n samples), with the arg-min site.
+void distance_transform_1d(const double* f, int n, double* d, int* arg, int* v, double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -std::numeric_limits<double>::infinity();
+  z[1] = std::numeric_limits<double>::infinity();
+  for (int q = 1; q < n; ++q) {
+    double s = 0.0;
+    while (true) {
+      const int vk = v[k];
+      s = ((f[q] + static_cast<double>(q) * q) - (f[vk] + static_cast<double>(vk) * vk)) / (2.0 * q - 2.0 * vk);
+      if (s <= z[k] && k > 0) {
+        --k;
+        continue;
+      }
+      break;
+    }
+    if (s <= z[k]) {  // k == 0 and the new parabola dominates everywhere
+      v[0] = q;
+      z[0] = -std::numeric_limits<double>::infinity();
+      z[1] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = std::numeric_limits<double>::infinity();
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = static_cast<double>(q - v[k]);
+    d[q] = dq * dq + f[v[k]];
+    arg[q] = v[k];
+  }
+}
+
+// For every cell, the index of the nearest cell with site[] != 0 (or -1 when there is none).
+void nearest_sites(const std::vector<std::uint8_t>& site, bool value, int nx, int ny, std::vector<int>* out) {
+  const int n = std::max(nx, ny);
+  std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
+  std::vector<int> arg(static_cast<std::size_t>(n)), v(static_cast<std::size_t>(n));
+  std::vector<double> g(site.size());
+  std::vector<int> argj(site.size());
+  // Columns (along y).
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) f[static_cast<std::size_t>(j)] = ((site[static_cast<std::size_t>(j * nx + i)] != 0) == value) ? 0.0 : kNone;
+    distance_transform_1d(f.data(), ny, d.data(), arg.data(), v.data(), z.data());
+    for (int j = 0; j < ny; ++j) {
+      g[static_cast<std::size_t>(j * nx + i)] = d[static_cast<std::size_t>(j)];
+      argj[static_cast<std::size_t>(j * nx + i)] = arg[static_cast<std::size_t>(j)];
+    }
+  }
+  // Rows (along x).
+  out->assign(site.size(), -1);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) f[static_cast<std::size_t>(i)] = g[static_cast<std::size_t>(j * nx + i)];
+    distance_transform_1d(f.data(), nx, d.data(), arg.data(), v.data(), z.data());
+    for (int i = 0; i < nx; ++i) {
+      if (d[static_cast<std::size_t>(i)] >= 0.5 * kNone) continue;
+      const int si = arg[static_cast<std::size_t>(i)];
+      const int sj = argj[static_cast<std::size_t>(j * nx + si)];
+      (*out)[static_cast<std::size_t>(j * nx + i)] = sj * nx + si;
+    }
+  }
+}
+
+}  // namespace
+
+GridPlanningMap::GridPlanningMap(ElevationMap elevation) : elevation_(std::move(elevation)) {
+  const MappingParams& p = elevation_.params();
+  const double res = elevation_.resolution();
+  inflation_ = p.robot_radius + p.safety_margin + res * std::sqrt(2.0);
+  const int r = static_cast<int>(std::ceil(inflation_ / res));
+  for (int dj = -r; dj <= r; ++dj) {
+    for (int di = -r; di <= r; ++di) {
+      if (std::hypot(di, dj) * res <= inflation_) disc_.emplace_back(di, dj);
+    }
+  }
+  const std::size_t n = static_cast<std::size_t>(elevation_.nx()) * static_cast<std::size_t>(elevation_.ny());
+  blocked_.assign(n, 0);
+  obstacle_.assign(n, 0);
+  update_collision(elevation_.all());
+  update_distances();
+}
+
+GridPlanningMap GridPlanningMap::from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes,
+                                               const MappingParams& params) {
+  ElevationMap elevation(scenario.bounds.min, scenario.bounds.max, params);
+  elevation.fill_from_scenario(scenario, meshes);
+  return GridPlanningMap(std::move(elevation));
+}
+
+void GridPlanningMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points) {
+  const CellBox changed = elevation_.insert_point_cloud(points);
+  if (changed.empty()) return;
+  const int r = static_cast<int>(std::ceil(inflation_ / elevation_.resolution()));
+  update_collision({std::max(0, changed.i0 - r), std::max(0, changed.j0 - r), std::min(elevation_.nx() - 1, changed.i1 + r),
+                    std::min(elevation_.ny() - 1, changed.j1 + r)});
+  update_distances();
+}
+
+void GridPlanningMap::update_collision(const CellBox& region) {
+  const double step = elevation_.params().step_critical;
+  for (int j = region.j0; j <= region.j1; ++j) {
+    for (int i = region.i0; i <= region.i1; ++i) {
+      const auto k = static_cast<std::size_t>(elevation_.index(i, j));
+      const double g = elevation_.ground(i, j);
+      obstacle_[k] = (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
+      bool b = !elevation_.traversable(i, j);
+      for (std::size_t q = 0; !b && q < disc_.size(); ++q) {
+        const int ii = i + disc_[q].x(), jj = j + disc_[q].y();
+        if (elevation_.contains(ii, jj) && elevation_.surface(ii, jj) > g + step) b = true;
+      }
+      blocked_[k] = b ? 1 : 0;
+    }
+  }
+}
+
+void GridPlanningMap::update_distances() {
+  const int nx = elevation_.nx(), ny = elevation_.ny();
+  nearest_sites(obstacle_, true, nx, ny, &nearest_obstacle_);
+  nearest_sites(obstacle_, false, nx, ny, &nearest_free_);
+  sat_.assign(static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny + 1), 0);
+  for (int j = 0; j < ny; ++j) {
+    std::int32_t row = 0;
+    for (int i = 0; i < nx; ++i) {
+      row += obstacle_[static_cast<std::size_t>(j * nx + i)];
+      sat_[static_cast<std::size_t>((j + 1) * (nx + 1) + i + 1)] = sat_[static_cast<std::size_t>(j * (nx + 1) + i + 1)] + row;
+    }
+  }
+}
+
+bool GridPlanningMap::inside(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d lo = min_corner(), hi = max_corner();
+  return p.allFinite() && p.x() >= lo.x() && p.y() >= lo.y() && p.x() < hi.x() && p.y() < hi.y();
+}
+
+bool GridPlanningMap::in_collision(const Eigen::Vector2d& p) const {
+  if (!inside(p)) return true;
+  const Eigen::Vector2i c = elevation_.cell_of(p);
+  if (!elevation_.contains(c.x(), c.y())) return true;
+  return blocked(c.x(), c.y());
+}
+
+double GridPlanningMap::clearance(const Eigen::Vector2d& p) const {
+  ObstaclePair pair;
+  if (!nearest_obstacle(p, kMaxClearance, &pair)) return kMaxClearance;
+  return std::max(0.0, pair.distance);
+}
+
+bool GridPlanningMap::nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const {
+  const Eigen::Vector2d q = p.cwiseMax(min_corner()).cwiseMin(max_corner() - Eigen::Vector2d::Constant(1e-9));
+  const Eigen::Vector2i c = elevation_.cell_of(q);
+  const int k = elevation_.index(c.x(), c.y());
+  const double res = elevation_.resolution();
+  const bool in_obstacle = obstacle_[static_cast<std::size_t>(k)] != 0;
+  const int site = in_obstacle ? nearest_free_[static_cast<std::size_t>(k)] : nearest_obstacle_[static_cast<std::size_t>(k)];
+  if (site < 0) return false;
+  const int si = site % elevation_.nx(), sj = site / elevation_.nx();
+  const Eigen::Vector2d lo = elevation_.origin() + res * Eigen::Vector2d(si, sj);
+  // Closest point of the site cell's square: on the obstacle boundary (or free boundary if inside).
+  const Eigen::Vector2d s = p.cwiseMax(lo).cwiseMin(lo + Eigen::Vector2d::Constant(res));
+  const Eigen::Vector2d d = p - s;
+  const double dist = d.norm();
+  if (dist > max_range) return false;
+  pair->surface = s;
+  if (dist > 1e-12) {
+    pair->direction = in_obstacle ? Eigen::Vector2d(-d / dist) : Eigen::Vector2d(d / dist);
+  } else {
+    pair->direction = Eigen::Vector2d::UnitX();
+  }
+  pair->distance = in_obstacle ? -dist : dist;
+  return true;
+}
+
+double GridPlanningMap::terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  const double res = elevation_.resolution();
+  const int nx = elevation_.nx(), ny = elevation_.ny();
+  const double u = (p.x() - elevation_.origin().x()) / res - 0.5;
+  const double v = (p.y() - elevation_.origin().y()) / res - 0.5;
+  const int i0 = static_cast<int>(std::floor(u)), j0 = static_cast<int>(std::floor(v));
+  const double fx = u - i0, fy = v - j0;
+  auto h = [&](int i, int j) { return elevation_.terrain_cost(std::clamp(i, 0, nx - 1), std::clamp(j, 0, ny - 1)); };
+  const double h00 = h(i0, j0), h10 = h(i0 + 1, j0), h01 = h(i0, j0 + 1), h11 = h(i0 + 1, j0 + 1);
+  if (gradient) {
+    *gradient = Eigen::Vector2d(((h10 - h00) * (1 - fy) + (h11 - h01) * fy) / res,
+                                ((h01 - h00) * (1 - fx) + (h11 - h10) * fx) / res);
+  }
+  return (h00 * (1 - fx) + h10 * fx) * (1 - fy) + (h01 * (1 - fx) + h11 * fx) * fy;
+}
+
+double GridPlanningMap::obstacle_density(const Eigen::Vector2d& p, double d_s) const {
+  // The disc of radius d_s is approximated by the square of half-side d_s (summed-area table: O(1)).
+  const int nx = elevation_.nx(), ny = elevation_.ny();
+  const int r = std::max(0, static_cast<int>(std::lround(d_s / elevation_.resolution())));
+  const Eigen::Vector2i c = elevation_.cell_of(p);
+  const int i0 = std::max(0, c.x() - r), j0 = std::max(0, c.y() - r);
+  const int i1 = std::min(nx - 1, c.x() + r), j1 = std::min(ny - 1, c.y() + r);
+  if (i0 > i1 || j0 > j1) return 1.0;
+  auto at = [&](int i, int j) { return sat_[static_cast<std::size_t>(j * (nx + 1) + i)]; };
+  const double count = at(i1 + 1, j1 + 1) - at(i0, j1 + 1) - at(i1 + 1, j0) + at(i0, j0);
+  return count / (static_cast<double>(i1 - i0 + 1) * (j1 - j0 + 1));
+}
+
+}  // namespace ptnav

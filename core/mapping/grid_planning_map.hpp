@@ -1,0 +1,71 @@
+#pragma once
+// The PlanningMap the planners use, built over an ElevationMap (2-D grid at the map resolution).
+//
+// Height-aware collision ("obstacles count only inside the body's height band"): the robot centre
+// may stand on cell c when c is traversable (slope and step pass) and no cell c' within the
+// inflation radius R of c has a surface higher than ground(c) + step_critical. So 0.15 m rubble
+// blocks a robot on the floor beside it (0.15 > 0 + 0.12) but not one on a 0.3 m plank above it,
+// and things above body_height were dropped as overhangs when the surface was built.
+// R = robot_radius + safety_margin + res·√2: obstacles are rasterised conservatively (every cell
+// their footprint overlaps) and a query point may sit anywhere in its cell, so the extra res·√2
+// guarantees a true clearance >= robot_radius + safety_margin for every point reported free.
+//
+// Obstacle cells O (for m_o(d_s), clearance and the {s, v} pairs of J_o): cells whose surface rises
+// more than step_critical above their own ground (obstacles) or that are untraversable (terrain
+// steps such as the edges of a plank). Distances come from an exact Euclidean distance transform
+// (Felzenszwalb–Huttenlocher) of O and of its complement; m_o uses a summed-area table.
+//
+// Const methods are thread-safe (no mutation after build/update).
+#include <cstdint>
+#include <vector>
+
+#include "core/mapping/elevation_map.hpp"
+#include "core/planning/planning_map.hpp"
+
+namespace ptnav {
+
+class GridPlanningMap final : public PlanningMap {
+ public:
+  // Takes the elevation map (layers already computed) and builds every derived layer.
+  explicit GridPlanningMap(ElevationMap elevation);
+
+  // Exact map of a scenario: elevation from its geometry (meshes already loaded, in W).
+  static GridPlanningMap from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes,
+                                       const MappingParams& params);
+
+  // Live update: one LiDAR scan (points in W). Updates the elevation layers around the hit cells,
+  // then the collision grid there and the distance transform / summed-area table (global, O(cells)).
+  void insert_point_cloud(const std::vector<Eigen::Vector3d>& points);
+
+  // PlanningMap
+  Eigen::Vector2d min_corner() const override { return elevation_.origin(); }
+  Eigen::Vector2d max_corner() const override { return elevation_.max_corner(); }
+  double resolution() const override { return elevation_.resolution(); }
+  bool in_collision(const Eigen::Vector2d& p) const override;
+  double clearance(const Eigen::Vector2d& p) const override;
+  bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const override;
+  double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const override;
+  double obstacle_density(const Eigen::Vector2d& p, double d_s) const override;
+
+  const ElevationMap& elevation() const { return elevation_; }
+  // Inflation radius R of the collision grid (see above) [m].
+  double inflation_radius() const { return inflation_; }
+  bool blocked(int i, int j) const { return blocked_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
+  bool obstacle(int i, int j) const { return obstacle_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
+  bool inside(const Eigen::Vector2d& p) const;
+
+ private:
+  void update_collision(const CellBox& region);
+  void update_distances();
+
+  ElevationMap elevation_;
+  double inflation_;
+  std::vector<Eigen::Vector2i> disc_;           // cell offsets within the inflation radius
+  std::vector<std::uint8_t> blocked_;            // robot centre may not be here
+  std::vector<std::uint8_t> obstacle_;           // O
+  std::vector<int> nearest_obstacle_;            // index of the nearest O cell (-1: none)
+  std::vector<int> nearest_free_;                // index of the nearest non-O cell (-1: none)
+  std::vector<std::int32_t> sat_;                // summed-area table of O, (nx+1) x (ny+1)
+};
+
+}  // namespace ptnav
