@@ -50,3 +50,7 @@ endforeach()
 
 # High-level planner (issue 5): maps, kinodynamic A*, local target, OMPL baselines, facade.
 add_ptnav_test(kinodynamic_astar_test core/planning/kinodynamic_astar_test.cpp LIBS ptnav_core TIMEOUT 300)
+add_ptnav_test(obvp_test core/planning/obvp_test.cpp LIBS ptnav_core)
+add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav_core)
+add_ptnav_test(elevation_map_test core/mapping/elevation_map_test.cpp LIBS ptnav_core)
+add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LIBS ptnav_core)

@@ -164,25 +164,36 @@ double GridPlanningMap::clearance(const Eigen::Vector2d& p) const {
 bool GridPlanningMap::nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const {
   const Eigen::Vector2d q = p.cwiseMax(min_corner()).cwiseMin(max_corner() - Eigen::Vector2d::Constant(1e-9));
   const Eigen::Vector2i c = elevation_.cell_of(q);
-  const int k = elevation_.index(c.x(), c.y());
   const double res = elevation_.resolution();
-  const bool in_obstacle = obstacle_[static_cast<std::size_t>(k)] != 0;
-  const int site = in_obstacle ? nearest_free_[static_cast<std::size_t>(k)] : nearest_obstacle_[static_cast<std::size_t>(k)];
-  if (site < 0) return false;
-  const int si = site % elevation_.nx(), sj = site / elevation_.nx();
-  const Eigen::Vector2d lo = elevation_.origin() + res * Eigen::Vector2d(si, sj);
-  // Closest point of the site cell's square: on the obstacle boundary (or free boundary if inside).
-  const Eigen::Vector2d s = p.cwiseMax(lo).cwiseMin(lo + Eigen::Vector2d::Constant(res));
+  const bool in_obstacle = obstacle(c.x(), c.y());
+  const std::vector<int>& sites = in_obstacle ? nearest_free_ : nearest_obstacle_;
+  // The transform is exact for cell centres; p sits anywhere in its cell, so the sites of the
+  // 3 x 3 neighbourhood are candidates and the closest cell square wins.
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      if (!elevation_.contains(c.x() + di, c.y() + dj)) continue;
+      const int site = sites[static_cast<std::size_t>(elevation_.index(c.x() + di, c.y() + dj))];
+      if (site < 0) continue;
+      const Eigen::Vector2d lo = elevation_.origin() + res * Eigen::Vector2d(site % elevation_.nx(), site / elevation_.nx());
+      const Eigen::Vector2d cand = p.cwiseMax(lo).cwiseMin(lo + Eigen::Vector2d::Constant(res));
+      const double d = (p - cand).norm();
+      if (d < best) {
+        best = d;
+        s = cand;
+      }
+    }
+  }
+  if (!std::isfinite(best) || best > max_range) return false;
   const Eigen::Vector2d d = p - s;
-  const double dist = d.norm();
-  if (dist > max_range) return false;
   pair->surface = s;
-  if (dist > 1e-12) {
-    pair->direction = in_obstacle ? Eigen::Vector2d(-d / dist) : Eigen::Vector2d(d / dist);
+  if (best > 1e-12) {
+    pair->direction = in_obstacle ? Eigen::Vector2d(-d / best) : Eigen::Vector2d(d / best);
   } else {
     pair->direction = Eigen::Vector2d::UnitX();
   }
-  pair->distance = in_obstacle ? -dist : dist;
+  pair->distance = in_obstacle ? -best : best;
   return true;
 }
 

@@ -81,5 +81,94 @@ TEST(KinodynamicAstar, RandomClutteredMapsSucceedCollisionFreeWithinLimits) {
   EXPECT_GE(solved, 198);  // >= 99 %
 }
 
+
+// A 20 x 20 m room with one box in the middle and, optionally, a closed ring of walls around (15, 15).
+Scenario room(bool enclose_goal) {
+  Scenario s;
+  s.name = "room";
+  s.bounds.min = Eigen::Vector2d(0, 0);
+  s.bounds.max = Eigen::Vector2d(20, 20);
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(10, 10, 0.5), Eigen::Vector3d(2, 2, 1), 0.0});
+  if (enclose_goal) {
+    s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(15, 13, 0.5), Eigen::Vector3d(4.2, 0.2, 1), 0.0});
+    s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(15, 17, 0.5), Eigen::Vector3d(4.2, 0.2, 1), 0.0});
+    s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(13, 15, 0.5), Eigen::Vector3d(0.2, 4.2, 1), 0.0});
+    s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(17, 15, 0.5), Eigen::Vector3d(0.2, 4.2, 1), 0.0});
+  }
+  return s;
+}
+
+AstarResult search(const PlanningMap& map, Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d v0 = {0, 0}) {
+  return kinodynamic_astar(KinodynamicAstarParams{}, PlanningLimits{}, map, AstarQuery{a, v0, b});
+}
+
+TEST(KinodynamicAstar, BadInputsGetAClearStatus) {
+  const GridPlanningMap map = GridPlanningMap::from_scenario(room(false), {}, MappingParams{});
+  const AstarResult goal_in = search(map, {2, 2}, {10, 10});
+  EXPECT_EQ(goal_in.status, AstarStatus::kGoalInCollision);
+  EXPECT_NE(goal_in.detail.find("goal in collision"), std::string::npos);
+  EXPECT_TRUE(goal_in.trajectory.empty());
+  EXPECT_EQ(search(map, {10.5, 10}, {2, 2}).status, AstarStatus::kStartInCollision);
+  EXPECT_EQ(search(map, {2, 2}, {25, 2}).status, AstarStatus::kGoalOutOfBounds);
+  EXPECT_EQ(search(map, {-1, 2}, {5, 2}).status, AstarStatus::kStartInCollision);
+  const AstarResult fast = search(map, {2, 2}, {18, 2}, {1.5, 0.0});
+  EXPECT_EQ(fast.status, AstarStatus::kStartTooFast);
+  EXPECT_NE(fast.detail.find("exceeds v_max"), std::string::npos);
+  EXPECT_THROW((void)kinodynamic_astar(KinodynamicAstarParams{.m_u = 1}, PlanningLimits{}, map, AstarQuery{}),
+               std::invalid_argument);
+}
+
+TEST(KinodynamicAstar, UnreachableGoalEndsWithNoPathOrBudget) {
+  const GridPlanningMap map = GridPlanningMap::from_scenario(room(true), {}, MappingParams{});
+  KinodynamicAstarParams p;
+  p.max_expansions = 20000;
+  const AstarResult r = kinodynamic_astar(p, PlanningLimits{}, map, AstarQuery{{2, 2}, {0, 0}, {15, 15}});
+  EXPECT_TRUE(r.status == AstarStatus::kNoPath || r.status == AstarStatus::kBudgetExhausted) << to_string(r.status);
+  EXPECT_TRUE(r.trajectory.empty());
+  EXPECT_LE(r.expansions, p.max_expansions + 1);
+  // The stop predicate is honoured too.
+  int polls = 0;
+  const AstarResult stopped = kinodynamic_astar(KinodynamicAstarParams{}, PlanningLimits{}, map,
+                                                AstarQuery{{2, 2}, {0, 0}, {15, 15}}, [&] { return ++polls >= 3; });
+  EXPECT_EQ(stopped.status, AstarStatus::kBudgetExhausted);
+  EXPECT_LE(stopped.expansions, 3 * 64 + 1);
+}
+
+TEST(KinodynamicAstar, StartSlightlyAboveTheSpeedLimitIsSearchedNotRefused) {
+  const Scenario s = room(false);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  const PlanningLimits lim;
+  for (const Eigen::Vector2d& v0 : {Eigen::Vector2d(1.05, 0.0), Eigen::Vector2d(0.0, 1.08), Eigen::Vector2d(-0.75, 0.75)}) {
+    const AstarResult r = search(map, {2, 2}, {18, 18}, v0);
+    ASSERT_EQ(r.status, AstarStatus::kReachedGoal) << r.detail;
+    EXPECT_LT((r.trajectory.velocity(0.0) - v0).norm(), 1e-12);  // the trajectory starts from the true state
+    // After the first primitive the speed is back within the limit.
+    const double t1 = r.trajectory.pieces.front().duration;
+    const Check c = check_trajectory(s, Trajectory{{r.trajectory.pieces.begin() + 1, r.trajectory.pieces.end()}, 0.0});
+    EXPECT_LE(c.max_speed, lim.v_max * (1 + 1e-6));
+    EXPECT_LE(r.trajectory.velocity(t1).norm(), lim.v_max * (1 + 1e-6));
+  }
+}
+
+TEST(KinodynamicAstar, TieBreakerPullsTowardThePreviousTrajectory) {
+  // An empty room: with a previous trajectory that bows north, the new search bends toward it.
+  const Scenario s = room(false);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  Trajectory previous;
+  previous.pieces.push_back(constant_acceleration_piece({2, 2}, {0.6, 0.6}, {0.0, 0.0}, 10.0));  // to (8, 8)
+  previous.pieces.push_back(constant_acceleration_piece({8, 8}, {0.6, 0.0}, {0.0, -0.0}, 10.0));  // to (14, 8)
+  KinodynamicAstarParams p;
+  p.w_tb = 0.0;
+  const AstarResult plain = kinodynamic_astar(p, PlanningLimits{}, map, AstarQuery{{2, 2}, {0, 0}, {16, 2}});
+  p.w_tb = 5.0;
+  const AstarResult tied = kinodynamic_astar(p, PlanningLimits{}, map, AstarQuery{{2, 2}, {0, 0}, {16, 2}, &previous, 0.0});
+  ASSERT_EQ(plain.status, AstarStatus::kReachedGoal);
+  ASSERT_EQ(tied.status, AstarStatus::kReachedGoal);
+  double plain_max_y = 0.0, tied_max_y = 0.0;
+  for (double t = 0; t < plain.trajectory.duration(); t += 0.1) plain_max_y = std::max(plain_max_y, plain.trajectory.position(t).y());
+  for (double t = 0; t < tied.trajectory.duration(); t += 0.1) tied_max_y = std::max(tied_max_y, tied.trajectory.position(t).y());
+  EXPECT_GT(tied_max_y, plain_max_y + 1.0);
+}
+
 }  // namespace
 }  // namespace ptnav

@@ -1,0 +1,136 @@
+// Tests core/mapping/grid_planning_map.hpp: the collision grid's guarantee against exact geometry,
+// clearance and {s, v} pairs against brute force, m_o, h's gradient, the height band (bridge
+// rubble), and the live update.
+#include "core/mapping/grid_planning_map.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/core/planning/random_scenarios.hpp"
+
+namespace ptnav {
+namespace {
+
+using testing::min_footprint_distance;
+
+TEST(GridPlanningMap, FreeMeansClearOfObstaclesByRadiusAndMargin) {
+  const MappingParams mp;
+  const double required = mp.robot_radius + mp.safety_margin;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> pos(0.0, 20.0);
+  int free_count = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Scenario s = testing::random_scenario(seed);
+    const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, mp);
+    const double res = map.resolution();
+    for (int k = 0; k < 20000; ++k) {
+      const Eigen::Vector2d p(pos(rng), pos(rng));
+      const double exact = min_footprint_distance(s, p);
+      if (!map.in_collision(p)) {
+        ++free_count;
+        ASSERT_GE(exact, required) << "seed " << seed << " p " << p.transpose();
+      }
+      // Not needlessly conservative: far enough from everything is free.
+      if (exact > map.inflation_radius() + res * std::sqrt(2.0)) {
+        ASSERT_FALSE(map.in_collision(p)) << "seed " << seed << " p " << p.transpose();
+      }
+      // Clearance: within a cell diagonal of the exact distance (raster and cell-centre transform).
+      if (exact > 0.0 && exact < 5.0) {
+        const double c = map.clearance(p);
+        ASSERT_NEAR(c, exact, res * std::sqrt(2.0)) << p.transpose();
+        ObstaclePair pair;
+        ASSERT_TRUE(map.nearest_obstacle(p, 10.0, &pair));
+        EXPECT_NEAR(pair.direction.norm(), 1.0, 1e-12);
+        EXPECT_NEAR((p - pair.surface).dot(pair.direction), pair.distance, 1e-9);
+        EXPECT_LE(min_footprint_distance(s, pair.surface), res * std::sqrt(2.0));  // s is on (or near) the boundary
+      }
+    }
+  }
+  EXPECT_GT(free_count, 10000);
+  EXPECT_THROW(GridPlanningMap::from_scenario(Scenario{}, {}, MappingParams{.resolution = -1.0}), std::invalid_argument);
+}
+
+TEST(GridPlanningMap, InsideAnObstacleThePairPointsOut) {
+  Scenario s;
+  s.name = "t";
+  s.bounds.min = Eigen::Vector2d(0, 0);
+  s.bounds.max = Eigen::Vector2d(10, 10);
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(5, 5, 0.5), Eigen::Vector3d(2, 2, 1), 0.0});
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  ObstaclePair pair;
+  ASSERT_TRUE(map.nearest_obstacle({5.65, 5.0}, 5.0, &pair));
+  EXPECT_LT(pair.distance, 0.0);
+  EXPECT_NEAR(pair.direction.x(), 1.0, 1e-9);  // toward the nearest face at x = 6
+  EXPECT_NEAR(pair.surface.x(), 6.0, 0.11);
+  EXPECT_DOUBLE_EQ(map.clearance({5.65, 5.0}), 0.0);
+  // m_o: 0 far away, 1 inside, a fraction at the face.
+  EXPECT_DOUBLE_EQ(map.obstacle_density({1.0, 1.0}, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(map.obstacle_density({5.0, 5.0}, 0.5), 1.0);
+  const double edge = map.obstacle_density({6.0, 5.0}, 0.5);
+  EXPECT_GT(edge, 0.3);
+  EXPECT_LT(edge, 0.7);
+  EXPECT_TRUE(map.in_collision({-0.1, 5.0}));  // out of bounds
+}
+
+TEST(GridPlanningMap, HeightBandRubbleBlocksTheFloorNotThePlank) {
+  Scenario s;
+  s.name = "t";
+  s.bounds.min = Eigen::Vector2d(-5, -3);
+  s.bounds.max = Eigen::Vector2d(5, 3);
+  s.terrain.emplace_back(Ramp{Eigen::Vector2d(-3.3, 0.0), Eigen::Vector2d(-1.5, 0.0), 0.35, 0.3});
+  s.terrain.emplace_back(Plank{Eigen::Vector2d(-1.5, 0.0), Eigen::Vector2d(1.5, 0.0), 0.35, 0.3});
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(0.0, -0.5, 0.075), Eigen::Vector3d(3.0, 0.6, 0.15), 0.0});
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(0.0, 0.5, 0.075), Eigen::Vector3d(3.0, 0.6, 0.15), 0.0});
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  EXPECT_FALSE(map.in_collision({0.0, 0.02}));   // on the plank, above the rubble
+  EXPECT_FALSE(map.in_collision({-2.4, 0.02}));  // on the ramp
+  EXPECT_TRUE(map.in_collision({0.0, 0.16}));    // plank edge: untraversable
+  EXPECT_TRUE(map.in_collision({0.0, -0.5}));    // on the rubble
+  EXPECT_TRUE(map.in_collision({0.0, -1.0}));    // floor beside the rubble: 0.15 m sticks into the body band
+  EXPECT_FALSE(map.in_collision({0.0, -1.8}));   // far enough
+  EXPECT_TRUE(map.in_collision({-1.8, 0.4}));    // floor beside the high end of the ramp
+  // Terrain cost gradient matches finite differences (bilinear, away from cell-centre lines).
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-2.43, 0.13), Eigen::Vector2d(0.27, 0.07), Eigen::Vector2d(1.61, -0.28)}) {
+    Eigen::Vector2d g;
+    (void)map.terrain_cost(p, &g);
+    const double e = 1e-6;
+    const double gx = (map.terrain_cost(p + Eigen::Vector2d(e, 0)) - map.terrain_cost(p - Eigen::Vector2d(e, 0))) / (2 * e);
+    const double gy = (map.terrain_cost(p + Eigen::Vector2d(0, e)) - map.terrain_cost(p - Eigen::Vector2d(0, e))) / (2 * e);
+    EXPECT_NEAR(g.x(), gx, 1e-6);
+    EXPECT_NEAR(g.y(), gy, 1e-6);
+  }
+}
+
+TEST(GridPlanningMap, LiveScanAddsAnObstacle) {
+  // A scan as the robot's LiDAR sees a 0.4 m box 0.8 m tall: its side faces and the floor around.
+  // (Live maps cannot tell a box top from a platform: an observed flat top counts as ground and
+  // only its edges block; the side-face ring already keeps the robot off it.)
+  ElevationMap elevation({0, 0}, {10, 10}, MappingParams{});
+  GridPlanningMap map(std::move(elevation));
+  EXPECT_FALSE(map.in_collision({5.5, 5.0}));
+  std::vector<Eigen::Vector3d> scan;
+  for (double t = -0.2; t <= 0.2; t += 0.03) {
+    for (double z = 0.0; z <= 0.8; z += 0.05) {
+      scan.emplace_back(4.8, 5.0 + t, z);
+      scan.emplace_back(5.2, 5.0 + t, z);
+      scan.emplace_back(5.0 + t, 4.8, z);
+      scan.emplace_back(5.0 + t, 5.2, z);
+    }
+  }
+  for (double x = 3.0; x <= 7.0; x += 0.05) {
+    for (double y = 3.0; y <= 7.0; y += 0.05) {
+      if (std::abs(x - 5.0) > 0.25 || std::abs(y - 5.0) > 0.25) scan.emplace_back(x, y, 0.0);
+    }
+  }
+  map.insert_point_cloud(scan);
+  EXPECT_TRUE(map.in_collision({5.2, 5.0}));
+  EXPECT_TRUE(map.in_collision({5.6, 5.0}));
+  EXPECT_FALSE(map.in_collision({6.5, 5.0}));
+  // Live step edges are marked on both sides of a face, so clearance reads up to two cells short.
+  EXPECT_NEAR(map.clearance({6.0, 5.0}), 0.8, 0.25);
+  EXPECT_LE(map.clearance({6.0, 5.0}), 0.8);
+}
+
+}  // namespace
+}  // namespace ptnav
