@@ -12,6 +12,11 @@ target_sources(ptnav_core PRIVATE
   planning/minco.cpp
   planning/lbfgs.cpp
   planning/trajectory_optimizer.cpp
+  mapping/occupancy_map.cpp
+  mapping/elevation_map.cpp
+  mapping/grid_planning_map.cpp
+  planning/obvp.cpp
+  planning/kinodynamic_astar.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)
