@@ -79,6 +79,8 @@ std::string validate(const AppConfig& c) {
   if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
   if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  const std::string sim = physics::validate_sim_params(c.sim);
+  if (!sim.empty()) return "sim." + sim;
   return {};
 }
 

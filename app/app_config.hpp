@@ -7,12 +7,14 @@
 
 #include "app/yaml_io.hpp"
 #include "core/control/reactive_params.hpp"
+#include "physics/sim_params.hpp"
 
 namespace ptnav::app {
 
 // Everything tunable in ptnav, by module.
 struct AppConfig {
   ReactiveParams reactive;  // the reactive planner, Section III-B
+  physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -45,8 +47,69 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
 }
+template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
+  v.field("step_s", &p->step_s, "fixed physics step [s]");
+  v.field("solver_iterations", &p->solver_iterations, "constraint solver iterations per step");
+  v.field("friction", &p->friction, "friction coefficient of the world (effective foot friction)");
+  v.field("restitution", &p->restitution, "restitution of the world");
+  v.field("gravity", &p->gravity, "[m/s^2]");
+  v.field("fallen_tilt_rad", &p->fallen_tilt_rad, "fallen when |roll| or |pitch| exceeds this [rad]");
+}
+template <class V> void describe_fields(V& v, physics::CommandLimits* p) {
+  v.field("vx_max", &p->vx_max, "|v_x| limit [m/s]");
+  v.field("vy_max", &p->vy_max, "|v_y| limit [m/s]");
+  v.field("wz_max", &p->wz_max, "|omega_z| limit [rad/s]");
+  v.field("accel_max", &p->accel_max, "reference ramp [m/s^2]");
+  v.field("yaw_accel_max", &p->yaw_accel_max, "reference ramp [rad/s^2]");
+}
+template <class V> void describe_fields(V& v, physics::GaitParams* p) {
+  v.field("body_height", &p->body_height, "trunk height above the feet [m]");
+  v.field("period_s", &p->period_s, "trot period [s]");
+  v.field("duty", &p->duty, "stance fraction");
+  v.field("swing_height", &p->swing_height, "foot lift [m]");
+  v.field("raibert_gain", &p->raibert_gain, "foot placement velocity feedback [s]");
+  v.field("mu", &p->mu, "friction coefficient assumed by the force distribution");
+  v.field("kp_xy", &p->kp_xy, "[1/s^2]");
+  v.field("kd_xy", &p->kd_xy, "[1/s]");
+  v.field("kp_z", &p->kp_z, "[1/s^2]");
+  v.field("kd_z", &p->kd_z, "[1/s]");
+  v.field("kp_rot", &p->kp_rot, "[1/s^2]");
+  v.field("kd_rot", &p->kd_rot, "[1/s]");
+  v.field("kp_swing", &p->kp_swing, "swing foot stiffness [N/m]");
+  v.field("kd_swing", &p->kd_swing, "swing foot damping [N s/m]");
+  v.field("torque_max", &p->torque_max, "motor torque limit [N m]");
+  v.field("joint_speed_max", &p->joint_speed_max, "motor speed limit [rad/s]");
+}
+template <class V> void describe_fields(V& v, physics::LidarParams* p) {
+  v.field("enabled", &p->enabled, "simulate the LiDAR");
+  v.field("beams", &p->beams, "vertical channels");
+  v.field("fov_up_deg", &p->fov_up_deg, "highest beam elevation [deg]");
+  v.field("fov_down_deg", &p->fov_down_deg, "lowest beam elevation [deg]");
+  v.field("samples_per_rev", &p->samples_per_rev, "azimuth samples per revolution");
+  v.field("rate_hz", &p->rate_hz, "revolutions per second [Hz]");
+  v.field("range_min", &p->range_min, "[m]");
+  v.field("range_max", &p->range_max, "[m]");
+  v.field("mount_x", &p->mount_x, "sensor origin in the trunk frame [m]");
+  v.field("mount_y", &p->mount_y, "[m]");
+  v.field("mount_z", &p->mount_z, "[m]");
+}
+template <class V> void describe_fields(V& v, physics::NoiseParams* p) {
+  v.field("enabled", &p->enabled, "add noise to the reported base estimate");
+  v.field("position_stddev", &p->position_stddev, "[m]");
+  v.field("yaw_stddev", &p->yaw_stddev, "[rad]");
+  v.field("velocity_stddev", &p->velocity_stddev, "[m/s, rad/s]");
+  v.field("drift_stddev", &p->drift_stddev, "random-walk drift [m/sqrt(s)]");
+}
+template <class V> void describe_fields(V& v, physics::SimParams* p) {
+  v.section("physics", &p->physics);
+  v.section("limits", &p->limits);
+  v.section("gait", &p->gait);
+  v.section("lidar", &p->lidar);
+  v.section("noise", &p->noise);
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
+  v.section("sim", &c->sim);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

@@ -3,7 +3,13 @@
 add_library(ptnav_physics)
 target_sources(ptnav_physics PRIVATE
   physics_info.cpp
+  mesh_io.cpp
+  robot_model.cpp
+  leg_kinematics.cpp
+  trot_controller.cpp
+  simulation.cpp
+  walk_metrics.cpp
 )
 target_link_libraries(ptnav_physics PUBLIC ptnav_core
-  PRIVATE ptnav_bullet assimp::assimp urdfdom::urdfdom_model)
+  PRIVATE ptnav_bullet assimp::assimp urdfdom::urdfdom_model console_bridge::console_bridge)
 ptnav_warnings(ptnav_physics)

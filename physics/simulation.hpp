@@ -1,0 +1,124 @@
+#pragma once
+// The simulated A1 in a scenario world, on Bullet's btMultiBody: the navigator's simulation backend.
+//
+//   Simulation sim(scenario, params, seed, paths);   // builds the world and the robot, standing
+//   sim.set_command(0.5, 0.0, 0.2);                  // body-frame (v_x, v_y, omega_z), clamped
+//   sim.step(0.002);                                  // advances in fixed physics steps
+//   const RobotState& s = sim.state();                // ground truth (+ noisy estimate)
+//   if (auto scan = sim.lidar_scan()) { ... }         // the newest LiDAR revolution, once
+//
+// Deterministic: single-threaded, fixed step; the same scenario, parameters and seed give
+// bit-identical trajectories. Not thread-safe; one thread drives one Simulation.
+// Frames: W world (z up), B trunk link frame (x forward, y left). Units SI, angles in radians.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/scenario/scenario.hpp"
+#include "physics/leg_kinematics.hpp"
+#include "physics/robot_model.hpp"
+#include "physics/sim_params.hpp"
+
+namespace ptnav::physics {
+
+// Where the simulation finds its files.
+struct SimPaths {
+  std::string urdf_file;      // the robot (e.g. <source>/assets/a1/a1.urdf)
+  std::string source_root;    // mesh paths in the scenario resolve here ...
+  std::string scenario_file;  // ... or next to this file (also named in errors); may be empty
+};
+
+// The base state as a (possibly noisy) estimator would report it.
+struct BaseEstimate {
+  Eigen::Vector3d position{0.0, 0.0, 0.0};  // trunk origin in W [m]
+  double yaw{0.0};                          // heading [rad]
+  Eigen::Vector3d v_B{0.0, 0.0, 0.0};       // linear velocity in B [m/s]
+  Eigen::Vector3d w_B{0.0, 0.0, 0.0};       // angular velocity in B [rad/s]
+};
+
+// Everything observable about the robot after a step.
+struct RobotState {
+  double time{0.0};                                        // simulated time since construction [s]
+  Eigen::Vector3d p_WB{0.0, 0.0, 0.0};                     // trunk origin in W [m] (ground truth)
+  Eigen::Quaterniond q_WB{Eigen::Quaterniond::Identity()}; // trunk orientation
+  Eigen::Vector3d v_WB{0.0, 0.0, 0.0};                     // trunk origin velocity in W [m/s]
+  Eigen::Vector3d w_WB{0.0, 0.0, 0.0};                     // angular velocity in W [rad/s]
+  Eigen::Vector3d v_B{0.0, 0.0, 0.0};                      // linear velocity in B [m/s]
+  Eigen::Vector3d w_B{0.0, 0.0, 0.0};                      // angular velocity in B [rad/s]
+  double roll{0.0};                                        // Z-Y-X Euler angles [rad]
+  double pitch{0.0};
+  double yaw{0.0};
+  std::array<double, kJoints> q{};                         // joint angles, SDK order [rad]
+  std::array<double, kJoints> qd{};                        // joint speeds [rad/s]
+  std::array<double, kJoints> tau{};                       // applied joint torques [N m]
+  std::array<bool, kLegs> foot_contact{};                  // FR, FL, RR, RL touch something
+  std::array<Eigen::Vector3d, kLegs> foot_W{};             // foot centres in W [m]
+  bool fallen{false};                                      // tilt beyond the limit or trunk on the ground (latched)
+  bool obstacle_contact{false};                            // some robot link touches an obstacle now
+  long collisions{0};                                      // robot-obstacle contact onsets (per link), total
+  bool trotting{false};                                    // the gait runs (false: standing)
+  Eigen::Vector3d command{0.0, 0.0, 0.0};                  // the command in force, after clamping
+  long commands_clamped{0};                                // set_command calls that were clamped
+  long commands_rejected{0};                               // set_command calls rejected (non-finite)
+  long torque_saturations{0};                              // motor limit hits (joint-steps)
+  BaseEstimate estimate;                                   // ground truth plus the noise model
+};
+
+// One LiDAR revolution, taken at one instant.
+struct LidarScan {
+  double time{0.0};                          // [s]
+  Eigen::Vector3d origin{0.0, 0.0, 0.0};     // sensor origin in W [m]
+  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  // sensor (= trunk) orientation
+  std::vector<Eigen::Vector3f> points;       // hits in W [m]; rays without a hit are left out
+  std::vector<float> ranges;                 // per ray (beam-major: beam b, azimuth k at b*samples+k); +inf if none [m]
+  int beams{0};                              // rows of `ranges`
+  int samples_per_rev{0};                    // columns of `ranges`
+};
+
+// What set_command did with its arguments.
+enum class CommandStatus { kAccepted, kClamped, kRejected };
+
+class Simulation final {
+ public:
+  // Builds the world from `scenario` and places the A1 standing at scenario.robot.start.
+  // Throws InputError for a missing/bad URDF or mesh (naming file and field) and
+  // std::invalid_argument for an invalid scenario or parameters.
+  Simulation(const Scenario& scenario, const SimParams& params, std::uint64_t seed, const SimPaths& paths);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Sets the body-frame command. Non-finite values are rejected (the previous command stays) and
+  // counted; values beyond CommandLimits are clamped and counted.
+  CommandStatus set_command(double vx, double vy, double wz);
+  // Advances by dt (>= 0) in fixed physics steps; a remainder below one step carries over.
+  void step(double dt);
+  // The state after the last step.
+  const RobotState& state() const;
+  // Simulated time [s].
+  double time() const;
+  // The newest LiDAR revolution taken during step() since the last call, if any (LiDAR enabled).
+  std::optional<LidarScan> lidar_scan();
+  // Takes a scan now, whatever the schedule (also when the LiDAR is disabled).
+  LidarScan scan_now() const;
+  // Casts one ray against the world (not the robot); distance to the first hit or +inf.
+  double cast_ray(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
+
+  // The robot description (link tree, visual meshes) and the world poses of its links now.
+  const RobotModel& model() const;
+  const LegGeometry& legs() const;
+  std::vector<Eigen::Isometry3d> link_transforms() const;
+  const SimParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ptnav::physics
