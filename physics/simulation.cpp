@@ -9,6 +9,7 @@
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -180,18 +181,24 @@ struct Simulation::Impl {
       hf->setLocalScaling(btVector3(static_cast<btScalar>(sx), static_cast<btScalar>(sy), 1.0f));
       const Eigen::Vector3d centre(0.5 * (rmin.x() + rmax.x()), 0.5 * (rmin.y() + rmax.y()), 0.5 * (lo + hi));
       add_static(keep(std::move(hf)), btTransform(btQuaternion::getIdentity(), bt(centre)), kTerrain, -1);
-      // Four slabs (top at z = 0) around the patch, far enough to cover any scenario.
-      const double far = 1000.0, depth = 1.0 + amp;
-      auto slab = [&](double x0, double x1, double y0, double y1) {
+      // The flat ground around the patch: four rectangles at z = 0 as one static triangle mesh
+      // (exact for contacts and rays; huge convex boxes make Bullet's convex ray casts inexact).
+      const double far = 1000.0;
+      auto tri = std::make_unique<btTriangleMesh>(true, false);
+      auto rect = [&](double x0, double x1, double y0, double y1) {
         if (x1 - x0 <= 0 || y1 - y0 <= 0) return;
-        auto box = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * depth)));
-        box->setMargin(kStaticMargin);
-        add_static(keep(std::move(box)), yaw_pose(Eigen::Vector3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), -0.5 * depth), 0.0), kTerrain, -1);
+        const btVector3 a(static_cast<btScalar>(x0), static_cast<btScalar>(y0), 0), b(static_cast<btScalar>(x1), static_cast<btScalar>(y0), 0);
+        const btVector3 c(static_cast<btScalar>(x1), static_cast<btScalar>(y1), 0), d(static_cast<btScalar>(x0), static_cast<btScalar>(y1), 0);
+        tri->addTriangle(a, b, c);
+        tri->addTriangle(a, c, d);
       };
-      slab(-far, rmin.x(), -far, far);
-      slab(rmax.x(), far, -far, far);
-      slab(rmin.x(), rmax.x(), -far, rmin.y());
-      slab(rmin.x(), rmax.x(), rmax.y(), far);
+      rect(-far, rmin.x(), -far, far);
+      rect(rmax.x(), far, -far, far);
+      rect(rmin.x(), rmax.x(), -far, rmin.y());
+      rect(rmin.x(), rmax.x(), rmax.y(), far);
+      auto ground_shape = std::make_unique<btBvhTriangleMeshShape>(tri.get(), true);
+      meshes.push_back(std::move(tri));
+      add_static(keep(std::move(ground_shape)), btTransform::getIdentity(), kTerrain, -1);
     }
 
     // Terrain features: ramps (solid wedges), planks (solid boxes down to the ground).
@@ -529,6 +536,8 @@ struct Simulation::Impl {
     btCollisionWorld::ClosestRayResultCallback cb(from, to);
     cb.m_collisionFilterGroup = kGroupRay;
     cb.m_collisionFilterMask = kGroupWorld;
+    // GJK ray casts against convex shapes: the default sub-simplex cast stops within ~1 cm.
+    cb.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
     world->rayTest(from, to, cb);
     if (!cb.hasHit()) return std::numeric_limits<double>::infinity();
     return static_cast<double>(cb.m_closestHitFraction) * static_cast<double>((to - from).length());

@@ -47,3 +47,8 @@ add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
 endforeach()
+
+# physics (issue 4)
+add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
+add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
+add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
