@@ -69,6 +69,12 @@ struct Simulation::Impl {
   std::vector<std::vector<float>> heightfields;
   std::vector<std::unique_ptr<btMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> statics;
+  // The LiDAR's world: the same static geometry, boxes, cylinders and wedges as triangle meshes, so
+  // ray casts are exact (plane/triangle intersections) and cheaper than GJK casts on convex shapes.
+  std::unique_ptr<btCollisionDispatcher> ray_dispatcher;
+  std::unique_ptr<btDbvtBroadphase> ray_broadphase;
+  std::unique_ptr<btCollisionWorld> ray_world;
+  std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
   std::unique_ptr<btMultiBody> robot;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> joint_limits;
@@ -96,6 +102,11 @@ struct Simulation::Impl {
     if (robot) world->removeMultiBody(robot.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     for (auto& b : statics) world->removeRigidBody(b.get());
+    if (ray_world) {
+      for (auto& o : ray_objects) ray_world->removeCollisionObject(o.get());
+    }
+    ray_objects.clear();
+    ray_world.reset();
     joint_limits.clear();
     robot.reset();
     colliders.clear();
@@ -110,7 +121,51 @@ struct Simulation::Impl {
     shapes.push_back(std::move(s));
     return shapes.back().get();
   }
-  void add_static(btCollisionShape* shape, const btTransform& X, int kind, int index) {
+  // A static triangle mesh from vertices and triangles (kept alive by this Impl).
+  btCollisionShape* trimesh(const std::vector<btVector3>& v, const std::vector<std::array<int, 3>>& t) {
+    auto tri = std::make_unique<btTriangleMesh>(true, false);
+    for (const auto& f : t) tri->addTriangle(v[static_cast<std::size_t>(f[0])], v[static_cast<std::size_t>(f[1])], v[static_cast<std::size_t>(f[2])]);
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(tri.get(), true);
+    meshes.push_back(std::move(tri));
+    return keep(std::move(shape));
+  }
+  btCollisionShape* box_mesh(const Eigen::Vector3d& half) {
+    std::vector<btVector3> v;
+    for (int i = 0; i < 8; ++i) {
+      v.push_back(bt(Eigen::Vector3d((i & 4) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(), (i & 1) ? half.z() : -half.z())));
+    }
+    return trimesh(v, {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}});
+  }
+  btCollisionShape* cylinder_mesh(double r, double half_h) {
+    constexpr int kSides = 64;  // chord error r (1 - cos(pi / 64)) = 0.12 % of r
+    std::vector<btVector3> v;
+    std::vector<std::array<int, 3>> t;
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * M_PI * k / kSides;
+      v.push_back(bt(Eigen::Vector3d(r * std::cos(a), r * std::sin(a), -half_h)));
+      v.push_back(bt(Eigen::Vector3d(r * std::cos(a), r * std::sin(a), half_h)));
+    }
+    v.push_back(bt(Eigen::Vector3d(0, 0, -half_h)));
+    v.push_back(bt(Eigen::Vector3d(0, 0, half_h)));
+    for (int k = 0; k < kSides; ++k) {
+      const int a = 2 * k, b = 2 * ((k + 1) % kSides);
+      t.push_back({a, b, b + 1});
+      t.push_back({a, b + 1, a + 1});
+      t.push_back({2 * kSides, b, a});
+      t.push_back({2 * kSides + 1, a + 1, b + 1});
+    }
+    return trimesh(v, t);
+  }
+
+  // Adds a static body to the physics world and its ray twin (`ray_shape`, or the same shape).
+  void add_static(btCollisionShape* shape, const btTransform& X, int kind, int index, btCollisionShape* ray_shape = nullptr) {
+    auto twin = std::make_unique<btCollisionObject>();
+    twin->setCollisionShape(ray_shape ? ray_shape : shape);
+    twin->setWorldTransform(X);
+    twin->setUserIndex(kind);
+    twin->setUserIndex2(index);
+    ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
+    ray_objects.push_back(std::move(twin));
     motion_states.push_back(std::make_unique<btDefaultMotionState>(X));
     btRigidBody::btRigidBodyConstructionInfo info(0.0f, motion_states.back().get(), shape);
     auto body_ptr = std::make_unique<btRigidBody>(info);
@@ -218,16 +273,21 @@ struct Simulation::Impl {
         hull->addPoint(bt(Eigen::Vector3d(corners[3].x() - mid.x(), corners[3].y() - mid.y(), r->height)), false);
         hull->recalcLocalAabb();
         hull->setMargin(kStaticMargin);
-        add_static(keep(std::move(hull)), yaw_pose(Eigen::Vector3d(mid.x(), mid.y(), 0.0), 0.0), kTerrain, static_cast<int>(i));
+        // Wedge faces for the ray twin: points 0-3 bottom (start+, start-, end+, end-), 4-5 top at the end.
+        std::vector<btVector3> wv;
+        for (int k = 0; k < hull->getNumPoints(); ++k) wv.push_back(hull->getUnscaledPoints()[k]);
+        btCollisionShape* wedge = trimesh(wv, {{0, 1, 3}, {0, 3, 2}, {0, 4, 5}, {0, 5, 1}, {2, 3, 5}, {2, 5, 4}, {0, 2, 4}, {1, 5, 3}});
+        add_static(keep(std::move(hull)), yaw_pose(Eigen::Vector3d(mid.x(), mid.y(), 0.0), 0.0), kTerrain, static_cast<int>(i), wedge);
       } else if (const auto* p = std::get_if<Plank>(&f)) {
         const Eigen::Vector2d d = p->end - p->start;
         const double len = d.norm();
         const double depth = p->height + 0.05;
-        auto box = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * len, 0.5 * p->width, 0.5 * depth)));
+        const Eigen::Vector3d half(0.5 * len, 0.5 * p->width, 0.5 * depth);
+        auto box = std::make_unique<btBoxShape>(bt(half));
         box->setMargin(kStaticMargin);
         const Eigen::Vector2d mid = 0.5 * (p->start + p->end);
         add_static(keep(std::move(box)), yaw_pose(Eigen::Vector3d(mid.x(), mid.y(), p->height - 0.5 * depth), std::atan2(d.y(), d.x())),
-                   kTerrain, static_cast<int>(i));
+                   kTerrain, static_cast<int>(i), box_mesh(half));
       }
     }
 
@@ -238,11 +298,12 @@ struct Simulation::Impl {
       if (const auto* b = std::get_if<BoxObstacle>(&o)) {
         auto box = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * b->size)));
         box->setMargin(kStaticMargin);
-        add_static(keep(std::move(box)), yaw_pose(b->center, b->yaw), kObstacle, idx);
+        add_static(keep(std::move(box)), yaw_pose(b->center, b->yaw), kObstacle, idx, box_mesh(0.5 * b->size));
       } else if (const auto* c = std::get_if<CylinderObstacle>(&o)) {
         auto cyl = std::make_unique<btCylinderShapeZ>(bt(Eigen::Vector3d(c->radius, c->radius, 0.5 * c->height)));
         cyl->setMargin(kStaticMargin);
-        add_static(keep(std::move(cyl)), yaw_pose(Eigen::Vector3d(c->center.x(), c->center.y(), 0.5 * c->height), 0.0), kObstacle, idx);
+        add_static(keep(std::move(cyl)), yaw_pose(Eigen::Vector3d(c->center.x(), c->center.y(), 0.5 * c->height), 0.0), kObstacle, idx,
+                   cylinder_mesh(c->radius, 0.5 * c->height));
       } else if (const auto* m = std::get_if<MeshObstacle>(&o)) {
         const std::string field = "obstacles[" + std::to_string(i) + "].mesh.file";
         const std::string file = resolve_mesh(m->file, field);
@@ -536,9 +597,10 @@ struct Simulation::Impl {
     btCollisionWorld::ClosestRayResultCallback cb(from, to);
     cb.m_collisionFilterGroup = kGroupRay;
     cb.m_collisionFilterMask = kGroupWorld;
-    // GJK ray casts against convex shapes: the default sub-simplex cast stops within ~1 cm.
+    // (Only heightfields and meshes are left to cast against; GJK for any convex shape, since
+    // Bullet's default sub-simplex cast stops within ~1 cm.)
     cb.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
-    world->rayTest(from, to, cb);
+    ray_world->rayTest(from, to, cb);
     if (!cb.hasHit()) return std::numeric_limits<double>::infinity();
     return static_cast<double>(cb.m_closestHitFraction) * static_cast<double>((to - from).length());
   }
@@ -626,6 +688,9 @@ Simulation::Simulation(const Scenario& scenario, const SimParams& params, std::u
   s.world->setGravity(btVector3(0, 0, static_cast<btScalar>(-params.physics.gravity)));
   s.world->getSolverInfo().m_numIterations = params.physics.solver_iterations;
   s.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  s.ray_dispatcher = std::make_unique<btCollisionDispatcher>(s.collision_config.get());
+  s.ray_broadphase = std::make_unique<btDbvtBroadphase>();
+  s.ray_world = std::make_unique<btCollisionWorld>(s.ray_dispatcher.get(), s.ray_broadphase.get(), s.collision_config.get());
   s.build_world();
   s.build_robot(scenario.robot.start);
   s.controller = std::make_unique<TrotController>(params.gait, params.limits, s.legs, s.body, params.physics.gravity);
