@@ -98,6 +98,8 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_growth >= 1.0)) return "planner.optimizer.weight_growth: must be >= 1";
   if (!(o.check_dt > 0.0 && o.check_dt <= 0.05)) return "planner.optimizer.check_dt: must be in (0, 0.05] s";
   if (!(o.limit_tolerance >= 0.0)) return "planner.optimizer.limit_tolerance: must be >= 0";
+  const std::string sim = physics::validate_sim_params(c.sim);
+  if (!sim.empty()) return "sim." + sim;
   return {};
 }
 
