@@ -12,6 +12,11 @@ namespace {
 struct Reader {
   MapReader* map;
   template <class T> void field(const char* key, T* value, const char* /*doc*/) { map->read(key, value); }
+  void field(const char* key, ReactiveController* value, const char*) {
+    std::string text = controller_name(*value);
+    map->read(key, &text);
+    if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'");
+  }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
     Reader r{&child};
@@ -27,6 +32,7 @@ struct Writer {
   void field(const char* key, int* v, const char*) { *out << YAML::Key << key << YAML::Value << *v; }
   void field(const char* key, bool* v, const char*) { *out << YAML::Key << key << YAML::Value << (*v ? "true" : "false"); }
   void field(const char* key, std::string* v, const char*) { *out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *v; }
+  void field(const char* key, ReactiveController* v, const char*) { *out << YAML::Key << key << YAML::Value << controller_name(*v); }
   template <class S> void section(const char* key, S* sub) {
     *out << YAML::Key << key << YAML::Value << YAML::BeginMap;
     describe_fields(*this, sub);
@@ -46,6 +52,12 @@ struct Setter {
     MapReader r(node, "--set", join(depth));
     r.read(key, value, true);
     done = true;
+  }
+  void field(const char* key, ReactiveController* value, const char* doc) {
+    if (done || depth + 1 != parts.size() || parts[depth] != key) return;
+    std::string name;
+    field(key, &name, doc);
+    if (!parse_controller(name, value)) throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'");
   }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
@@ -78,7 +90,9 @@ std::string validate(const AppConfig& c) {
   if (!(r.limits.wz_max > 0.0)) return "reactive.limits.wz_max: must be positive";
   if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
-  if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  if (!(r.delta_hysteresis >= 0.0 && r.delta_hysteresis <= 1.5707963267948966)) {
+    return "reactive.delta_hysteresis: must be in [0, pi/2]";
+  }
   return {};
 }
 

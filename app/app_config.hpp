@@ -37,6 +37,7 @@ template <class V> void describe_fields(V& v, VelocityLimits* p) {
   v.field("wz_max", &p->wz_max, "[rad/s]");
 }
 template <class V> void describe_fields(V& v, ReactiveParams* p) {
+  v.field("controller", &p->controller, "ptc (prescribed-time law (7), then (9)) | clf (the CLF baseline (9))");
   v.section("pt", &p->pt);
   v.section("clf", &p->clf);
   v.field("alpha", &p->alpha, "weight of omega^2 in eq. (6) [m^2]");

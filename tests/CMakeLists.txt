@@ -40,14 +40,18 @@ add_ptnav_test(polar_model_test core/control/polar_model_test.cpp LIBS ptnav_cor
 add_ptnav_test(reactive_laws_test core/control/reactive_laws_test.cpp LIBS ptnav_core)
 add_ptnav_test(reactive_controller_test core/control/reactive_controller_test.cpp LIBS ptnav_core)
 add_ptnav_test(closed_loop_sim_test core/control/closed_loop_sim_test.cpp LIBS ptnav_core)
+add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
 add_ptnav_test(scenario_io_test app/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
 set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_ptnav_test(study_command_test app/commands/study_command_test.cpp LABEL integration TIMEOUT 120)
+set_tests_properties(study_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
 set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test
-  polar_model_test reactive_laws_test reactive_controller_test closed_loop_sim_test)
+  polar_model_test reactive_laws_test reactive_controller_test closed_loop_sim_test
+  ptc_study_test)
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")

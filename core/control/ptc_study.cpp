@@ -69,7 +69,7 @@ ReactiveParams ptc_study_params(const ReactiveParams& base, double r_stop) {
 std::vector<Pose2> fig4a_starts() {
   // Position at bearing b_i = i pi/4 from the target at radius 2; the line of sight points back
   // along b_i + pi, and yaw = (b_i + pi) - delta0_i.
-  const double delta0[8] = {0.0, kPi / 2, -kPi / 2, kPi / 4, -3 * kPi / 4, 3 * kPi / 4, -kPi / 4, 0.9 * kPi};
+  const double delta0[8] = {0.0, kPi / 6, -kPi / 4, kPi / 3, -kPi / 2, 2 * kPi / 3, -3 * kPi / 4, 0.9 * kPi};
   std::vector<Pose2> starts;
   for (int i = 0; i < 8; ++i) {
     const double b = i * kPi / 4;
@@ -83,7 +83,7 @@ ClosedLoopSetup fig4bc_setup(double T) {
   s.start = {std::sqrt(2.0), -std::sqrt(2.0), 0.0};
   s.T = T;
   s.duration_s = std::max(15.0, 3.0 * T);
-  s.disturbances = {{2.0, 0.3, 0.4, 0.5}};
+  s.disturbances = {{2.0, -0.3, -0.4, 0.5}};
   return s;
 }
 

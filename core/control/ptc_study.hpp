@@ -4,10 +4,12 @@
 // the same runs.
 //
 // Fig. 4(a): eight starts on a circle of radius 2 m around the target (the origin), at bearings
-// 0°, 45°, …, 315° from the target, with headings chosen so that the initial delta takes the
-// values 0, ±pi/4, ±pi/2, ±3pi/4 and 0.9 pi (a target nearly behind the robot).
+// 0°, 45°, …, 315° from the target, with headings chosen so that the initial delta is, in that
+// order, 0, pi/6, -pi/4, pi/3, -pi/2, 2pi/3, -3pi/4 and 0.9 pi (a target nearly behind the robot):
+// distinct |delta0| (on the circle only delta0 matters, and ±delta0 mirror each other).
 // Fig. 4(b, c): start (sqrt 2, -sqrt 2) facing +x (delta0 = 3pi/4), PT law vs the CLF baseline (9)
-// with the same gains, and a disturbance at t = 2 s: the pose jumps by (+0.3, +0.4) m and +0.5 rad.
+// with the same gains, and a disturbance at t = 2 s: the pose jumps by (-0.3, -0.4) m (0.5 m, away
+// from the target for both runs) and +0.5 rad.
 // Both use the paper's gains from the given params, T = params.pt.prescribed_time_s, limits off
 // (the paper's study has none) and r_stop = 1e-5 m.
 #include <optional>

@@ -70,5 +70,25 @@ TEST(AppConfig, OverridesSetOneKeyOrFailClearly) {
   EXPECT_THROW(apply_override(&c, "novalue"), LoadError);
 }
 
+// The controller choice is an enumerated key spelled ptc|clf in files, --set and output.
+TEST(AppConfig, ControllerChoiceLoadsSavesAndOverrides) {
+  EXPECT_EQ(AppConfig{}.reactive.controller, ReactiveController::kPtc);
+  AppConfig c = parse_app_config("reactive:\n  controller: clf\n", "c.yaml");
+  EXPECT_EQ(c.reactive.controller, ReactiveController::kClf);
+  EXPECT_NE(app_config_to_yaml(c).find("controller: clf"), std::string::npos);
+  EXPECT_EQ(parse_app_config(app_config_to_yaml(c), "saved.yaml"), c);
+  expect_error("reactive:\n  controller: pid\n", 2, "reactive.controller", "expected ptc or clf, got 'pid'");
+  apply_override(&c, "reactive.controller=ptc");
+  EXPECT_EQ(c.reactive.controller, ReactiveController::kPtc);
+  try {
+    apply_override(&c, "reactive.controller=lqr");
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.key(), "reactive.controller");
+    EXPECT_NE(e.reason().find("got 'lqr'"), std::string::npos) << e.what();
+  }
+  expect_error("reactive:\n  delta_hysteresis: 2.0\n", 2, "reactive.delta_hysteresis", "[0, pi/2]");
+}
+
 }  // namespace
 }  // namespace ptnav::app
