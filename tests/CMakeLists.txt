@@ -48,6 +48,8 @@ set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:pt
 add_ptnav_test(study_command_test app/commands/study_command_test.cpp LABEL integration TIMEOUT 120)
 set_tests_properties(study_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
+add_ptnav_bench(reactive_bench bench/reactive_bench.cpp)
+
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
 set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test
   polar_model_test reactive_laws_test reactive_controller_test closed_loop_sim_test

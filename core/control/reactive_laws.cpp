@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ptnav {
 namespace {
@@ -36,27 +37,40 @@ PolarRates pt_law(const PtLawParams& p, double T, const PolarState& s, double ta
   return {decay(gain_r, s.r), decay(gain_d, s.delta)};
 }
 
-double pt_step_fraction(double c, int m, double T, double tau, double h) {
+double pt_phi_increment(int m, double T, double tau, double h) {
   const int mm = std::max(m, 1);
   tau = std::max(tau, 0.0);
-  if (!(h > 0.0) || !(T > 0.0)) return 1.0;
-  // The step reaches T (within rounding of the tick clock): Phi(T) = inf, the whole state goes.
-  if (tau + h >= T * (1.0 - 1e-12)) return 1.0;
+  if (!(h > 0.0) || !(T > 0.0)) return std::numeric_limits<double>::infinity();
+  // The step reaches T (within rounding of the tick clock): Phi(T) = inf.
+  if (tau + h >= T * (1.0 - 1e-12)) return std::numeric_limits<double>::infinity();
   // Phi(tau + h) - Phi(tau) = (T/m) s0^m ((s1/s0)^m - 1), s = T/(T - tau), s1/s0 = 1 + h/(T - tau - h);
   // expm1/log1p keep full precision when h << T - tau.
   const double rest = T - tau - h;  // > 0 here
   const double s0 = T / (T - tau);
   const double growth = std::expm1(mm * std::log1p(h / rest));
   const double dphi = (T / mm) * std::pow(s0, mm) * growth;
+  return std::isnan(dphi) ? std::numeric_limits<double>::infinity() : dphi;
+}
+
+namespace {
+// 1 - exp(-c dphi), exactly 1 for c dphi >= 700 or infinite.
+double fraction_of(double c, double dphi) {
   const double x = c * dphi;
   if (!(x < 700.0)) return 1.0;  // also catches inf and NaN
   return -std::expm1(-x);
 }
+}  // namespace
+
+double pt_step_fraction(double c, int m, double T, double tau, double h) {
+  return fraction_of(c, pt_phi_increment(m, T, tau, h));
+}
 
 PolarRates pt_law_step(const PtLawParams& p, double T, const PolarState& s, double tau, double h) {
   const int m = std::max(p.m, 1);
-  const double f_r = pt_step_fraction(pt_rate_constant(p.k_r, m, T), m, T, tau, h);
-  const double f_d = pt_step_fraction(pt_rate_constant(p.k_delta, m, T), m, T, tau, h);
+  // Phi is shared by r and delta; only the rate constants differ.
+  const double dphi = pt_phi_increment(m, T, tau, h);
+  const double f_r = fraction_of(pt_rate_constant(p.k_r, m, T), dphi);
+  const double f_d = fraction_of(pt_rate_constant(p.k_delta, m, T), dphi);
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   return {decay(f_r * inv_h, s.r), decay(f_d * inv_h, s.delta)};
 }

@@ -20,6 +20,9 @@ double pt_rate_constant(double k, int m, double T);
 // controller applies pt_law_step instead.
 PolarRates pt_law(const PtLawParams& p, double T, const PolarState& s, double tau);
 
+// Phi(tau + h) - Phi(tau) for tau clamped to >= 0; +inf when tau + h reaches T (or h, T <= 0).
+double pt_phi_increment(int m, double T, double tau, double h);
+
 // Fraction of the state that the exact solution of (4) under (7) removes over [tau, tau + h]:
 // 1 - exp(-c (Phi(tau + h) - Phi(tau))), in [0, 1]; exactly 1 when tau + h reaches T.
 double pt_step_fraction(double c, int m, double T, double tau, double h);
