@@ -41,6 +41,7 @@ ClosedLoopResult simulate_closed_loop(const ReactiveParams& params, const Closed
     // Control tick, then the exact motion under the held twist.
     const ReactiveOutput out = step_reactive(params, pose, t, &state);
     result.samples.push_back({t, pose, out});
+    if (setup.end_on_arrival && out.phase == ReactivePhase::kStopped) break;
     if (k < ticks) pose = integrate_twist(pose, out.twist, h);
   }
   result.final_state = state;

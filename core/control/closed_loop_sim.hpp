@@ -28,6 +28,7 @@ struct ClosedLoopSetup {
   double T{4.0};                                      // prescribed time, set at t0 = 0 [s]
   double duration_s{10.0};                            // simulated time [s]
   std::vector<PoseJump> disturbances;                 // applied in time order
+  bool end_on_arrival{false};                         // end at the first tick in kStopped (r < r_stop)
   bool operator==(const ClosedLoopSetup&) const = default;
 };
 
@@ -38,7 +39,8 @@ struct ClosedLoopSample {
   ReactiveOutput out;  // the controller's tick at t_k
 };
 
-// The time series of a run: samples at t = 0, h, …, duration_s (the last command is not applied).
+// The time series of a run: samples at t = 0, h, …, duration_s (the last command is not applied),
+// or up to the arrival tick with end_on_arrival.
 struct ClosedLoopResult {
   std::vector<ClosedLoopSample> samples;  // one per tick
   ReactiveState final_state;              // controller state after the run (counters)

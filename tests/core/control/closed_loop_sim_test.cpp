@@ -103,6 +103,7 @@ TEST(ClosedLoopSim, PropertyDegradesGracefullyWithLimitsOn) {
     Case c = random_case(&rng, i);
     p.pt.m = c.m;
     c.setup.duration_s = c.setup.T + 30.0;
+    c.setup.end_on_arrival = true;
     const ClosedLoopResult run = simulate_closed_loop(p, c.setup);
     const auto k_T = static_cast<std::size_t>(std::llround(c.setup.T / run.h));
     bool saturated_before_T = false;
@@ -114,18 +115,18 @@ TEST(ClosedLoopSim, PropertyDegradesGracefullyWithLimitsOn) {
       ASSERT_NE(o.phase, ReactivePhase::kFault) << i;
       if (k < k_T && o.saturated) saturated_before_T = true;
     }
-    const ReactiveOutput& at_T = run.samples[k_T].out;
-    const bool arrived = at_T.phase == ReactivePhase::kStopped;
+    // The run ends at arrival; it arrived by T if that was at or before the tick of T.
+    ASSERT_EQ(run.samples.back().out.phase, ReactivePhase::kStopped) << i << " r_end = " << run.samples.back().out.polar.r;
+    const bool arrived = run.samples.size() - 1 <= k_T;
     if (!saturated_before_T) {
       ++never_saturated;
-      ASSERT_TRUE(arrived) << i << " r(T) = " << at_T.polar.r;
+      ASSERT_TRUE(arrived) << i;
     }
     if (!arrived) {
       ++missed;
       ASSERT_TRUE(saturated_before_T) << i;
-      ASSERT_GT(at_T.arrival_slip_s, 0.0) << i;
+      ASSERT_GT(run.samples[k_T].out.arrival_slip_s, 0.0) << i;
     }
-    ASSERT_EQ(run.samples.back().out.phase, ReactivePhase::kStopped) << i << " r_end = " << run.samples.back().out.polar.r;
   }
   // The random set exercises both branches.
   EXPECT_GT(missed, 100);
@@ -148,6 +149,7 @@ TEST(ClosedLoopSim, FeasibleTFromTheHelperArrivesOnTime) {
     ASSERT_EQ(choice.status, PrescribedTimeStatus::kOk);
     c.setup.T = std::ceil(choice.T * 500.0) / 500.0;
     c.setup.duration_s = c.setup.T;
+    c.setup.end_on_arrival = true;
     const ClosedLoopResult run = simulate_closed_loop(p, c.setup);
     double worst_scale = 1.0;
     for (const ClosedLoopSample& s : run.samples) worst_scale = std::min(worst_scale, s.out.scale);
