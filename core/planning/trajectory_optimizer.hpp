@@ -14,8 +14,11 @@
 //   bounded (linear) gradient. s and v are held fixed in the gradient (EGO); for a Euclidean
 //   distance field this is the exact gradient, since grad d = v.
 // - J_d: per-axis limits by default (|v_x|, |v_y| <= v_max, likewise a and jerk), the same box
-//   as the kinodynamic A*, so the optimiser refines inside the set the search used;
-//   `per_axis_limits = false` switches to norm limits (GCOPTER). The penalty is the cubic of the
+//   as the kinodynamic A*, so the optimiser refines inside the set the search used and its
+//   result is never slower than the A* path for want of a diagonal speed the A* had. The price:
+//   with a box, ||v|| reaches sqrt(2) v_max on diagonals and a sideways detour costs no time on a
+//   mostly axis-aligned path (the time is set by the longer axis). `per_axis_limits = false`
+//   switches to norm limits (GCOPTER), rotation-invariant and closer to a legged robot's. The penalty is the cubic of the
 //   relative violation, max{v_k^2 / v_max^2 - 1, 0}^3 (C2, instead of the paper's C0
 //   max{v^2 - v_m^2, 0}). GCOPTER's smoothed L1 (mu = 1e-2) was tried first: it is an almost exact
 //   penalty, and its stiffness made L-BFGS crawl (200 iterations without straightening a path);
@@ -24,6 +27,10 @@
 //   the sample point p_i(t_k), §10.14), using the map's terrain_cost and its gradient;
 //   ||p_dot|| is smoothed as sqrt(||v||^2 + eps^2) so a start from rest has a finite gradient.
 // - Durations T = T(tau) through GCOPTER's C2 rational map (minco.hpp), so they stay positive.
+// - J_o is zero at distance >= d_c from surfaces, and the optimum sits slightly inside d_c
+//   (cubic penalty against the time term), so `clearance` must exceed the map's inflation
+//   radius (robot radius + safety margin used by in_collision) by a buffer, e.g. 0.2 m.
+// - A start or goal state beyond the limits is rejected (kInvalidInput): it cannot be repaired.
 // After the solve the result is sampled every check_dt: if it collides (map.in_collision) or
 // breaks a limit by more than limit_tolerance, the offending weight is multiplied by
 // weight_growth and the solve restarts from the input guess (EGO: <= 3 restarts, x2).

@@ -227,6 +227,7 @@ TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) 
 
 TEST(OptimizeTrajectory, DegenerateInputsGiveFiniteResults) {
   DiscMap map;
+  map.bumps = {{{0.0, 0.0}, 1.0, 0.5}};  // terrain cost where the robot stands still (||v|| = 0)
   const TrajectoryOptimizerParams p;
   // A single piece, from rest.
   {
