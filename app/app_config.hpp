@@ -7,12 +7,18 @@
 
 #include "app/yaml_io.hpp"
 #include "core/control/reactive_params.hpp"
+#include "core/mapping/mapping_params.hpp"
+#include "core/planning/local_target.hpp"
+#include "core/planning/planner.hpp"
 
 namespace ptnav::app {
 
 // Everything tunable in ptnav, by module.
 struct AppConfig {
   ReactiveParams reactive;  // the reactive planner, Section III-B
+  MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
+  PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
+  LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -45,8 +51,68 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
 }
+template <class V> void describe_fields(V& v, MappingParams* p) {
+  v.field("resolution", &p->resolution, "grid / voxel size [m]");
+  v.field("robot_radius", &p->robot_radius, "A1 footprint radius [m]");
+  v.field("safety_margin", &p->safety_margin, "clearance kept beyond the robot radius [m]");
+  v.field("slope_critical", &p->slope_critical, "slope score reaches 0 [rad]");
+  v.field("step_critical", &p->step_critical, "step score reaches 0; obstacle height above local ground [m]");
+  v.field("roughness_critical", &p->roughness_critical, "roughness score reaches 0 [m]");
+  v.field("footprint_radius", &p->footprint_radius, "disc averaged into the terrain cost h [m]");
+  v.field("body_height", &p->body_height, "obstacles higher above the ground are overhangs [m]");
+  v.field("sensor_max_range", &p->sensor_max_range, "LiDAR ray insertion range [m]");
+}
+template <class V> void describe_fields(V& v, PlanningLimits* p) {
+  v.field("v_max", &p->v_max, "speed limit (norm) [m/s]");
+  v.field("a_max", &p->a_max, "acceleration limit (norm) [m/s^2]");
+  v.field("j_max", &p->j_max, "jerk limit (norm) [m/s^3]");
+}
+template <class V> void describe_fields(V& v, KinodynamicAstarParams* p) {
+  v.field("m_u", &p->m_u, "input samples per axis");
+  v.field("m_t", &p->m_t, "durations per input (tau ... m_t tau)");
+  v.field("tau", &p->tau, "base primitive duration [s]");
+  v.field("w_t", &p->w_t, "weight of time in (12) [1/s]");
+  v.field("w_e", &p->w_e, "weight of ||u||^2 in (12)");
+  v.field("w_o", &p->w_o, "weight of m_o(d_s) in (12) [1/s]");
+  v.field("w_te", &p->w_te, "weight of h^2 in (12) [1/s]");
+  v.field("d_s", &p->d_s, "m_o window half-side [m]");
+  v.field("lambda_heu", &p->lambda_heu, "heuristic inflation");
+  v.field("w_tb", &p->w_tb, "tie-breaker weight [1/m^2]");
+  v.field("tb_velocity_weight", &p->tb_velocity_weight, "velocity weight in the tie-breaker [s]");
+  v.field("shot_radius", &p->shot_radius, "analytic shot tried within this distance [m]");
+  v.field("max_expansions", &p->max_expansions, "node budget");
+  v.field("start_speed_tolerance", &p->start_speed_tolerance, "accepted relative start speed excess");
+}
+template <class V> void describe_fields(V& v, OmplParams* p) {
+  v.field("sst_selection_radius", &p->sst_selection_radius, "SST selection radius (state units)");
+  v.field("sst_pruning_radius", &p->sst_pruning_radius, "SST pruning radius (state units)");
+  v.field("sst_goal_bias", &p->sst_goal_bias, "SST goal bias");
+  v.field("goal_radius", &p->goal_radius, "SST goal disc [m]");
+  v.field("propagation_step", &p->propagation_step, "SST propagation step [s]");
+  v.field("max_control_steps", &p->max_control_steps, "SST steps per control");
+}
+template <class V> void describe_fields(V& v, PlannerParams* p) {
+  v.section("limits", &p->limits);
+  v.section("astar", &p->astar);
+  v.section("ompl", &p->ompl);
+  v.field("optimise", &p->optimise, "run the spatiotemporal optimisation after the search");
+  v.field("budget_s", &p->budget_s, "default time budget per plan [s]");
+  v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
+}
+template <class V> void describe_fields(V& v, LocalTargetParams* p) {
+  v.field("look_ahead", &p->look_ahead, "local target look-ahead on the trajectory [s]");
+  v.field("min_time", &p->min_time, "smallest prescribed time [s]");
+  v.field("reach_radius", &p->reach_radius, "target reached within [m]");
+  v.field("check_horizon", &p->check_horizon, "replanning collision check horizon [s]");
+  v.field("check_dt", &p->check_dt, "replanning check spacing [s]");
+  v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
+  v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
+  v.section("mapping", &c->mapping);
+  v.section("planner", &c->planner);
+  v.section("local_target", &c->local_target);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

@@ -38,6 +38,7 @@ struct CliContext {
 // Registration hooks, one per subcommand file.
 void add_config_command(CLI::App* app, CliContext* ctx);
 void add_scenario_command(CLI::App* app, CliContext* ctx);
+void add_plan_command(CLI::App* app, CliContext* ctx);
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -9,6 +9,9 @@ target_sources(ptnav_core PRIVATE
   mapping/grid_planning_map.cpp
   planning/obvp.cpp
   planning/kinodynamic_astar.cpp
+  planning/ompl_planners.cpp
+  planning/local_target.cpp
+  planning/planner.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

@@ -1,0 +1,72 @@
+#pragma once
+// From the optimised trajectory to the PT law's local target and prescribed time T, and the
+// replanning policy (planning-anchors §10.5, §10.17). Pure functions of the state passed in.
+//
+// Local target rule (§10.5): the target is the trajectory point at t_now + t_h (t_h = look-ahead,
+// clipped to the trajectory's end, which is then the goal). Its planned arrival time is
+//   T = max(t_target − t_now, (1 + m)·r0 / (v_max − k_r·r0), T_min),  r0 = ‖target − robot‖,
+// because the law (7) commands its peak speed (k_r + (1 + m)/T)·r0 at t = 0 (§5), so this T is the
+// smallest that keeps the initial command within v_max, and the trajectory's own timing is kept when
+// it is slower. (core/control's choose_prescribed_time() refines T for the body-frame limits after
+// the allocation (6); pass this T as its t_min. It was not in main when this was written, so the
+// isotropic bound is implemented here.) Infeasible when k_r·r0 >= v_max.
+// The target and clock stay fixed until the robot reaches it (t >= T or r <= reach_radius) or the
+// planner replans; the caller then asks for the next one.
+//
+// Replanning policy (§10.17, the paper's "only when the plan turns infeasible or the robot is too
+// close to an obstacle"): replan when there is no plan, when the goal changed, when the rest of the
+// trajectory within `check_horizon` now collides on the current map, when the robot itself is in the
+// inflated zone (closer to an obstacle than robot_radius + safety margin: the planner's own
+// threshold, so terrain edges such as a plank's do not trigger it), or when it deviates from the
+// trajectory by more than max_deviation. Otherwise keep the plan (stability, no needless changes).
+#include <Eigen/Core>
+
+#include "core/planning/planning_limits.hpp"
+#include "core/planning/planning_map.hpp"
+#include "core/planning/trajectory.hpp"
+
+namespace ptnav {
+
+struct LocalTargetParams {
+  double look_ahead{2.0};      // t_h [s] (about 2 m at 1 m/s: inside the sensed map, §10.5 suggests >= 1.5 s)
+  double min_time{0.5};        // T_min: never prescribe less [s]
+  double reach_radius{0.05};   // the target counts as reached within this distance [m] (r_stop-like)
+  double check_horizon{6.0};   // replanning collision check covers this much of the future [s]
+  double check_dt{0.05};       // spacing of that check [s] (§10.17: every 50–100 ms of trajectory)
+  double max_deviation{0.3};   // tracking deviation that forces a replan [m] (§10.17)
+  double goal_tolerance{0.05}; // a goal moved by more than this is a new goal [m]
+  bool operator==(const LocalTargetParams&) const = default;
+};
+
+struct LocalTarget {
+  bool feasible{false};             // false when k_r·r0 >= v_max or the trajectory is empty
+  Eigen::Vector2d position{0, 0};   // p_target in W [m]
+  double T{0.0};                    // prescribed time for the PT law, from now [s]
+  double trajectory_time{0.0};      // time of the target on the trajectory [s]
+  bool is_goal{false};              // the target is the trajectory's end
+  bool operator==(const LocalTarget&) const = default;
+};
+
+// The local target for a robot at `robot` when the trajectory clock reads t_now.
+// k_r and m are the PT law's gains (core/control/reactive_params.hpp).
+LocalTarget choose_local_target(const LocalTargetParams& params, const PlanningLimits& limits, double k_r, int m,
+                                const Trajectory& trajectory, double t_now, const Eigen::Vector2d& robot);
+
+// T = max(t_min, (1 + m)·r0/(v_max − k_r·r0)); negative when infeasible (k_r·r0 >= v_max).
+double feasible_prescribed_time(double r0, double v_max, double k_r, int m, double t_min);
+
+enum class ReplanReason {
+  kNone,           // keep the plan
+  kNoPlan,         // there is no trajectory
+  kGoalChanged,    // the goal is not the trajectory's end any more
+  kPlanBlocked,    // the remaining trajectory collides on the current map
+  kTooClose,       // the robot is inside the inflated zone around an obstacle
+  kDeviated,       // the robot is too far from where the trajectory says it should be
+};
+const char* to_string(ReplanReason reason);
+
+// Whether to replan now (first reason found, in the order above).
+ReplanReason should_replan(const LocalTargetParams& params, const PlanningMap& map, const Trajectory& trajectory,
+                           double t_now, const Eigen::Vector2d& robot, const Eigen::Vector2d& goal);
+
+}  // namespace ptnav

@@ -1,0 +1,178 @@
+#include "core/planning/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace ptnav {
+
+const char* to_string(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::kPtnav: return "ptnav";
+    case PlannerKind::kRrtStar: return "rrtstar";
+    case PlannerKind::kBitStar: return "bitstar";
+    case PlannerKind::kSst: return "sst";
+  }
+  return "unknown";
+}
+
+PlannerKind planner_kind_from_string(const std::string& name) {
+  if (name == "ptnav") return PlannerKind::kPtnav;
+  if (name == "rrtstar") return PlannerKind::kRrtStar;
+  if (name == "bitstar") return PlannerKind::kBitStar;
+  if (name == "sst") return PlannerKind::kSst;
+  throw std::invalid_argument("unknown planner '" + name + "' (expected ptnav, rrtstar, bitstar or sst)");
+}
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess: return "success";
+    case PlanStatus::kStartOutOfBounds: return "start_out_of_bounds";
+    case PlanStatus::kGoalOutOfBounds: return "goal_out_of_bounds";
+    case PlanStatus::kStartInCollision: return "start_in_collision";
+    case PlanStatus::kGoalInCollision: return "goal_in_collision";
+    case PlanStatus::kStartTooFast: return "start_too_fast";
+    case PlanStatus::kUnreachable: return "unreachable";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kBudgetExhausted: return "budget_exhausted";
+    case PlanStatus::kInternalError: return "internal_error";
+  }
+  return "unknown";
+}
+
+bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double res = map.resolution();
+  const Eigen::Vector2d lo = map.min_corner(), hi = map.max_corner();
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / res - 1e-9));
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / res - 1e-9));
+  auto cell = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2i(std::clamp(static_cast<int>(std::floor((p.x() - lo.x()) / res)), 0, nx - 1),
+                           std::clamp(static_cast<int>(std::floor((p.y() - lo.y()) / res)), 0, ny - 1));
+  };
+  auto free = [&](int i, int j) { return !map.in_collision(lo + res * Eigen::Vector2d(i + 0.5, j + 0.5)); };
+  const Eigen::Vector2i ca = cell(a), cb = cell(b);
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
+  std::vector<Eigen::Vector2i> stack{ca};
+  seen[static_cast<std::size_t>(ca.y() * nx + ca.x())] = 1;
+  while (!stack.empty()) {
+    const Eigen::Vector2i c = stack.back();
+    stack.pop_back();
+    if (c == cb) return true;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int i = c.x() + di, j = c.y() + dj;
+        if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
+        auto& s = seen[static_cast<std::size_t>(j * nx + i)];
+        if (s) continue;
+        s = 1;
+        if (free(i, j) || (i == cb.x() && j == cb.y())) stack.emplace_back(i, j);
+      }
+    }
+  }
+  return false;
+}
+
+double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt) {
+  const double end = trajectory.duration();
+  for (double t = 0.0;; t += dt) {
+    const double tc = std::min(t, end);
+    if (map.in_collision(trajectory.position(tc))) return tc;
+    if (tc >= end) break;
+  }
+  return -1.0;
+}
+
+PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind planner, const PlannerParams& params,
+                const PlanBudget& budget) {
+  if (!(params.check_dt > 0.0)) throw std::invalid_argument("plan: check_dt must be > 0");
+  PlanResult out;
+  out.planner = planner;
+  auto fail = [&](PlanStatus s, std::string why) {
+    out.status = s;
+    out.detail = std::move(why);
+    out.trajectory = Trajectory{};
+    return out;
+  };
+  const Eigen::Vector2d lo = map.min_corner(), hi = map.max_corner();
+  auto in_bounds = [&](const Eigen::Vector2d& p) {
+    return p.allFinite() && (p.array() >= lo.array()).all() && (p.array() < hi.array()).all();
+  };
+  auto fmt = [](const Eigen::Vector2d& p) {
+    return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+  };
+  if (!in_bounds(request.start)) return fail(PlanStatus::kStartOutOfBounds, "start " + fmt(request.start) + " is outside the map bounds");
+  if (!in_bounds(request.goal)) return fail(PlanStatus::kGoalOutOfBounds, "goal " + fmt(request.goal) + " is outside the map bounds");
+  if (map.in_collision(request.start)) {
+    return fail(PlanStatus::kStartInCollision, "start " + fmt(request.start) + " is in collision (within the robot radius + margin of an obstacle, or on untraversable terrain)");
+  }
+  if (map.in_collision(request.goal)) {
+    return fail(PlanStatus::kGoalInCollision, "goal " + fmt(request.goal) + " is in collision (within the robot radius + margin of an obstacle, or on untraversable terrain)");
+  }
+  const double speed = request.start_velocity.norm();
+  if (!std::isfinite(speed) || speed > (1.0 + params.astar.start_speed_tolerance) * params.limits.v_max) {
+    return fail(PlanStatus::kStartTooFast, "start speed " + std::to_string(speed) + " m/s exceeds v_max " +
+                                               std::to_string(params.limits.v_max) + " m/s by more than " +
+                                               std::to_string(100.0 * params.astar.start_speed_tolerance) + " %");
+  }
+  if (!grid_reachable(map, request.start, request.goal)) {
+    return fail(PlanStatus::kUnreachable, "goal " + fmt(request.goal) + " is unreachable: no collision-free corridor joins it to the start");
+  }
+
+  const double t0 = budget.now ? budget.now() : 0.0;
+  auto elapsed = [&] { return budget.now ? budget.now() - t0 : 0.0; };
+  const std::function<bool()> expired = [&] { return budget.now && elapsed() > budget.seconds; };
+
+  if (planner == PlannerKind::kPtnav) {
+    const AstarResult search = kinodynamic_astar(params.astar, params.limits, map,
+                                                 AstarQuery{request.start, request.start_velocity, request.goal,
+                                                            request.previous, request.previous_time},
+                                                 expired);
+    out.stats.search_time_s = elapsed();
+    out.stats.expansions = search.expansions;
+    out.stats.nodes = search.nodes;
+    out.stats.search_cost = search.cost;
+    switch (search.status) {
+      case AstarStatus::kReachedGoal: break;
+      case AstarStatus::kBudgetExhausted: return fail(PlanStatus::kBudgetExhausted, "kinodynamic A*: " + search.detail);
+      case AstarStatus::kNoPath: return fail(PlanStatus::kNoPath, "kinodynamic A*: " + search.detail);
+      case AstarStatus::kStartInCollision: return fail(PlanStatus::kStartInCollision, "kinodynamic A*: " + search.detail);
+      case AstarStatus::kGoalInCollision: return fail(PlanStatus::kGoalInCollision, "kinodynamic A*: " + search.detail);
+      case AstarStatus::kGoalOutOfBounds: return fail(PlanStatus::kGoalOutOfBounds, "kinodynamic A*: " + search.detail);
+      case AstarStatus::kStartTooFast: return fail(PlanStatus::kStartTooFast, "kinodynamic A*: " + search.detail);
+    }
+    out.trajectory = search.trajectory;
+    out.detail = "kinodynamic A*: " + search.detail;
+    // Spatiotemporal optimisation: the MINCO optimiser is another module (planopt); until it is
+    // merged the search result is returned as is.
+    out.stats.optimised = false;
+    out.stats.optimiser_detail = params.optimise ? "optimiser not available in this build: A* trajectory returned"
+                                                 : "optimisation disabled";
+  } else {
+    const OmplPlanner which = planner == PlannerKind::kRrtStar ? OmplPlanner::kRrtStar
+                              : planner == PlannerKind::kBitStar ? OmplPlanner::kBitStar
+                                                                 : OmplPlanner::kSst;
+    // Without a clock, OMPL still needs a bound: give it a fixed iteration count of checks.
+    int polls = 0;
+    const std::function<bool()> stop = budget.now ? expired : std::function<bool()>([&polls] { return ++polls > 200000; });
+    const OmplResult r = plan_with_ompl(which, params.ompl, params.limits, map, request.start, request.start_velocity,
+                                        request.goal, stop);
+    out.stats.search_time_s = elapsed();
+    out.stats.expansions = r.vertices;
+    if (!r.solved) return fail(PlanStatus::kBudgetExhausted, "OMPL " + r.detail + " (no solution within the budget)");
+    out.trajectory = r.trajectory;
+    out.detail = "OMPL " + r.detail;
+    out.stats.optimiser_detail = "not applicable";
+  }
+
+  // Never return a trajectory through an obstacle.
+  const double hit = first_collision_time(map, out.trajectory, params.check_dt);
+  if (hit >= 0.0) {
+    return fail(PlanStatus::kInternalError, std::string(to_string(planner)) + " returned a trajectory that collides at t = " +
+                                                std::to_string(hit) + " s; discarded");
+  }
+  out.status = PlanStatus::kSuccess;
+  return out;
+}
+
+}  // namespace ptnav

@@ -1,0 +1,102 @@
+#pragma once
+// The high-level planner facade: one call plans from a start state to a goal on a PlanningMap with
+// the chosen planner, within a time budget, and says clearly why when it cannot.
+//
+// ptnav = kinodynamic A* (kinodynamic_astar.hpp) → spatiotemporal optimisation (the MINCO
+// optimiser, trajectory_optimizer.hpp, when present; until then the A* trajectory is returned and
+// PlanStats::optimised says so). rrtstar / bitstar / sst = the OMPL baselines (ompl_planners.hpp).
+// Checks, in order: start/goal finite and in bounds, start and goal free, start speed within
+// (1 + tolerance)·v_max, goal reachable on the collision grid (8-connected flood fill over cell
+// centres: an A* path implies such a chain, so "unreachable" is never a false alarm), then the
+// search under the budget. Every returned trajectory is re-checked against the map every
+// 0.01 s; one that collides is never returned (status kInternalError).
+// Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. With no
+// clock only the search's node budget limits the run.
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/planning/kinodynamic_astar.hpp"
+#include "core/planning/ompl_planners.hpp"
+#include "core/planning/planning_limits.hpp"
+#include "core/planning/planning_map.hpp"
+#include "core/planning/trajectory.hpp"
+
+namespace ptnav {
+
+enum class PlannerKind { kPtnav, kRrtStar, kBitStar, kSst };
+const char* to_string(PlannerKind kind);
+// Parses "ptnav" | "rrtstar" | "bitstar" | "sst"; throws std::invalid_argument quoting the value.
+PlannerKind planner_kind_from_string(const std::string& name);
+
+// Everything the facade needs (AppConfig's `planner` section).
+struct PlannerParams {
+  PlanningLimits limits;            // v/a/j limits shared by all planners
+  KinodynamicAstarParams astar;     // search
+  OmplParams ompl;                  // baselines
+  bool optimise{true};              // run the spatiotemporal optimisation after the search
+  double budget_s{1.0};             // default time budget per plan [s]
+  double check_dt{0.01};            // final collision re-check spacing [s]
+  bool operator==(const PlannerParams&) const = default;
+};
+
+enum class PlanStatus {
+  kSuccess,            // trajectory to the goal, collision-free on the map
+  kStartOutOfBounds,   // start outside the map
+  kGoalOutOfBounds,    // goal outside the map
+  kStartInCollision,   // start inside an (inflated) obstacle or on untraversable terrain
+  kGoalInCollision,    // goal inside an (inflated) obstacle or on untraversable terrain
+  kStartTooFast,       // start speed above (1 + tolerance)·v_max
+  kUnreachable,        // no collision-free chain of cells joins start and goal
+  kNoPath,             // reachable on the grid, but the search found no feasible trajectory
+  kBudgetExhausted,    // the time or node budget ran out first
+  kInternalError,      // a planner returned a trajectory that fails the final check
+};
+const char* to_string(PlanStatus status);
+
+struct PlanRequest {
+  Eigen::Vector2d start{0, 0};               // p0 [m]
+  Eigen::Vector2d start_velocity{0, 0};      // v0 [m/s]
+  Eigen::Vector2d start_acceleration{0, 0};  // a0 [m/s²] (boundary of the optimisation)
+  Eigen::Vector2d goal{0, 0};                // goal position, reached at rest [m]
+  const Trajectory* previous{nullptr};       // last optimised trajectory (tie-breaker), may be null
+  double previous_time{0.0};                 // time on `previous` matching the start [s]
+};
+
+struct PlanBudget {
+  double seconds{1.0};               // wall-time budget for the whole plan [s]
+  std::function<double()> now;       // monotonic clock [s] supplied by the caller; empty = no timing
+};
+
+struct PlanStats {
+  double search_time_s{0.0};        // A* / OMPL solve [s]
+  double optimisation_time_s{0.0};  // spatiotemporal optimisation [s]
+  int expansions{0};                // A* expansions (OMPL: path vertices or controls)
+  int nodes{0};                     // A* nodes created
+  double search_cost{0.0};          // e_c (12) of the search result
+  bool optimised{false};            // the trajectory is the optimiser's (false: the search's)
+  int optimiser_iterations{0};      // L-BFGS iterations
+  std::string optimiser_detail;     // the optimiser's status, or why it did not run
+};
+
+struct [[nodiscard]] PlanResult {
+  PlanStatus status{PlanStatus::kNoPath};
+  std::string detail;       // why, in words
+  Trajectory trajectory;    // empty unless kSuccess
+  PlanStats stats;
+  PlannerKind planner{PlannerKind::kPtnav};
+};
+
+// Plans on `map`. Never throws for bad requests (returns a status); throws std::invalid_argument
+// for invalid params.
+PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind planner, const PlannerParams& params,
+                const PlanBudget& budget);
+
+// True when a chain of 8-connected free cell centres joins the cells of a and b.
+bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+// The first time (every dt) at which `trajectory` is in collision on `map`, or -1.
+double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt);
+
+}  // namespace ptnav
