@@ -182,7 +182,8 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
           ++n;
         }
       }
-      const Eigen::Vector3d coef = ata.ldlt().solve(atb);
+      // A flat window needs no fit (the common case: most of a map is level floor).
+      const Eigen::Vector3d coef = (zmax - zmin < 1e-12) ? Eigen::Vector3d(zmin, 0.0, 0.0) : Eigen::Vector3d(ata.ldlt().solve(atb));
       double ss = 0.0;
       for (int k = 0; k < n; ++k) {
         const double r = pts[k][2] - (coef(0) + coef(1) * pts[k][0] + coef(2) * pts[k][1]);

@@ -9,6 +9,9 @@ namespace {
 
 constexpr double kNone = 1e20;      // "no site" in the distance transform
 constexpr double kMaxClearance = 100.0;  // clearance reported when the map has no obstacle [m]
+// Planners check motions at <= 0.9 cells; a point between two free checks lies within 0.45 cells
+// of one, so the inflation carries that much extra.
+constexpr double kSampleSlack = 0.45;
 
 // Felzenszwalb–Huttenlocher 1-D squared distance transform of f (n samples), with the arg-min site.
 void distance_transform_1d(const double* f, int n, double* d, int* arg, int* v, double* z) {
@@ -82,7 +85,7 @@ void nearest_sites(const std::vector<std::uint8_t>& site, bool value, int nx, in
 GridPlanningMap::GridPlanningMap(ElevationMap elevation) : elevation_(std::move(elevation)) {
   const MappingParams& p = elevation_.params();
   const double res = elevation_.resolution();
-  inflation_ = p.robot_radius + p.safety_margin + res * std::sqrt(2.0);
+  inflation_ = p.robot_radius + p.safety_margin + res * std::sqrt(2.0) + kSampleSlack * res;
   const int r = static_cast<int>(std::ceil(inflation_ / res));
   for (int dj = -r; dj <= r; ++dj) {
     for (int di = -r; di <= r; ++di) {

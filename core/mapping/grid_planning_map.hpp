@@ -6,9 +6,11 @@
 // inflation radius R of c has a surface higher than ground(c) + step_critical. So 0.15 m rubble
 // blocks a robot on the floor beside it (0.15 > 0 + 0.12) but not one on a 0.3 m plank above it,
 // and things above body_height were dropped as overhangs when the surface was built.
-// R = robot_radius + safety_margin + res·√2: obstacles are rasterised conservatively (every cell
-// their footprint overlaps) and a query point may sit anywhere in its cell, so the extra res·√2
-// guarantees a true clearance >= robot_radius + safety_margin for every point reported free.
+// R = robot_radius + safety_margin + res·√2 + 0.45·res: obstacles are rasterised conservatively
+// (every cell their footprint overlaps) and a query point may sit anywhere in its cell, so res·√2
+// guarantees a true clearance >= robot_radius + safety_margin for every point reported free; the
+// 0.45·res more covers the points between two free checks spaced <= 0.9·res (how every planner
+// here checks motions), so whole checked motions keep that clearance.
 //
 // Obstacle cells O (for m_o(d_s), clearance and the {s, v} pairs of J_o): cells whose surface rises
 // more than step_critical above their own ground (obstacles) or that are untraversable (terrain

@@ -73,11 +73,21 @@ bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eige
   return false;
 }
 
+bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack) {
+  if (!map.in_collision(p)) return false;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(slack, 0), Eigen::Vector2d(-slack, 0), Eigen::Vector2d(0, slack),
+                                   Eigen::Vector2d(0, -slack)}) {
+    if (!map.in_collision(p + d)) return false;
+  }
+  return true;
+}
+
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt) {
   const double end = trajectory.duration();
+  const double slack = 0.45 * map.resolution();
   for (double t = 0.0;; t += dt) {
     const double tc = std::min(t, end);
-    if (map.in_collision(trajectory.position(tc))) return tc;
+    if (deep_collision(map, trajectory.position(tc), slack)) return tc;
     if (tc >= end) break;
   }
   return -1.0;

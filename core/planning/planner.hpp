@@ -9,7 +9,7 @@
 // (1 + tolerance)·v_max, goal reachable on the collision grid (8-connected flood fill over cell
 // centres: an A* path implies such a chain, so "unreachable" is never a false alarm), then the
 // search under the budget. Every returned trajectory is re-checked against the map every
-// 0.01 s; one that collides is never returned (status kInternalError).
+// check_dt (first_collision_time); one that collides is never returned (status kInternalError).
 // Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. With no
 // clock only the search's node budget limits the run.
 #include <functional>
@@ -96,7 +96,12 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
 // True when a chain of 8-connected free cell centres joins the cells of a and b.
 bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
-// The first time (every dt) at which `trajectory` is in collision on `map`, or -1.
+// The final check: the first time (sampled every dt) at which `trajectory` is in collision on
+// `map`, or -1. Planners check motions at <= 0.9 cells, so a sampled point between two of their
+// checks may clip the corner of a blocked cell; such a point is within 0.45 cells of a free one,
+// which the map's inflation covers (grid_planning_map.hpp). A sample therefore counts only when it
+// and its four neighbours 0.45 cells away along x and y are all in collision (deep_collision).
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt);
+bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack);
 
 }  // namespace ptnav

@@ -85,11 +85,31 @@ inline bool path_exists(const Scenario& s, const Eigen::Vector2d& a, const Eigen
     return Eigen::Vector2i(std::clamp(static_cast<int>((p.x() - lo.x()) / step), 0, nx - 1),
                            std::clamp(static_cast<int>((p.y() - lo.y()) / step), 0, ny - 1));
   };
-  std::vector<std::uint8_t> state(static_cast<std::size_t>(nx * ny), 0);  // 0 unknown, 1 free, 2 blocked/visited
-  auto free = [&](int i, int j) {
-    const Eigen::Vector2d p = lo + step * Eigen::Vector2d(i + 0.5, j + 0.5);
-    return min_footprint_distance(s, p) >= radius;
-  };
+  // Blocked cells: rasterise each obstacle's footprint grown by `radius` (exact distance test).
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(nx * ny), 0);
+  for (const Obstacle& o : s.obstacles) {
+    double reach = 0.0;
+    Eigen::Vector2d c(0, 0);
+    if (const auto* cy = std::get_if<CylinderObstacle>(&o)) {
+      c = cy->center;
+      reach = cy->radius;
+    } else if (const auto* bx = std::get_if<BoxObstacle>(&o)) {
+      c = bx->center.head<2>();
+      reach = 0.5 * bx->size.head<2>().norm();
+    } else {
+      continue;
+    }
+    const Eigen::Vector2i i0 = idx(c - Eigen::Vector2d::Constant(reach + radius));
+    const Eigen::Vector2i i1 = idx(c + Eigen::Vector2d::Constant(reach + radius));
+    for (int j = i0.y(); j <= i1.y(); ++j) {
+      for (int i = i0.x(); i <= i1.x(); ++i) {
+        const Eigen::Vector2d p = lo + step * Eigen::Vector2d(i + 0.5, j + 0.5);
+        if (footprint_distance(o, p) < radius) blocked[static_cast<std::size_t>(j * nx + i)] = 1;
+      }
+    }
+  }
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(nx * ny), 0);  // 2 = visited
+  auto free = [&](int i, int j) { return blocked[static_cast<std::size_t>(j * nx + i)] == 0; };
   const Eigen::Vector2i sa = idx(a), sb = idx(b);
   if (!free(sa.x(), sa.y()) || !free(sb.x(), sb.y())) return false;
   std::vector<Eigen::Vector2i> stack{sa};

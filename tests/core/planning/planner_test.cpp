@@ -1,0 +1,179 @@
+// Tests core/planning/planner.hpp: C4 on the two bridge scenarios, the bad-input statuses, the
+// budget (with a deterministic fake clock), and the OMPL baselines through the facade.
+#include "core/planning/planner.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "app/scenario_io.hpp"
+#include "core/mapping/grid_planning_map.hpp"
+#include "tests/core/planning/random_scenarios.hpp"
+
+namespace ptnav {
+namespace {
+
+// A clock that advances `step` seconds every time it is read.
+PlanBudget fake_budget(double seconds, double step) {
+  auto t = std::make_shared<double>(0.0);
+  return PlanBudget{seconds, [t, step] { return *t += step; }};
+}
+
+PlanRequest request(const Scenario& s) {
+  PlanRequest r;
+  r.start = s.robot.start.head<2>();
+  r.goal = s.goals.at(0).position;
+  return r;
+}
+
+TEST(Planner, C4ClimbsTheBridgeWhenItIsTheWayAndBypassesItWhenADetourIsCheaper) {
+  const MappingParams mp;
+  const PlannerParams pp;
+  const Scenario bridge = app::load_scenario(app::resolve_scenario_path("bridge"));
+  const Scenario detour = app::load_scenario(app::resolve_scenario_path("bridge-detour"));
+  const GridPlanningMap bridge_map = GridPlanningMap::from_scenario(bridge, {}, mp);
+  const GridPlanningMap detour_map = GridPlanningMap::from_scenario(detour, {}, mp);
+
+  const PlanResult climb = plan(bridge_map, request(bridge), PlannerKind::kPtnav, pp, PlanBudget{});
+  ASSERT_EQ(climb.status, PlanStatus::kSuccess) << climb.detail;
+  // It crosses the wall's line on the plank (ground 0.3 m), up and down the ramps.
+  bool on_plank = false;
+  for (double t = 0.0; t < climb.trajectory.duration(); t += 0.05) {
+    const Eigen::Vector2d p = climb.trajectory.position(t);
+    if (std::abs(p.x()) < 0.1) {
+      const Eigen::Vector2i c = bridge_map.elevation().cell_of(p);
+      on_plank = bridge_map.elevation().ground(c.x(), c.y()) > 0.29;
+      EXPECT_TRUE(on_plank) << "crossed x = 0 at y = " << p.y();
+    }
+  }
+  EXPECT_TRUE(on_plank);
+
+  const PlanResult bypass = plan(detour_map, request(detour), PlannerKind::kPtnav, pp, PlanBudget{});
+  ASSERT_EQ(bypass.status, PlanStatus::kSuccess) << bypass.detail;
+  double min_y_at_wall = 1e9;
+  for (double t = 0.0; t < bypass.trajectory.duration(); t += 0.05) {
+    const Eigen::Vector2d p = bypass.trajectory.position(t);
+    if (std::abs(p.x()) < 0.1) min_y_at_wall = std::min(min_y_at_wall, p.y());
+  }
+  EXPECT_LT(min_y_at_wall, -3.8);  // through the opening south of the wall
+
+  // Both costs (12) on the detour map: the climb (still a valid path there) against the bypass.
+  const double climb_cost = path_cost(pp.astar, detour_map, climb.trajectory);
+  const double bypass_cost = path_cost(pp.astar, detour_map, bypass.trajectory);
+  ASSERT_EQ(first_collision_time(detour_map, climb.trajectory, 0.01), -1.0);
+  std::printf("C4: bridge: climb cost %.1f (duration %.2f s); bridge-detour: bypass cost %.1f (duration %.2f s) "
+              "vs climb cost %.1f there; w_te = %.0f, w_t = %.0f\n",
+              path_cost(pp.astar, bridge_map, climb.trajectory), climb.trajectory.duration(), bypass_cost,
+              bypass.trajectory.duration(), climb_cost, pp.astar.w_te, pp.astar.w_t);
+  EXPECT_LT(bypass_cost, climb_cost);
+  // For the record: the same two paths without the terrain term (w_te = 0).
+  KinodynamicAstarParams no_terrain = pp.astar;
+  no_terrain.w_te = 0.0;
+  std::printf("C4 without the terrain term: climb %.1f, bypass %.1f\n", path_cost(no_terrain, detour_map, climb.trajectory),
+              path_cost(no_terrain, detour_map, bypass.trajectory));
+}
+
+Scenario room() {
+  Scenario s;
+  s.name = "room";
+  s.bounds.min = Eigen::Vector2d(0, 0);
+  s.bounds.max = Eigen::Vector2d(20, 20);
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(10, 10, 0.5), Eigen::Vector3d(2, 2, 1), 0.0});
+  for (const auto& [c, size] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
+           {{15, 13}, {4.2, 0.2}}, {{15, 17}, {4.2, 0.2}}, {{13, 15}, {0.2, 4.2}}, {{17, 15}, {0.2, 4.2}}}) {
+    s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(c.x(), c.y(), 0.5), Eigen::Vector3d(size.x(), size.y(), 1), 0.0});
+  }
+  return s;
+}
+
+TEST(Planner, BadInputsGetClearStatusesAndNoTrajectory) {
+  const GridPlanningMap map = GridPlanningMap::from_scenario(room(), {}, MappingParams{});
+  const PlannerParams pp;
+  auto run = [&](Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d v = {0, 0}) {
+    PlanRequest r;
+    r.start = a;
+    r.goal = b;
+    r.start_velocity = v;
+    return plan(map, r, PlannerKind::kPtnav, pp, fake_budget(1.0, 1e-4));
+  };
+  struct Case {
+    PlanResult result;
+    PlanStatus expected;
+    const char* words;
+  };
+  const Case cases[] = {
+      {run({2, 2}, {10, 10}), PlanStatus::kGoalInCollision, "goal (10.000000, 10.000000) is in collision"},
+      {run({10.2, 9.8}, {2, 2}), PlanStatus::kStartInCollision, "start (10.200000, 9.800000) is in collision"},
+      {run({2, 2}, {25, 3}), PlanStatus::kGoalOutOfBounds, "outside the map bounds"},
+      {run({-1, 2}, {3, 3}), PlanStatus::kStartOutOfBounds, "outside the map bounds"},
+      {run({2, 2}, {15, 15}), PlanStatus::kUnreachable, "unreachable"},
+      {run({2, 2}, {18, 2}, {1.2, 0.0}), PlanStatus::kStartTooFast, "exceeds v_max"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(c.result.status, c.expected) << c.result.detail;
+    EXPECT_NE(c.result.detail.find(c.words), std::string::npos) << c.result.detail;
+    EXPECT_TRUE(c.result.trajectory.empty());
+  }
+  // Unreachable is decided before any search.
+  EXPECT_EQ(cases[4].result.stats.expansions, 0);
+  // A start 8 % too fast is planned from, not refused.
+  const PlanResult fast = run({2, 2}, {18, 2}, {1.08, 0.0});
+  EXPECT_EQ(fast.status, PlanStatus::kSuccess) << fast.detail;
+  EXPECT_THROW(planner_kind_from_string("astar"), std::invalid_argument);
+}
+
+TEST(Planner, NeverRunsPastTheBudget) {
+  // A hard query (long detour around a wall with a narrow slit) and a budget the search cannot meet.
+  Scenario s = room();
+  s.obstacles.emplace_back(BoxObstacle{Eigen::Vector3d(5, 10, 0.5), Eigen::Vector3d(0.2, 17.0, 1), 0.0});
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  PlannerParams pp;
+  pp.astar.lambda_heu = 1.0;
+  PlanRequest r;
+  r.start = Eigen::Vector2d(2, 2);
+  r.goal = Eigen::Vector2d(8, 2);
+  for (const PlannerKind kind : {PlannerKind::kPtnav, PlannerKind::kRrtStar, PlannerKind::kBitStar, PlannerKind::kSst}) {
+    auto calls = std::make_shared<int>(0);
+    // Each clock read advances 1 ms; a 20 ms budget allows about 20 polls.
+    PlanBudget budget{0.02, [calls] { return 1e-3 * ++*calls; }};
+    const PlanResult res = plan(map, r, kind, pp, budget);
+    EXPECT_LE(res.stats.search_time_s, 0.02 + 2e-3) << to_string(kind);
+    EXPECT_LT(*calls, 200) << to_string(kind);
+    if (res.status != PlanStatus::kSuccess) {
+      EXPECT_EQ(res.status, PlanStatus::kBudgetExhausted) << to_string(kind) << ": " << res.detail;
+    }
+  }
+}
+
+TEST(Planner, OmplBaselinesSucceedOnARandomMapWithinTheLimits) {
+  const Scenario s = testing::random_scenario(3);
+  const MappingParams mp;
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, mp);
+  const PlannerParams pp;
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  for (const PlannerKind kind : {PlannerKind::kRrtStar, PlannerKind::kBitStar, PlannerKind::kSst}) {
+    // Real clock, 0.3 s (SST 2 s: its first solution takes ~0.25 s median, 1.5 s max, §7): OMPL's per-iteration cost grows with its tree, so a fake clock advanced
+    // per read would not bound its work. (Success, not speed, is asserted here.)
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanBudget budget{kind == PlannerKind::kSst ? 2.0 : 0.3, [t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }};
+    const PlanResult res = plan(map, request(s), kind, pp, budget);
+    ASSERT_EQ(res.status, PlanStatus::kSuccess) << to_string(kind) << ": " << res.detail;
+    const double T = res.trajectory.duration();
+    double vmax = 0, amax = 0, clear = 1e9;
+    for (double t = 0.0; t <= T; t += 0.01) {
+      vmax = std::max(vmax, res.trajectory.velocity(t).norm());
+      amax = std::max(amax, res.trajectory.acceleration(t).norm());
+      clear = std::min(clear, testing::min_footprint_distance(s, res.trajectory.position(t)));
+    }
+    EXPECT_LE(vmax, pp.limits.v_max * (1 + 1e-6)) << to_string(kind);
+    EXPECT_LE(amax, pp.limits.a_max * (1 + 1e-6)) << to_string(kind);
+    EXPECT_GE(clear, mp.robot_radius + mp.safety_margin) << to_string(kind);
+    const double end_error = (res.trajectory.position(T) - s.goals[0].position).norm();
+    EXPECT_LE(end_error, kind == PlannerKind::kSst ? pp.ompl.goal_radius : 1e-6) << to_string(kind);
+  }
+}
+
+}  // namespace
+}  // namespace ptnav
