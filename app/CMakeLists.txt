@@ -12,6 +12,7 @@ target_sources(ptnav_app PRIVATE
   commands/walk_command.cpp
   commands/study_command.cpp
   study_output.cpp
+  commands/plan_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

@@ -58,6 +58,7 @@ int run_cli(int argc, char** argv) {
   add_scenario_command(&app, &ctx);
   add_walk_command(&app, &ctx);
   add_study_command(&app, &ctx);
+  add_plan_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

@@ -87,3 +87,4 @@ add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIM
 add_ptnav_test(walk_command_test app/commands/walk_command_test.cpp LABEL integration)
 set_tests_properties(walk_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_bench(physics_bench bench/physics_bench.cpp)
+add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
