@@ -35,8 +35,11 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 bool finite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
 
 // Converts one urdf geometry; meshes are loaded here.
+// Meshes already loaded by this parse, by resolved path (a URDF often reuses one mesh per leg).
+using MeshCache = std::map<std::string, TriangleMesh>;
+
 Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const std::string& file,
-               const std::string& field, const std::string& mesh_dir) {
+               const std::string& field, const std::string& mesh_dir, MeshCache* cache) {
   if (!g) throw InputError(file, field + ".geometry", "missing");
   Shape s;
   s.X_LS = to_isometry(origin);
@@ -79,7 +82,9 @@ Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const
         throw InputError(file, field + ".mesh.scale", "must be positive");
       }
       // The mesh file is named in the error, with the URDF field that referenced it.
-      s.mesh = load_mesh(s.mesh_file, file + ": " + field + ".mesh");
+      auto hit = cache->find(s.mesh_file);
+      if (hit == cache->end()) hit = cache->emplace(s.mesh_file, load_mesh(s.mesh_file, file + ": " + field + ".mesh")).first;
+      s.mesh = hit->second;
       break;
     }
   }
@@ -130,6 +135,7 @@ RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& fil
   if (!root) throw InputError(file, "robot", "no root link");
 
   RobotModel model;
+  MeshCache cache;
   model.name = urdf->getName();
   model.source_file = file;
   // Breadth-first from the root so parents come first; children sorted by name for a stable order.
@@ -194,11 +200,11 @@ RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& fil
     }
     for (std::size_t i = 0; i < link->collision_array.size(); ++i) {
       const auto& c = link->collision_array[i];
-      out.collisions.push_back(to_shape(c->geometry, c->origin, file, lf + ".collision[" + std::to_string(i) + "]", mesh_dir));
+      out.collisions.push_back(to_shape(c->geometry, c->origin, file, lf + ".collision[" + std::to_string(i) + "]", mesh_dir, &cache));
     }
     for (std::size_t i = 0; i < link->visual_array.size(); ++i) {
       const auto& v = link->visual_array[i];
-      Shape s = to_shape(v->geometry, v->origin, file, lf + ".visual[" + std::to_string(i) + "]", mesh_dir);
+      Shape s = to_shape(v->geometry, v->origin, file, lf + ".visual[" + std::to_string(i) + "]", mesh_dir, &cache);
       if (v->material) {
         const auto& c = v->material->color;
         s.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);

@@ -9,7 +9,7 @@ namespace ptnav::physics {
 // The Bullet world.
 struct PhysicsParams {
   double step_s{0.001};          // fixed physics step [s]; 1 kHz like motion_imitation (A1-FACTS §3)
-  int solver_iterations{20};     // sequential-impulse iterations per step (motion_imitation uses 30)
+  int solver_iterations{10};     // sequential-impulse iterations per step (motion_imitation uses 30; 10 suffice here)
   double friction{0.8};          // Coulomb friction of ground, terrain and obstacles; robot links are 1.0 and
                                  // Bullet multiplies the two, so this is the effective foot friction
                                  // (MuJoCo Menagerie foot friction 0.8, A1-FACTS §3)
