@@ -64,6 +64,7 @@ template <class V> void describe_fields(V& v, physics::CommandLimits* p) {
 }
 template <class V> void describe_fields(V& v, physics::GaitParams* p) {
   v.field("body_height", &p->body_height, "trunk height above the feet [m]");
+  v.field("stand_up_speed", &p->stand_up_speed, "height reference rate when standing up [m/s]");
   v.field("period_s", &p->period_s, "trot period [s]");
   v.field("duty", &p->duty, "stance fraction");
   v.field("swing_height", &p->swing_height, "foot lift [m]");
@@ -106,6 +107,7 @@ template <class V> void describe_fields(V& v, physics::SimParams* p) {
   v.section("gait", &p->gait);
   v.section("lidar", &p->lidar);
   v.section("noise", &p->noise);
+  v.field("start_crouched", &p->start_crouched, "spawn crouched and stand up");
 }
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);

@@ -35,6 +35,7 @@ struct CommandLimits {
 struct GaitParams {
   double body_height{0.30};    // trunk origin above the ground under the feet [m] (legged_control and
                                // fast_and_efficient use 0.3, A1-FACTS §2.3)
+  double stand_up_speed{0.15}; // rate at which the height reference rises to body_height when standing up [m/s]
   double period_s{0.36};       // trot period [s] (unitree_guide 0.45, fast_and_efficient 0.5)
   double duty{0.5};            // stance fraction of the period (unitree_guide, fast_and_efficient 0.5)
   double swing_height{0.08};   // foot apex above the lift-off/touch-down line [m] (unitree_guide 0.08)
@@ -86,6 +87,7 @@ struct SimParams {
   GaitParams gait;         // the controller
   LidarParams lidar;       // the sensor
   NoiseParams noise;       // the state estimate
+  bool start_crouched{false};  // spawn crouched (trunk 0.12 m up, legs folded) and stand up, instead of standing
   bool operator==(const SimParams&) const = default;
 };
 

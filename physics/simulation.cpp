@@ -396,16 +396,26 @@ struct Simulation::Impl {
     const double yaw = start.z();
     const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const double ground = terrain_height(scenario, start.x(), start.y());
-    const Eigen::Vector3d p_WB(start.x(), start.y(), ground + params.gait.body_height + 0.002);
+    const double height = params.start_crouched ? 0.12 : params.gait.body_height;
+    const Eigen::Vector3d p_WB(start.x(), start.y(), ground + height + 0.002);
     std::array<double, kJoints> q0{};
     for (int leg = 0; leg < kLegs; ++leg) {
-      const Eigen::Vector3d foot_B(legs.hip[leg].x(), legs.hip[leg].y() + legs.side[leg] * legs.l_abad,
-                                   -params.gait.body_height + legs.foot_radius);
+      const Eigen::Vector3d foot_B(legs.hip[leg].x(), legs.hip[leg].y() + legs.side[leg] * legs.l_abad, -height + legs.foot_radius);
       Eigen::Vector3d q;
       leg_inverse_kinematics(legs, leg, foot_B, &q);
       for (int k = 0; k < 3; ++k) q0[leg * 3 + k] = q[k];
     }
-    body = compute_body_inertia(model, legs, q0);
+    {
+      // The balance controller's lumped inertia is that of the nominal stance.
+      std::array<double, kJoints> qn{};
+      for (int leg = 0; leg < kLegs; ++leg) {
+        Eigen::Vector3d q;
+        leg_inverse_kinematics(legs, leg, Eigen::Vector3d(legs.hip[leg].x(), legs.hip[leg].y() + legs.side[leg] * legs.l_abad,
+                                                          -params.gait.body_height + legs.foot_radius), &q);
+        for (int k = 0; k < 3; ++k) qn[leg * 3 + k] = q[k];
+      }
+      body = compute_body_inertia(model, legs, qn);
+    }
     robot->setBaseWorldTransform(btTransform(bt(Eigen::Quaterniond(R)), bt(Eigen::Vector3d(p_WB + R * base.com))));
     robot->setBaseVel(btVector3(0, 0, 0));
     robot->setBaseOmega(btVector3(0, 0, 0));
@@ -482,6 +492,7 @@ struct Simulation::Impl {
     state.tau = tau;
     state.time = static_cast<double>(steps) * h();
     state.trotting = controller->trotting();
+    state.standing_up = controller->standing_up();
     state.torque_saturations = controller->torque_saturations();
   }
 
@@ -648,6 +659,7 @@ std::string validate_sim_params(const SimParams& p) {
   if (!(p.limits.accel_max > 0.0)) return "limits.accel_max: must be positive";
   if (!(p.limits.yaw_accel_max > 0.0)) return "limits.yaw_accel_max: must be positive";
   if (!(p.gait.body_height > 0.1 && p.gait.body_height < 0.38)) return "gait.body_height: must be in (0.1, 0.38)";
+  if (!(p.gait.stand_up_speed > 0.0)) return "gait.stand_up_speed: must be positive";
   if (!(p.gait.period_s > 0.05)) return "gait.period_s: must exceed 0.05";
   if (!(p.gait.duty > 0.2 && p.gait.duty < 0.95)) return "gait.duty: must be in (0.2, 0.95)";
   if (!(p.gait.swing_height >= 0.0)) return "gait.swing_height: must be >= 0";

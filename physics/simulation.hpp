@@ -63,6 +63,7 @@ struct RobotState {
   bool obstacle_contact{false};                            // some robot link touches an obstacle now
   long collisions{0};                                      // robot-obstacle contact onsets (per link), total
   bool trotting{false};                                    // the gait runs (false: standing)
+  bool standing_up{false};                                 // still rising to the nominal height (commands wait)
   Eigen::Vector3d command{0.0, 0.0, 0.0};                  // the command in force, after clamping
   long commands_clamped{0};                                // set_command calls that were clamped
   long commands_rejected{0};                               // set_command calls rejected (non-finite)

@@ -88,6 +88,7 @@ void TrotController::reset(const ControllerInput& in) {
   fit_ground(in);
   const Eigen::Vector3d com = in.p_WB + in.R_WB * body_.com_B;
   p_des_xy_ = com.head<2>();
+  height_ref_ = std::min(gait_.body_height, in.p_WB.z() - (ground_[0] + ground_[1] * in.p_WB.x() + ground_[2] * in.p_WB.y()));
 }
 
 std::array<double, kJoints> TrotController::update(const ControllerInput& in, double dt) {
@@ -99,13 +100,19 @@ std::array<double, kJoints> TrotController::update(const ControllerInput& in, do
   cmd_ref_.x() = approach(cmd_ref_.x(), cmd_target_.x(), limits_.accel_max * dt);
   cmd_ref_.y() = approach(cmd_ref_.y(), cmd_target_.y(), limits_.accel_max * dt);
   cmd_ref_.z() = approach(cmd_ref_.z(), cmd_target_.z(), limits_.yaw_accel_max * dt);
-  const bool moving_cmd = cmd_target_.norm() > 1e-3 || cmd_ref_.norm() > 1e-3;
+  // Stand up first: the height reference rises to the nominal height; commands wait for it.
+  height_ref_ = std::min(gait_.body_height, height_ref_ + gait_.stand_up_speed * dt);
+  if (standing_up()) cmd_ref_.setZero();
+  const bool moving_cmd = !standing_up() && (cmd_target_.norm() > 1e-3 || cmd_ref_.norm() > 1e-3);
 
   // 2. Gait clock and mode: start trotting on a command; stop at a half-period boundary once the
   //    command is zero and the trunk has settled.
   const Eigen::Vector3d com_W = in.p_WB + R * body_.com_B;
   const Eigen::Vector3d v_com = in.v_WB + in.w_WB.cross(R * body_.com_B);
-  if (!trotting_ && moving_cmd) {
+  // A push while standing (trunk sliding or tipping) also starts the trot: stepping catches it.
+  const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+  const bool pushed = !standing_up() && (v_com.head<2>().norm() > 0.25 || tilt > 0.15);
+  if (!trotting_ && (moving_cmd || pushed)) {
     trotting_ = true;
     phase_clock_ = 0.0;
   }
@@ -170,12 +177,16 @@ std::array<double, kJoints> TrotController::update(const ControllerInput& in, do
     yaw_des_ = wrap(yaw + std::copysign(0.3, yaw_err));
     yaw_err = std::copysign(0.3, yaw_err);
   }
-  const double height = gait_.body_height / std::cos(std::atan(std::hypot(ground_[1], ground_[2])));
+  const double height = height_ref_ / std::cos(std::atan(std::hypot(ground_[1], ground_[2])));
   const double z_des = ground_z + height + body_.com_B.z();
 
   Eigen::Vector3d a_des;
   a_des.head<2>() = gait_.kp_xy * (p_des_xy_ - com_W.head<2>()) + gait_.kd_xy * (v_des_W.head<2>() - v_com.head<2>());
   a_des.z() = gait_.kp_z * (z_des - com_W.z()) - gait_.kd_z * v_com.z();
+  // Ask only for horizontal accelerations the feet can give without slipping, so that the force
+  // distribution is not clipped afterwards (which would upset the attitude).
+  const double a_xy_max = 0.6 * gait_.mu * gravity_;
+  if (a_des.head<2>().norm() > a_xy_max) a_des.head<2>() *= a_xy_max / a_des.head<2>().norm();
   const Eigen::Matrix3d R_des = (Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()) *
                                  Eigen::AngleAxisd(pitch_des, Eigen::Vector3d::UnitY())).toRotationMatrix();
   const Eigen::AngleAxisd err(R_des * R.transpose());

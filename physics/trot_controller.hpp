@@ -57,6 +57,7 @@ class TrotController final {
   std::array<double, kJoints> update(const ControllerInput& in, double dt);
 
   bool trotting() const { return trotting_; }                       // false while standing
+  bool standing_up() const { return height_ref_ < gait_.body_height; }  // still rising to the nominal height
   const std::array<LegPhase, kLegs>& phases() const { return phase_; }  // this tick's leg phases
   const Eigen::Vector3d& command_reference() const { return cmd_ref_; } // ramped command being tracked
   long torque_saturations() const { return torque_saturations_; }   // torque or speed limit hits, total
@@ -83,6 +84,7 @@ class TrotController final {
   std::array<Eigen::Vector3d, kLegs> foot_target_W_{};
   std::array<Eigen::Vector3d, kLegs> f_prev_{};
   Eigen::Vector3d ground_{0.0, 0.0, 0.0};             // plane z = a + b x + c y: (a, b, c)
+  double height_ref_{0.3};                            // trunk height reference, rising to body_height [m]
   long torque_saturations_{0};
 };
 

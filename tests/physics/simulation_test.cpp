@@ -73,6 +73,24 @@ TEST(Simulation, StandsStillSixtySecondsAtNominalHeightAndUpright) {
   EXPECT_FALSE(sim.state().trotting);
 }
 
+TEST(Simulation, StandsUpFromACrouchThenWalks) {
+  const Scenario s = flat();
+  SimParams p = no_lidar();
+  p.start_crouched = true;
+  Simulation sim(s, p, 1, paths_for());
+  EXPECT_LT(sim.state().p_WB.z(), 0.15);
+  EXPECT_TRUE(sim.state().standing_up);
+  sim.set_command(0.5, 0.0, 0.0);
+  run(&sim, s, 1.0);
+  EXPECT_LT(sim.state().p_WB.head<2>().norm(), 0.05) << "commands wait until the robot stands";
+  run(&sim, s, 1.0);
+  EXPECT_FALSE(sim.state().standing_up);
+  EXPECT_NEAR(sim.state().p_WB.z(), p.gait.body_height, 0.02);
+  const WalkMetrics m = run(&sim, s, 3.0);
+  EXPECT_NEAR(m.mean_velocity.x(), 0.5, 0.05);
+  EXPECT_FALSE(m.fallen);
+}
+
 struct TrackCase {
   double vx, vy, wz;
 };
