@@ -20,12 +20,13 @@ struct PhysicsParams {
 };
 
 // Body-frame command limits. Commands beyond them are clamped and counted (issue 4).
-// vx 1.0 / vy 0.4 / wz 1.0 match ReactiveParams' limits (core/control/reactive_params.hpp); the
-// simulated trot is measured to track them (see physics/NOTES.md).
+// Inside the envelope measured on flat ground (physics/NOTES.md: forward tracked to 3 m/s, sideways
+// to 0.7 m/s, yaw to 3 rad/s) with margin; Go1's documented trot range is vx -1.1..1.5, vy +-1.0,
+// yaw +-4 (A1-FACTS §1.9), and the A1 spec sheet says up to 3.3 m/s (§2.4).
 struct CommandLimits {
-  double vx_max{1.2};         // |v_x| [m/s]
+  double vx_max{1.5};         // |v_x| [m/s]
   double vy_max{0.5};         // |v_y| [m/s]
-  double wz_max{1.2};         // |omega_z| [rad/s]
+  double wz_max{2.0};         // |omega_z| [rad/s]
   double accel_max{2.0};      // the controller ramps its reference by at most this [m/s^2]
   double yaw_accel_max{4.0};  // [rad/s^2]
   bool operator==(const CommandLimits&) const = default;

@@ -711,6 +711,7 @@ Simulation::Simulation(const Scenario& scenario, const SimParams& params, std::u
   s.read_state();
   s.update_estimate();
   s.controller->reset(s.controller_input());
+  s.state.standing_up = s.controller->standing_up();
   s.state.command.setZero();
 }
 
