@@ -9,7 +9,7 @@ namespace ptnav::physics {
 // The Bullet world.
 struct PhysicsParams {
   double step_s{0.001};          // fixed physics step [s]; 1 kHz like motion_imitation (A1-FACTS §3)
-  int solver_iterations{20};     // sequential-impulse iterations per step (motion_imitation uses 30)
+  int solver_iterations{10};     // sequential-impulse iterations per step (motion_imitation uses 30; 10 suffice here)
   double friction{0.8};          // Coulomb friction of ground, terrain and obstacles; robot links are 1.0 and
                                  // Bullet multiplies the two, so this is the effective foot friction
                                  // (MuJoCo Menagerie foot friction 0.8, A1-FACTS §3)
@@ -20,12 +20,13 @@ struct PhysicsParams {
 };
 
 // Body-frame command limits. Commands beyond them are clamped and counted (issue 4).
-// vx 1.0 / vy 0.4 / wz 1.0 match ReactiveParams' limits (core/control/reactive_params.hpp); the
-// simulated trot is measured to track them (see physics/NOTES.md).
+// Inside the envelope measured on flat ground (physics/NOTES.md: forward tracked to 3 m/s, sideways
+// to 0.7 m/s, yaw to 3 rad/s) with margin; Go1's documented trot range is vx -1.1..1.5, vy +-1.0,
+// yaw +-4 (A1-FACTS §1.9), and the A1 spec sheet says up to 3.3 m/s (§2.4).
 struct CommandLimits {
-  double vx_max{1.2};         // |v_x| [m/s]
+  double vx_max{1.5};         // |v_x| [m/s]
   double vy_max{0.5};         // |v_y| [m/s]
-  double wz_max{1.2};         // |omega_z| [rad/s]
+  double wz_max{2.0};         // |omega_z| [rad/s]
   double accel_max{2.0};      // the controller ramps its reference by at most this [m/s^2]
   double yaw_accel_max{4.0};  // [rad/s^2]
   bool operator==(const CommandLimits&) const = default;
@@ -35,6 +36,7 @@ struct CommandLimits {
 struct GaitParams {
   double body_height{0.30};    // trunk origin above the ground under the feet [m] (legged_control and
                                // fast_and_efficient use 0.3, A1-FACTS §2.3)
+  double stand_up_speed{0.15}; // rate at which the height reference rises to body_height when standing up [m/s]
   double period_s{0.36};       // trot period [s] (unitree_guide 0.45, fast_and_efficient 0.5)
   double duty{0.5};            // stance fraction of the period (unitree_guide, fast_and_efficient 0.5)
   double swing_height{0.08};   // foot apex above the lift-off/touch-down line [m] (unitree_guide 0.08)
@@ -86,6 +88,7 @@ struct SimParams {
   GaitParams gait;         // the controller
   LidarParams lidar;       // the sensor
   NoiseParams noise;       // the state estimate
+  bool start_crouched{false};  // spawn crouched (trunk 0.12 m up, legs folded) and stand up, instead of standing
   bool operator==(const SimParams&) const = default;
 };
 
