@@ -18,6 +18,8 @@ target_sources(ptnav_app PRIVATE
   cli.cpp
   commands/config_command.cpp
   commands/scenario_command.cpp
+  commands/view_command.cpp
+  commands/rrd_demo_command.cpp
   rerun/arrow_ipc.cpp
   rerun/chunk.cpp
   rerun/components.cpp
@@ -26,6 +28,8 @@ target_sources(ptnav_app PRIVATE
   rerun/sinks.cpp
   rerun/recording.cpp
   rerun/blueprint.cpp
+  rerun/live_server.cpp
+  rerun/sink_options.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

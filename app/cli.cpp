@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "app/rerun/live_server.hpp"
 #include "app/version.hpp"
 
 namespace ptnav::app {
@@ -28,6 +29,12 @@ void guarded(CliContext* ctx, const std::function<int()>& body) {
   } catch (const LoadError& e) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitBadInput;
+  } catch (const rerun::ListenError& e) {
+    spdlog::error("{}", e.what());
+    ctx->exit_code = kExitPortInUse;
+  } catch (const rerun::SinkError& e) {
+    spdlog::error("{}", e.what());
+    ctx->exit_code = kExitIoError;
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitBadInput;
@@ -56,6 +63,8 @@ int run_cli(int argc, char** argv) {
 
   add_config_command(&app, &ctx);
   add_scenario_command(&app, &ctx);
+  add_view_command(&app, &ctx);
+  add_rrd_demo_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

@@ -16,10 +16,11 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,       // the job ran and failed (e.g. no path, goal not reached)
   kExitBadInput = 2,      // bad command line, config or scenario (LoadError)
-  kExitIoError = 3,       // cannot write an output, port in use, …
+  kExitIoError = 3,       // cannot write an output (unwritable path, disk full, …)
   kExitRobotFault = 4,    // the robot fell or collided; it was stopped
   kExitPlannerFault = 5,  // the planner failed repeatedly; the robot was stopped
   kExitTimeout = 6,       // the run hit its timeout before every goal was reached
+  kExitPortInUse = 7,     // cannot listen on the requested port (in use, no permission)
 };
 
 // Options shared by every subcommand, filled before the subcommand's callback runs.
@@ -38,12 +39,15 @@ struct CliContext {
 // Registration hooks, one per subcommand file.
 void add_config_command(CLI::App* app, CliContext* ctx);
 void add_scenario_command(CLI::App* app, CliContext* ctx);
+void add_view_command(CLI::App* app, CliContext* ctx);
+void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);
 
-// Runs a subcommand body, turning LoadError into kExitBadInput and other exceptions into
-// kExitFailure, each reported once on the log.
+// Runs a subcommand body, turning LoadError and std::invalid_argument into kExitBadInput,
+// rerun::ListenError into kExitPortInUse, rerun::SinkError into kExitIoError and other
+// exceptions into kExitFailure, each reported once on the log.
 void guarded(CliContext* ctx, const std::function<int()>& body);
 
 }  // namespace ptnav::app

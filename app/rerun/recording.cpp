@@ -90,7 +90,8 @@ void RecordingStream::pace(std::int64_t sim_time_ns) {
   const double ahead_s = static_cast<double>(sim_time_ns - pace_sim0_ns_) * 1e-9 / options_.realtime_factor -
                          std::chrono::duration<double>(now - pace_wall0_).count();
   if (ahead_s > 0.0) {
-    flush();  // a live viewer sees everything up to now while we wait
+    // Send what is due (not everything: a chunk per entity per tick would flood a live page).
+    flush_due(now);
     std::this_thread::sleep_for(std::chrono::duration<double>(ahead_s));
   }
 }
