@@ -88,3 +88,21 @@ add_ptnav_test(walk_command_test app/commands/walk_command_test.cpp LABEL integr
 set_tests_properties(walk_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_bench(physics_bench bench/physics_bench.cpp)
 add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
+
+# Rerun .rrd encoder, recording API, sinks and viewer (app/rerun/).
+add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_chunk_test app/rerun/chunk_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_recording_test app/rerun/recording_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+# Real-viewer tests (Debian chromium + playwright-core + @rerun-io/web-viewer 0.33.0 from assets/web):
+# a recording opened by URL (`ptnav view`) and through the live server while it is being written.
+# Serial: each needs both cores for SwiftShader. About 60–90 s each on the 2-core machine.
+foreach(mode file live)
+  add_test(NAME rrd_viewer_${mode}_browser
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/viewer_test.cjs --mode ${mode} --ptnav $<TARGET_FILE:ptnav>
+                   --out ${PROJECT_BINARY_DIR}/browser-test-output)
+  set_tests_properties(rrd_viewer_${mode}_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
+set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
