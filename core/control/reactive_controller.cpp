@@ -254,7 +254,7 @@ PrescribedTimeChoice choose_prescribed_time(const ReactiveParams& params, const 
     T_lo = T_hi;
     T_hi *= 2.0;
   }
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 24; ++i) {  // bracket [T, 2T] to 2^-24 relative
     const double mid = 0.5 * (T_lo + T_hi);
     (nominal_peak_ratio(params, s0, mid) <= kTol ? T_hi : T_lo) = mid;
   }
