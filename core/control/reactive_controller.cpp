@@ -1,6 +1,7 @@
 #include "core/control/reactive_controller.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -166,8 +167,7 @@ namespace {
 // prescribed time T. The solution is parameterised by x = c_r Phi = -ln(r/r0) in [0, 18.4]
 // (r/r0 down to 1e-8): delta = delta0 exp(-c_delta Phi), mu = (1 + m Phi/T)^((1+m)/m) (from
 // Phi = (T/m)(s^m - 1), mu = s^(1+m)). The ratio has a sharp peak where delta crosses ±pi/2 (there
-// (6) puts all of v_r into v_y), so that point is added to a 256-point grid, and the best sample is
-// refined by golden-section search on its neighbourhood.
+// (6) puts all of v_r into v_y).
 double command_ratio(const ReactiveParams& params, const PolarState& s0, double T, double x) {
   const int m = std::max(params.pt.m, 1);
   const double c_r = pt_rate_constant(params.pt.k_r, m, T);
@@ -180,35 +180,39 @@ double command_ratio(const ReactiveParams& params, const PolarState& s0, double 
   return std::max({std::abs(u.v_x) / L.vx_max, std::abs(u.v_y) / L.vy_max, std::abs(u.omega) / L.wz_max});
 }
 
-double nominal_peak_ratio(const ReactiveParams& params, const PolarState& s0, double T) {
+// Whether command_ratio <= tol along the whole nominal solution: a 256-point grid in x, the
+// point where delta crosses ±pi/2, and a golden-section refinement of every local maximum of the
+// grid. Returns false at the first sample above tol.
+bool nominal_fits(const ReactiveParams& params, const PolarState& s0, double T, double tol) {
   constexpr int kSamples = 256;
   constexpr double kXMax = 18.42;  // ln(1e8)
   const double dx = kXMax / kSamples;
-  double worst = 0.0;
-  double x_best = 0.0;
-  auto probe = [&](double x) {
-    const double v = command_ratio(params, s0, T, x);
-    if (v > worst) {
-      worst = v;
-      x_best = x;
-    }
-  };
-  for (int j = 0; j <= kSamples; ++j) probe(j * dx);
+  std::array<double, kSamples + 1> v{};
+  for (int j = 0; j <= kSamples; ++j) {
+    v[j] = command_ratio(params, s0, T, j * dx);
+    if (!(v[j] <= tol)) return false;
+  }
   if (std::abs(s0.delta) > kPi / 2) {
     const int m = std::max(params.pt.m, 1);
     const double ratio = pt_rate_constant(params.pt.k_r, m, T) / pt_rate_constant(params.pt.k_delta, m, T);
-    probe(std::min(kXMax, ratio * std::log(std::abs(s0.delta) / (kPi / 2))));
+    if (!(command_ratio(params, s0, T, std::min(kXMax, ratio * std::log(std::abs(s0.delta) / (kPi / 2)))) <= tol)) {
+      return false;
+    }
   }
-  // Golden-section refinement on [x_best - dx, x_best + dx].
-  double lo = std::max(0.0, x_best - dx), hi = std::min(kXMax, x_best + dx);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int i = 0; i < 30; ++i) {
-    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (command_ratio(params, s0, T, a) > command_ratio(params, s0, T, b)) hi = b;
-    else lo = a;
+  for (int j = 0; j <= kSamples; ++j) {
+    const bool local_max = (j == 0 || v[j] >= v[j - 1]) && (j == kSamples || v[j] >= v[j + 1]);
+    if (!local_max) continue;
+    double lo = std::max(0.0, (j - 1) * dx), hi = std::min(kXMax, (j + 1) * dx);
+    for (int i = 0; i < 30; ++i) {
+      const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+      const double fa = command_ratio(params, s0, T, a), fb = command_ratio(params, s0, T, b);
+      if (!(fa <= tol) || !(fb <= tol)) return false;
+      if (fa > fb) hi = b;
+      else lo = a;
+    }
   }
-  probe(0.5 * (lo + hi));
-  return worst;
+  return true;
 }
 
 }  // namespace
@@ -246,17 +250,17 @@ PrescribedTimeChoice choose_prescribed_time(const ReactiveParams& params, const 
   // omega to v_y), so check the whole nominal solution; the command there falls monotonically
   // with T at every point of the solution, so bisect on T.
   constexpr double kTol = 1.0 + 1e-9;
-  if (nominal_peak_ratio(params, s0, T0) <= kTol) return {PrescribedTimeStatus::kOk, T0};
+  if (nominal_fits(params, s0, T0, kTol)) return {PrescribedTimeStatus::kOk, T0};
   double T_lo = T0;
   double T_hi = 2.0 * T0;
-  for (int i = 0; nominal_peak_ratio(params, s0, T_hi) > kTol; ++i) {
+  for (int i = 0; !nominal_fits(params, s0, T_hi, kTol); ++i) {
     if (i == 60) return {PrescribedTimeStatus::kInfeasible, t_min};
     T_lo = T_hi;
     T_hi *= 2.0;
   }
   for (int i = 0; i < 24; ++i) {  // bracket [T, 2T] to 2^-24 relative
     const double mid = 0.5 * (T_lo + T_hi);
-    (nominal_peak_ratio(params, s0, mid) <= kTol ? T_hi : T_lo) = mid;
+    (nominal_fits(params, s0, mid, kTol) ? T_hi : T_lo) = mid;
   }
   return {PrescribedTimeStatus::kOk, T_hi};
 }

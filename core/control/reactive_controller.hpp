@@ -100,7 +100,7 @@ struct [[nodiscard]] PrescribedTimeChoice {
 // planning-anchors §10.5; the high-level planner's helper). On (3) the realised state drifts a
 // little from (4), so a run may still saturate briefly; the controller then degrades as above.
 // Limits disabled: T = t_min. kInfeasible when the k_r, k_delta terms alone exceed a limit.
-// Costs ~0.3 ms (tests/bench/reactive_bench.cpp): call it once per local target, not per tick.
+// Costs ~0.2 ms (tests/bench/reactive_bench.cpp): call it once per local target, not per tick.
 // Precondition t_min > 0.
 PrescribedTimeChoice choose_prescribed_time(const ReactiveParams& params, const PolarState& s0, double t_min);
 

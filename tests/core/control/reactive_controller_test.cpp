@@ -220,33 +220,37 @@ TEST(PrescribedTime, ChosenTPutsTheFirstCommandExactlyAtALimit) {
   // A long T_min wins.
   c = choose_prescribed_time(p, {2.0, 0.0}, 10.0);
   EXPECT_DOUBLE_EQ(c.T, 10.0);
-  // Random states: along the law's solution on (4) (exact steps, 4 kHz, checked independently of
-  // the helper's sampling) the allocated command fits with the chosen T, and not with a 2 % shorter T.
+  // Random states: along the law's solution on (4) (its closed form r0 exp(-c Phi(tau)), sampled
+  // uniformly in tau, independently of the helper's own grid) the allocated command fits with the
+  // chosen T, and not with a 2 % shorter T.
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> r0(0.1, 10), d0(-kPi, kPi);
   auto peak_ratio = [&](const PolarState& s0, double T) {
-    PolarState s = s0;
-    const double h = 2.5e-4;
+    const int m = p.pt.m;
+    const double c_r = pt_rate_constant(p.pt.k_r, m, T), c_d = pt_rate_constant(p.pt.k_delta, m, T);
     double worst = 0.0;
-    for (double tau = 0.0; tau < T; tau += h) {
-      const PolarRates v = pt_law_step(p.pt, T, s, tau, h);
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      const double tau = T * k / n;
+      const double phi = T / m * (std::pow(T / (T - tau), m) - 1.0);
+      const PolarState s{s0.r * std::exp(-c_r * phi), s0.delta * std::exp(-c_d * phi)};
       const BodyTwist u = allocate_twist(p.alpha, s, pt_law(p.pt, T, s, tau));
       worst = std::max({worst, std::abs(u.v_x) / p.limits.vx_max, std::abs(u.v_y) / p.limits.vy_max,
                         std::abs(u.omega) / p.limits.wz_max});
-      s.r += h * v.v_r;
-      s.delta += h * v.v_delta;
     }
     return worst;
   };
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 300; ++i) {
+    p.pt.m = 1 + i % 3;
     const PolarState s{r0(rng), d0(rng)};
     c = choose_prescribed_time(p, s, 0.1);
     ASSERT_EQ(c.status, PrescribedTimeStatus::kOk) << i;
-    ASSERT_LE(peak_ratio(s, c.T), 1.0 + 1e-2) << i;
+    ASSERT_LE(peak_ratio(s, c.T), 1.0 + 1e-3) << i << " r0 " << s.r << " delta0 " << s.delta;
     if (c.T > 0.1 * 1.02) {
       ASSERT_GT(peak_ratio(s, c.T / 1.02), 1.0) << i;
     }
   }
+  p.pt.m = 1;
   // k_r r0 alone above the limit: no T helps.
   c = choose_prescribed_time(p, {200.0, 0.0}, 1.0);
   EXPECT_EQ(c.status, PrescribedTimeStatus::kInfeasible);
