@@ -206,6 +206,10 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
   const Eigen::MatrixX2d& coeffs = minco_.coeffs();
   const int nt = p.samples_per_piece;
   const double dc = p.clearance;
+  // The map's bounds count as obstacles (in_collision is true outside them); they are kept at
+  // one map cell with the same penalty, so a path squeezed toward the edge stays inside.
+  const Eigen::Vector2d lo = map_.min_corner(), hi = map_.max_corner();
+  const double bound_margin = std::max(map_.resolution(), 1e-3);
   double j_o = 0.0, j_d = 0.0, j_h = 0.0, weighted = 0.0;
   for (int i = 0; i < n_; ++i) {
     const Eigen::Matrix<double, 6, 2> c = coeffs.block<6, 2>(6 * i, 0);
@@ -237,6 +241,21 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
           j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
           f += p.weight_obstacle * pen;
           gp -= p.weight_obstacle * dpen * pair.direction;
+        }
+      }
+      if (p.weight_obstacle != 0.0) {
+        for (int a = 0; a < 2; ++a) {
+          for (int side = 0; side < 2; ++side) {
+            // Distance inside the bound along axis a; its gradient is +-e_a.
+            const double d = side == 0 ? pos(a) - lo(a) : hi(a) - pos(a);
+            double dpen = 0.0;
+            const double pen = collision_penalty(bound_margin - d, bound_margin, &dpen);
+            if (pen > 0.0) {
+              j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
+              f += p.weight_obstacle * pen;
+              gp(a) -= p.weight_obstacle * dpen * (side == 0 ? 1.0 : -1.0);
+            }
+          }
         }
       }
       // J_d: velocity, acceleration and jerk limits.

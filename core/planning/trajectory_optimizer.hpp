@@ -12,7 +12,8 @@
 //   the penalty is c^3 for 0 < c <= d_c (the paper's cubic) and EGO's C2 continuation
 //   3 d_c c^2 - 3 d_c^2 c + d_c^3 for c > d_c (inside the obstacle), so deep penetrations keep a
 //   bounded (linear) gradient. s and v are held fixed in the gradient (EGO); for a Euclidean
-//   distance field this is the exact gradient, since grad d = v.
+//   distance field this is the exact gradient, since grad d = v. The map's bounds are obstacles
+//   too (in_collision is true outside them): the same penalty keeps samples one map cell inside.
 // - J_d: per-axis limits by default (|v_x|, |v_y| <= v_max, likewise a and jerk), the same box
 //   as the kinodynamic A*, so the optimiser refines inside the set the search used and its
 //   result is never slower than the A* path for want of a diagonal speed the A* had. The price:

@@ -72,6 +72,7 @@ double gradient_error(TrajectoryCost* cost, const Eigen::Matrix2Xd& q, const Eig
 TEST(TrajectoryCost, FullCostGradientMatchesFiniteDifferences) {
   DiscMap map = two_disc_map();
   map.bumps = {{{5.0, 1.0}, 1.0, 0.8}, {{1.5, -1.0}, 0.7, 0.5}};
+  map.lo = {-5.0, -0.2};  // the lower bound is within a cell of the noisy waypoints: its penalty is active
   std::mt19937 rng(21);
   std::normal_distribution<double> nd(0.0, 0.15);
   double worst = 0.0;
@@ -223,6 +224,21 @@ TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) 
   EXPECT_EQ(s.check.collisions, 0);
   EXPECT_GE(s.restarts, 1);
   RecordProperty("restarts_needed_at_30", fmt_g(s.restarts));
+}
+
+TEST(OptimizeTrajectory, StaysInsideTheMapBoundsInANarrowPassageAtTheEdge) {
+  // The only way past the disc is a 0.3 m strip between its inflated edge (y = -0.5) and the
+  // map's lower bound (y = -0.8); J_o (d_c = 0.5 m) pushes the path toward the bound, which
+  // must hold it.
+  DiscMap map;
+  map.lo = {-1.0, -0.8};
+  map.hi = {11.0, 5.0};
+  map.discs = {{{5.0, 0.8}, 1.0}, {{5.0, 3.0}, 1.0}};  // the top passage is closed too
+  const Trajectory guess = polyline({{0, 0}, {4.0, -0.65}, {6.0, -0.65}, {10, 0}}, 0.5);
+  ASSERT_EQ(check_trajectory(TrajectoryOptimizerParams{}, map, guess, 0.01).collisions, 0);
+  const OptimizeResult r = optimize_trajectory(TrajectoryOptimizerParams{}, map, rest_to_rest(guess));
+  EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+  EXPECT_EQ(r.check.collisions, 0) << r.detail;
 }
 
 TEST(OptimizeTrajectory, DegenerateInputsGiveFiniteResults) {
