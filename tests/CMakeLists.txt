@@ -36,6 +36,11 @@ function(add_ptnav_bench name source)
 endfunction()
 
 add_ptnav_test(scenario_test core/scenario/scenario_test.cpp LIBS ptnav_core)
+add_ptnav_test(polar_model_test core/control/polar_model_test.cpp LIBS ptnav_core)
+add_ptnav_test(reactive_laws_test core/control/reactive_laws_test.cpp LIBS ptnav_core)
+add_ptnav_test(reactive_controller_test core/control/reactive_controller_test.cpp LIBS ptnav_core)
+add_ptnav_test(closed_loop_sim_test core/control/closed_loop_sim_test.cpp LIBS ptnav_core)
+add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
 add_ptnav_test(scenario_io_test app/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
@@ -43,12 +48,61 @@ add_ptnav_test(lbfgs_test core/planning/lbfgs_test.cpp LIBS ptnav_core)
 add_ptnav_test(trajectory_optimizer_test core/planning/trajectory_optimizer_test.cpp LIBS ptnav_core)
 add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
 set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_ptnav_test(study_command_test app/commands/study_command_test.cpp LABEL integration TIMEOUT 120)
+set_tests_properties(study_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+
+add_ptnav_bench(reactive_bench bench/reactive_bench.cpp)
 
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
-set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test minco_test lbfgs_test
-    trajectory_optimizer_test)
+set(PTNAV_ASAN_TESTS
+  scenario_test
+  scenario_io_test
+  app_config_test
+  polar_model_test
+  reactive_laws_test
+  reactive_controller_test
+  closed_loop_sim_test
+  minco_test
+  lbfgs_test
+  trajectory_optimizer_test
+  ptc_study_test
+)
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
 endforeach()
 add_ptnav_bench(minco_bench bench/minco_bench.cpp)
+
+# High-level planner (issue 5): maps, kinodynamic A*, local target, OMPL baselines, facade.
+add_ptnav_test(kinodynamic_astar_test core/planning/kinodynamic_astar_test.cpp LIBS ptnav_core TIMEOUT 300)
+add_ptnav_test(obvp_test core/planning/obvp_test.cpp LIBS ptnav_core)
+add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav_core)
+add_ptnav_test(elevation_map_test core/mapping/elevation_map_test.cpp LIBS ptnav_core)
+add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LIBS ptnav_core)
+
+# physics (issue 4)
+add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
+add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
+add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
+add_ptnav_test(walk_command_test app/commands/walk_command_test.cpp LABEL integration)
+set_tests_properties(walk_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_ptnav_bench(physics_bench bench/physics_bench.cpp)
+add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
+
+# Rerun .rrd encoder, recording API, sinks and viewer (app/rerun/).
+add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_chunk_test app/rerun/chunk_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_recording_test app/rerun/recording_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+# Real-viewer tests (Debian chromium + playwright-core + @rerun-io/web-viewer 0.33.0 from assets/web):
+# a recording opened by URL (`ptnav view`) and through the live server while it is being written.
+# Serial: each needs both cores for SwiftShader. About 60–90 s each on the 2-core machine.
+foreach(mode file live)
+  add_test(NAME rrd_viewer_${mode}_browser
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/viewer_test.cjs --mode ${mode} --ptnav $<TARGET_FILE:ptnav>
+                   --out ${PROJECT_BINARY_DIR}/browser-test-output)
+  set_tests_properties(rrd_viewer_${mode}_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
+set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
