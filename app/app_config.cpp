@@ -96,7 +96,7 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_dynamics > 0.0)) return "planner.optimizer.weight_dynamics: must be positive";
   if (!(o.weight_terrain >= 0.0)) return "planner.optimizer.weight_terrain: must be >= 0";
   if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
-  if (!(o.clearance > 0.0)) return "planner.optimizer.clearance: must be positive";
+  if (!(o.clearance_margin >= 0.0)) return "planner.optimizer.clearance_margin: must be >= 0";
   if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
   if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
   if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";

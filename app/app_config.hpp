@@ -61,7 +61,7 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("weight_dynamics", &p->weight_dynamics, "lambda_d of eq. (13), on the cubic relative v/a/j excess");
   v.field("weight_terrain", &p->weight_terrain, "lambda_h of eq. (13), per metre travelled at terrain cost 1");
   v.field("weight_energy", &p->weight_energy, "lambda_e, on the jerk energy [s^5/m^2]");
-  v.field("clearance", &p->clearance, "d_c: wanted distance to obstacle surfaces, above the map inflation [m]");
+  v.field("clearance_margin", &p->clearance_margin, "d_c = map inflation radius + this [m]");
   v.field("max_vel", &p->max_vel, "velocity limit, per axis or on the norm [m/s]");
   v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
   v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");

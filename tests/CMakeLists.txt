@@ -46,6 +46,8 @@ add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
 add_ptnav_test(lbfgs_test core/planning/lbfgs_test.cpp LIBS ptnav_core)
 add_ptnav_test(trajectory_optimizer_test core/planning/trajectory_optimizer_test.cpp LIBS ptnav_core)
+add_ptnav_test(trajectory_optimizer_integration_test core/planning/trajectory_optimizer_integration_test.cpp
+               LABEL integration LIBS ptnav_core TIMEOUT 120)
 add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
 set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_test(study_command_test app/commands/study_command_test.cpp LABEL integration TIMEOUT 120)

@@ -51,7 +51,7 @@ class GridPlanningMap final : public PlanningMap {
 
   const ElevationMap& elevation() const { return elevation_; }
   // Inflation radius R of the collision grid (see above) [m].
-  double inflation_radius() const { return inflation_; }
+  double inflation_radius() const override { return inflation_; }
   bool blocked(int i, int j) const { return blocked_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
   bool obstacle(int i, int j) const { return obstacle_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
   bool inside(const Eigen::Vector2d& p) const;

@@ -22,6 +22,9 @@ class PlanningMap {
   virtual Eigen::Vector2d max_corner() const = 0;
   // Map resolution [m].
   virtual double resolution() const = 0;
+  // Radius by which in_collision inflates obstacles (robot radius + safety margin + any
+  // discretisation slack) [m]; the optimiser keeps its clearance beyond it. 0 if not inflated.
+  virtual double inflation_radius() const { return 0.0; }
   // True when the robot's centre at p (footprint inflated by the safety margin) collides, or p is
   // outside the bounds, or p is untraversable terrain.
   virtual bool in_collision(const Eigen::Vector2d& p) const = 0;

@@ -72,7 +72,7 @@ std::string input_problem(const TrajectoryOptimizerParams& p, const OptimizerInp
   if (!(p.max_vel > 0.0) || !(p.max_acc > 0.0) || !(p.max_jerk > 0.0)) return "limits must be positive";
   if (p.samples_per_piece < 1) return "samples_per_piece must be >= 1";
   if (!(p.check_dt > 0.0)) return "check_dt must be positive";
-  if (!(p.clearance > 0.0)) return "clearance must be positive";
+  if (!(p.clearance_margin >= 0.0)) return "clearance_margin must be >= 0";
   // Fixed boundary states beyond the limits cannot be repaired by the optimiser.
   const auto size = [&](const Eigen::Vector2d& v) { return p.per_axis_limits ? v.lpNorm<Eigen::Infinity>() : v.norm(); };
   const double tol = 1.0 + p.limit_tolerance;
@@ -205,7 +205,7 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
   // Sampled penalties (trapezoid rule on N_t intervals per piece).
   const Eigen::MatrixX2d& coeffs = minco_.coeffs();
   const int nt = p.samples_per_piece;
-  const double dc = p.clearance;
+  const double dc = map_.inflation_radius() + p.clearance_margin;
   // The map's bounds count as obstacles (in_collision is true outside them); they are kept at
   // one map cell with the same penalty, so a path squeezed toward the edge stays inside.
   const Eigen::Vector2d lo = map_.min_corner(), hi = map_.max_corner();

@@ -14,12 +14,11 @@
 //   bounded (linear) gradient. s and v are held fixed in the gradient (EGO); for a Euclidean
 //   distance field this is the exact gradient, since grad d = v. The map's bounds are obstacles
 //   too (in_collision is true outside them): the same penalty keeps samples one map cell inside.
-// - J_d: per-axis limits by default (|v_x|, |v_y| <= v_max, likewise a and jerk), the same box
-//   as the kinodynamic A*, so the optimiser refines inside the set the search used and its
-//   result is never slower than the A* path for want of a diagonal speed the A* had. The price:
-//   with a box, ||v|| reaches sqrt(2) v_max on diagonals and a sideways detour costs no time on a
-//   mostly axis-aligned path (the time is set by the longer axis). `per_axis_limits = false`
-//   switches to norm limits (GCOPTER), rotation-invariant and closer to a legged robot's. The penalty is the cubic of the
+// - J_d: limits on the norm by default (||v|| <= v_max, likewise a and jerk; GCOPTER), the same
+//   isotropic limits as the kinodynamic A* and the OMPL baselines (planning_limits.hpp), so the
+//   optimiser refines inside the set the search used. `per_axis_limits = true` gives the box of
+//   eq. (10) instead; with a box ||v|| reaches sqrt(2) v_max on diagonals and a sideways detour
+//   costs no time on a mostly axis-aligned path (the longer axis sets the time). The penalty is the cubic of the
 //   relative violation, max{v_k^2 / v_max^2 - 1, 0}^3 (C2, instead of the paper's C0
 //   max{v^2 - v_m^2, 0}). GCOPTER's smoothed L1 (mu = 1e-2) was tried first: it is an almost exact
 //   penalty, and its stiffness made L-BFGS crawl (200 iterations without straightening a path);
@@ -28,9 +27,9 @@
 //   the sample point p_i(t_k), §10.14), using the map's terrain_cost and its gradient;
 //   ||p_dot|| is smoothed as sqrt(||v||^2 + eps^2) so a start from rest has a finite gradient.
 // - Durations T = T(tau) through GCOPTER's C2 rational map (minco.hpp), so they stay positive.
-// - J_o is zero at distance >= d_c from surfaces, and the optimum sits slightly inside d_c
-//   (cubic penalty against the time term), so `clearance` must exceed the map's inflation
-//   radius (robot radius + safety margin used by in_collision) by a buffer, e.g. 0.2 m.
+// - d_c = map.inflation_radius() + clearance_margin: J_o is zero beyond d_c and the optimum sits
+//   slightly inside it (cubic penalty against the time term; 0.03–0.07 m in the tests), so the
+//   margin keeps the result outside the inflated obstacles that in_collision checks.
 // - A start or goal state beyond the limits is rejected (kInvalidInput): it cannot be repaired.
 // After the solve the result is sampled every check_dt: if it collides (map.in_collision) or
 // breaks a limit by more than limit_tolerance, the offending weight is multiplied by
@@ -49,19 +48,19 @@ namespace ptnav {
 // Tunables of optimize_trajectory(). Sources: GCOPTER global_planning.yaml and gcopter.hpp
 // (WeightT 20, ChiVec 1e4, IntegralIntervs 16, SmoothingEps 1e-2, RelCostTol 1e-5, past 3),
 // EGO-Planner advanced_param.xml (dist0 0.5 m, max_iter 200, mem 16, 3 restarts with x2) as
-// recorded in shared/research/planning-anchors.md §2–3, and the A1 forward speed limit
-// (core/control/reactive_params.hpp). Set the limits to the kinodynamic A*'s.
+// recorded in shared/research/planning-anchors.md §2–3, and PlanningLimits (planning_limits.hpp)
+// for v/a/j. The caller should copy its PlanningLimits into max_vel/max_acc/max_jerk.
 struct TrajectoryOptimizerParams {
   double weight_time{20.0};        // lambda_t, per second of total time (GCOPTER WeightT)
   double weight_obstacle{1e4};     // lambda_o, on int penalty dt [1/(m^3 s)] (GCOPTER ChiVec scale)
   double weight_dynamics{1e4};     // lambda_d, on int (relative violation)^3 dt (GCOPTER ChiVec scale)
   double weight_terrain{20.0};     // lambda_h, per metre travelled at h = 1 (calibrate on the bridges, §10.16)
   double weight_energy{1.0};       // lambda_e, on int ||jerk||^2 dt (GCOPTER's implicit 1)
-  double clearance{0.5};           // d_c: wanted distance to obstacle surfaces [m] (EGO dist0); > the map's inflation
+  double clearance_margin{0.2};    // d_c = map.inflation_radius() + this [m] (EGO dist0 0.5 = 0.3 inflation + 0.2)
   double max_vel{1.0};             // v_max per axis (or norm) [m/s] (A1 vx_max)
   double max_acc{1.0};             // a_max [m/s^2]
-  double max_jerk{4.0};            // j_max [m/s^3] (EGO max_jerk)
-  bool per_axis_limits{true};      // box limits like the A*; false = limits on the norm
+  double max_jerk{2.0};            // j_max [m/s^3] (planning_limits.hpp; EGO uses 4 for a quadrotor)
+  bool per_axis_limits{false};     // false = limits on the norm (as the A*); true = per-axis box
   int samples_per_piece{16};       // N_t: trapezoid intervals per piece (GCOPTER IntegralIntervs)
   int memory_size{16};             // L-BFGS pairs (EGO 16; GCOPTER 256)
   int max_iterations{200};         // L-BFGS iterations per solve (EGO max_iter, §9.3)

@@ -59,7 +59,7 @@ TEST(AppConfig, OptimizerDefaultsAreTheStructsAndBadValuesNameTheKey) {
   const AppConfig c = parse_app_config("planner:\n  optimizer: {max_vel: 0.8}\n", "c.yaml");
   EXPECT_EQ(c.planner.optimizer.max_vel, 0.8);
   EXPECT_EQ(c.planner.optimizer.weight_time, 20.0);
-  expect_error("planner:\n  optimizer:\n    clearance: -1\n", 3, "planner.optimizer.clearance", "must be positive");
+  expect_error("planner:\n  optimizer:\n    clearance_margin: -1\n", 3, "planner.optimizer.clearance_margin", "must be >= 0");
 }
 
 TEST(AppConfig, MissingFileIsAnError) {
@@ -78,8 +78,8 @@ TEST(AppConfig, OverridesSetOneKeyOrFailClearly) {
   AppConfig o;  // fresh: a rejected override above leaves its value behind in c
   apply_override(&o, "planner.optimizer.weight_time=5");
   EXPECT_EQ(o.planner.optimizer.weight_time, 5.0);
-  apply_override(&o, "planner.optimizer.per_axis_limits=false");
-  EXPECT_FALSE(o.planner.optimizer.per_axis_limits);
+  apply_override(&o, "planner.optimizer.per_axis_limits=true");
+  EXPECT_TRUE(o.planner.optimizer.per_axis_limits);
   EXPECT_THROW(apply_override(&o, "planner.optimizer.check_dt=0.2"), LoadError);
   EXPECT_THROW(apply_override(&c, "novalue"), LoadError);
 }

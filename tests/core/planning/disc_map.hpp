@@ -38,6 +38,7 @@ class DiscMap final : public PlanningMap {
   Eigen::Vector2d min_corner() const override { return lo; }
   Eigen::Vector2d max_corner() const override { return hi; }
   double resolution() const override { return 0.1; }
+  double inflation_radius() const override { return inflation; }
 
   bool in_collision(const Eigen::Vector2d& p) const override {
     if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) return true;

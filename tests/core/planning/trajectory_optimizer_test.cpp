@@ -197,14 +197,15 @@ TEST(OptimizeTrajectory, TerrainTermDetoursAroundAHighCostPatch) {
   };
   EXPECT_LT(y_at_x5(b.trajectory), -0.4);
   EXPECT_NEAR(y_at_x5(a.trajectory), 0.0, 0.05);
-  // The detour costs little time (with per-axis limits a sideways detour is nearly free).
+  // The detour costs little time.
   EXPECT_LT(b.trajectory.duration(), 1.3 * a.trajectory.duration());
 }
 
 TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) {
   DiscMap map;
   map.discs = {{{5.0, 0.0}, 1.0}};
-  // Hugging the disc; with norm limits straightening pays, so a weak J_o lets the path cut in.
+  // Hugging the disc; with norm limits (the default) straightening pays, so a weak J_o lets the
+  // path cut in.
   const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {5, -1.6}, {10, 0}}, 0.5));
   // A collision weight far too small even after 3 doublings: the result cuts through and says so.
   TrajectoryOptimizerParams weak;
