@@ -41,13 +41,6 @@ add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(cli_test app/cli_test.cpp LABEL integration)
 set_tests_properties(cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
-# The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
-set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test)
-add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
-foreach(t ${PTNAV_ASAN_TESTS})
-  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
-endforeach()
-
 # High-level planner (issue 5): maps, kinodynamic A*, local target, OMPL baselines, facade.
 add_ptnav_test(kinodynamic_astar_test core/planning/kinodynamic_astar_test.cpp LIBS ptnav_core TIMEOUT 300)
 add_ptnav_test(obvp_test core/planning/obvp_test.cpp LIBS ptnav_core)
@@ -55,3 +48,15 @@ add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav
 add_ptnav_test(elevation_map_test core/mapping/elevation_map_test.cpp LIBS ptnav_core)
 add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LIBS ptnav_core)
 add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
+add_ptnav_test(local_target_test core/planning/local_target_test.cpp LIBS ptnav_core)
+add_ptnav_test(plan_command_test app/plan_command_test.cpp LABEL integration)
+set_tests_properties(plan_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+
+# The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
+set(PTNAV_ASAN_TESTS scenario_test scenario_io_test app_config_test
+  occupancy_map_test elevation_map_test grid_planning_map_test obvp_test local_target_test)
+add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
+foreach(t ${PTNAV_ASAN_TESTS})
+  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
+endforeach()
+

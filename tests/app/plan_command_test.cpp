@@ -1,0 +1,74 @@
+// Tests `ptnav plan` (app/commands/plan_command.cpp): the JSON report, and the exit codes and
+// messages for bad starts/goals, an unreachable goal and an unknown planner.
+#include <cstdlib>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_support.hpp"
+
+namespace ptnav::testing {
+namespace {
+
+std::string bin() {
+  const char* b = std::getenv("PTNAV_BIN");
+  return b ? b : "build/release/app/ptnav";
+}
+
+TEST(PlanCommand, WritesTheReportForTheBridge) {
+  const std::string out = "/tmp/ptnav_plan_test_bridge.json";
+  const CommandResult r = run_command(bin() + " plan bridge --json " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["success"].get<bool>());
+  for (const char* key : {"duration", "length", "min_clearance", "max_speed", "max_acceleration", "max_jerk",
+                          "terrain_cost_integral", "limits", "compute_time", "trajectory"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["compute_time"].contains("search_s"));
+  EXPECT_TRUE(j["compute_time"].contains("optimisation_s"));
+  EXPECT_GT(j["terrain_cost_integral"].get<double>(), 0.0);  // it climbs
+  // Rows [t, x, y, vx, vy] every 0.05 s, ending at the goal at rest.
+  const auto& rows = j["trajectory"];
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_NEAR(rows[1][0].get<double>() - rows[0][0].get<double>(), 0.05, 1e-12);
+  const auto& last = rows.back();
+  EXPECT_NEAR(last[0].get<double>(), j["duration"].get<double>(), 1e-9);
+  EXPECT_NEAR(last[1].get<double>(), 6.0, 1e-6);
+  EXPECT_NEAR(last[2].get<double>(), 2.0, 1e-6);
+  EXPECT_LE(j["max_speed"].get<double>(), j["limits"]["v_max"].get<double>() * 1.01);
+}
+
+TEST(PlanCommand, BadInputsExitNonZeroSayingWhy) {
+  struct Case {
+    std::string args;
+    int status;
+    std::string words;
+  };
+  // A closed ring of walls around (5, 5) in a 10 x 10 m room.
+  const std::string ring = "/tmp/ptnav_plan_test_ring.yaml";
+  {
+    std::ofstream f(ring);
+    f << "name: ring\nbounds: {min: [0, 0], max: [10, 10]}\nrobot: {start: [1, 1, 0]}\ngoals: [[5, 5]]\nobstacles:\n"
+         "  - box: {center: [5, 3.5, 0.5], size: [3.2, 0.2, 1.0]}\n  - box: {center: [5, 6.5, 0.5], size: [3.2, 0.2, 1.0]}\n"
+         "  - box: {center: [3.5, 5, 0.5], size: [0.2, 3.2, 1.0]}\n  - box: {center: [6.5, 5, 0.5], size: [0.2, 3.2, 1.0]}\n";
+  }
+  const Case cases[] = {
+      {"indoor --goal 0 -9.9", 2, "goal_in_collision"},
+      {"indoor --goal 30 0", 2, "goal_out_of_bounds"},
+      {"indoor --start -9.95 0", 2, "start_in_collision"},
+      {"indoor --start -8 -8 1.5 0", 2, "start_too_fast"},
+      {ring, 1, "unreachable"},
+      {"indoor --planner astar", 2, "astar"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_command(bin() + " plan " + c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.words), std::string::npos) << c.args << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace ptnav::testing
