@@ -12,6 +12,11 @@ namespace {
 struct Reader {
   MapReader* map;
   template <class T> void field(const char* key, T* value, const char* /*doc*/) { map->read(key, value); }
+  void field(const char* key, ReactiveController* value, const char*) {
+    std::string text = controller_name(*value);
+    map->read(key, &text);
+    if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'");
+  }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
     Reader r{&child};
@@ -27,6 +32,7 @@ struct Writer {
   void field(const char* key, int* v, const char*) { *out << YAML::Key << key << YAML::Value << *v; }
   void field(const char* key, bool* v, const char*) { *out << YAML::Key << key << YAML::Value << (*v ? "true" : "false"); }
   void field(const char* key, std::string* v, const char*) { *out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *v; }
+  void field(const char* key, ReactiveController* v, const char*) { *out << YAML::Key << key << YAML::Value << controller_name(*v); }
   template <class S> void section(const char* key, S* sub) {
     *out << YAML::Key << key << YAML::Value << YAML::BeginMap;
     describe_fields(*this, sub);
@@ -46,6 +52,12 @@ struct Setter {
     MapReader r(node, "--set", join(depth));
     r.read(key, value, true);
     done = true;
+  }
+  void field(const char* key, ReactiveController* value, const char* doc) {
+    if (done || depth + 1 != parts.size() || parts[depth] != key) return;
+    std::string name;
+    field(key, &name, doc);
+    if (!parse_controller(name, value)) throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'");
   }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
@@ -78,7 +90,30 @@ std::string validate(const AppConfig& c) {
   if (!(r.limits.wz_max > 0.0)) return "reactive.limits.wz_max: must be positive";
   if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
-  if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  const TrajectoryOptimizerParams& o = c.planner.optimizer;
+  if (!(o.weight_time >= 0.0)) return "planner.optimizer.weight_time: must be >= 0";
+  if (!(o.weight_obstacle > 0.0)) return "planner.optimizer.weight_obstacle: must be positive";
+  if (!(o.weight_dynamics > 0.0)) return "planner.optimizer.weight_dynamics: must be positive";
+  if (!(o.weight_terrain >= 0.0)) return "planner.optimizer.weight_terrain: must be >= 0";
+  if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
+  if (!(o.clearance > 0.0)) return "planner.optimizer.clearance: must be positive";
+  if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
+  if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
+  if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
+  if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
+  if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
+  if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";
+  if (!(o.rel_cost_tol >= 0.0)) return "planner.optimizer.rel_cost_tol: must be >= 0";
+  if (o.past < 0) return "planner.optimizer.past: must be >= 0";
+  if (o.max_restarts < 0) return "planner.optimizer.max_restarts: must be >= 0";
+  if (!(o.weight_growth >= 1.0)) return "planner.optimizer.weight_growth: must be >= 1";
+  if (!(o.check_dt > 0.0 && o.check_dt <= 0.05)) return "planner.optimizer.check_dt: must be in (0, 0.05] s";
+  if (!(o.limit_tolerance >= 0.0)) return "planner.optimizer.limit_tolerance: must be >= 0";
+  const std::string sim = physics::validate_sim_params(c.sim);
+  if (!sim.empty()) return "sim." + sim;
+  if (!(r.delta_hysteresis >= 0.0 && r.delta_hysteresis <= 1.5707963267948966)) {
+    return "reactive.delta_hysteresis: must be in [0, pi/2]";
+  }
   const MappingParams& m = c.mapping;
   if (!(m.resolution > 0.0 && m.resolution <= 1.0)) return "mapping.resolution: must be in (0, 1] m";
   if (!(m.robot_radius > 0.0)) return "mapping.robot_radius: must be positive";

@@ -7,6 +7,8 @@
 
 #include "app/yaml_io.hpp"
 #include "core/control/reactive_params.hpp"
+#include "core/planning/trajectory_optimizer.hpp"
+#include "physics/sim_params.hpp"
 #include "core/mapping/mapping_params.hpp"
 #include "core/planning/local_target.hpp"
 #include "core/planning/planner.hpp"
@@ -19,6 +21,7 @@ struct AppConfig {
   MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
   PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
   LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
+  physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -43,6 +46,7 @@ template <class V> void describe_fields(V& v, VelocityLimits* p) {
   v.field("wz_max", &p->wz_max, "[rad/s]");
 }
 template <class V> void describe_fields(V& v, ReactiveParams* p) {
+  v.field("controller", &p->controller, "ptc (prescribed-time law (7), then (9)) | clf (the CLF baseline (9))");
   v.section("pt", &p->pt);
   v.section("clf", &p->clf);
   v.field("alpha", &p->alpha, "weight of omega^2 in eq. (6) [m^2]");
@@ -50,6 +54,89 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("control_rate_hz", &p->control_rate_hz, "[Hz]");
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
+}
+template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
+  v.field("weight_time", &p->weight_time, "lambda_t of eq. (13), per second of total time");
+  v.field("weight_obstacle", &p->weight_obstacle, "lambda_o of eq. (13), on the sampled collision penalty [1/(m^3 s)]");
+  v.field("weight_dynamics", &p->weight_dynamics, "lambda_d of eq. (13), on the cubic relative v/a/j excess");
+  v.field("weight_terrain", &p->weight_terrain, "lambda_h of eq. (13), per metre travelled at terrain cost 1");
+  v.field("weight_energy", &p->weight_energy, "lambda_e, on the jerk energy [s^5/m^2]");
+  v.field("clearance", &p->clearance, "d_c: wanted distance to obstacle surfaces, above the map inflation [m]");
+  v.field("max_vel", &p->max_vel, "velocity limit, per axis or on the norm [m/s]");
+  v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
+  v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
+  v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
+  v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");
+  v.field("memory_size", &p->memory_size, "L-BFGS correction pairs");
+  v.field("max_iterations", &p->max_iterations, "L-BFGS iterations per solve");
+  v.field("rel_cost_tol", &p->rel_cost_tol, "L-BFGS relative cost decrease test");
+  v.field("past", &p->past, "L-BFGS iterations spanned by the decrease test");
+  v.field("max_restarts", &p->max_restarts, "re-solves with raised weights after a failed post-check");
+  v.field("weight_growth", &p->weight_growth, "weight factor per re-solve");
+  v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
+  v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
+}
+template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
+  v.field("step_s", &p->step_s, "fixed physics step [s]");
+  v.field("solver_iterations", &p->solver_iterations, "constraint solver iterations per step");
+  v.field("friction", &p->friction, "friction coefficient of the world (effective foot friction)");
+  v.field("restitution", &p->restitution, "restitution of the world");
+  v.field("gravity", &p->gravity, "[m/s^2]");
+  v.field("fallen_tilt_rad", &p->fallen_tilt_rad, "fallen when |roll| or |pitch| exceeds this [rad]");
+}
+template <class V> void describe_fields(V& v, physics::CommandLimits* p) {
+  v.field("vx_max", &p->vx_max, "|v_x| limit [m/s]");
+  v.field("vy_max", &p->vy_max, "|v_y| limit [m/s]");
+  v.field("wz_max", &p->wz_max, "|omega_z| limit [rad/s]");
+  v.field("accel_max", &p->accel_max, "reference ramp [m/s^2]");
+  v.field("yaw_accel_max", &p->yaw_accel_max, "reference ramp [rad/s^2]");
+}
+template <class V> void describe_fields(V& v, physics::GaitParams* p) {
+  v.field("body_height", &p->body_height, "trunk height above the feet [m]");
+  v.field("stand_up_speed", &p->stand_up_speed, "height reference rate when standing up [m/s]");
+  v.field("period_s", &p->period_s, "trot period [s]");
+  v.field("duty", &p->duty, "stance fraction");
+  v.field("swing_height", &p->swing_height, "foot lift [m]");
+  v.field("raibert_gain", &p->raibert_gain, "foot placement velocity feedback [s]");
+  v.field("mu", &p->mu, "friction coefficient assumed by the force distribution");
+  v.field("kp_xy", &p->kp_xy, "[1/s^2]");
+  v.field("kd_xy", &p->kd_xy, "[1/s]");
+  v.field("kp_z", &p->kp_z, "[1/s^2]");
+  v.field("kd_z", &p->kd_z, "[1/s]");
+  v.field("kp_rot", &p->kp_rot, "[1/s^2]");
+  v.field("kd_rot", &p->kd_rot, "[1/s]");
+  v.field("kp_swing", &p->kp_swing, "swing foot stiffness [N/m]");
+  v.field("kd_swing", &p->kd_swing, "swing foot damping [N s/m]");
+  v.field("torque_max", &p->torque_max, "motor torque limit [N m]");
+  v.field("joint_speed_max", &p->joint_speed_max, "motor speed limit [rad/s]");
+}
+template <class V> void describe_fields(V& v, physics::LidarParams* p) {
+  v.field("enabled", &p->enabled, "simulate the LiDAR");
+  v.field("beams", &p->beams, "vertical channels");
+  v.field("fov_up_deg", &p->fov_up_deg, "highest beam elevation [deg]");
+  v.field("fov_down_deg", &p->fov_down_deg, "lowest beam elevation [deg]");
+  v.field("samples_per_rev", &p->samples_per_rev, "azimuth samples per revolution");
+  v.field("rate_hz", &p->rate_hz, "revolutions per second [Hz]");
+  v.field("range_min", &p->range_min, "[m]");
+  v.field("range_max", &p->range_max, "[m]");
+  v.field("mount_x", &p->mount_x, "sensor origin in the trunk frame [m]");
+  v.field("mount_y", &p->mount_y, "[m]");
+  v.field("mount_z", &p->mount_z, "[m]");
+}
+template <class V> void describe_fields(V& v, physics::NoiseParams* p) {
+  v.field("enabled", &p->enabled, "add noise to the reported base estimate");
+  v.field("position_stddev", &p->position_stddev, "[m]");
+  v.field("yaw_stddev", &p->yaw_stddev, "[rad]");
+  v.field("velocity_stddev", &p->velocity_stddev, "[m/s, rad/s]");
+  v.field("drift_stddev", &p->drift_stddev, "random-walk drift [m/sqrt(s)]");
+}
+template <class V> void describe_fields(V& v, physics::SimParams* p) {
+  v.section("physics", &p->physics);
+  v.section("limits", &p->limits);
+  v.section("gait", &p->gait);
+  v.section("lidar", &p->lidar);
+  v.section("noise", &p->noise);
+  v.field("start_crouched", &p->start_crouched, "spawn crouched and stand up");
 }
 template <class V> void describe_fields(V& v, MappingParams* p) {
   v.field("resolution", &p->resolution, "grid / voxel size [m]");
@@ -95,6 +182,7 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.section("limits", &p->limits);
   v.section("astar", &p->astar);
   v.section("ompl", &p->ompl);
+  v.section("optimizer", &p->optimizer);
   v.field("optimise", &p->optimise, "run the spatiotemporal optimisation after the search");
   v.field("budget_s", &p->budget_s, "default time budget per plan [s]");
   v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
@@ -113,6 +201,7 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("mapping", &c->mapping);
   v.section("planner", &c->planner);
   v.section("local_target", &c->local_target);
+  v.section("sim", &c->sim);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

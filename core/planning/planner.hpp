@@ -22,6 +22,7 @@
 #include "core/planning/planning_limits.hpp"
 #include "core/planning/planning_map.hpp"
 #include "core/planning/trajectory.hpp"
+#include "core/planning/trajectory_optimizer.hpp"
 
 namespace ptnav {
 
@@ -35,6 +36,7 @@ struct PlannerParams {
   PlanningLimits limits;            // v/a/j limits shared by all planners
   KinodynamicAstarParams astar;     // search
   OmplParams ompl;                  // baselines
+  TrajectoryOptimizerParams optimizer;  // spatiotemporal optimisation, Section III-C-2
   bool optimise{true};              // run the spatiotemporal optimisation after the search
   double budget_s{1.0};             // default time budget per plan [s]
   double check_dt{0.01};            // final collision re-check spacing [s]
