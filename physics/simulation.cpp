@@ -75,6 +75,7 @@ struct Simulation::Impl {
   std::unique_ptr<btDbvtBroadphase> ray_broadphase;
   std::unique_ptr<btCollisionWorld> ray_world;
   std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
+  double ray_z_max{0.0};  // nothing of the world lies above this height [m]: rays are cut there
   std::unique_ptr<btMultiBody> robot;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> joint_limits;
@@ -165,6 +166,11 @@ struct Simulation::Impl {
     twin->setUserIndex(kind);
     twin->setUserIndex2(index);
     ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
+    if (!shape->isInfinite()) {
+      btVector3 lo, hi;
+      twin->getCollisionShape()->getAabb(X, lo, hi);
+      ray_z_max = std::max(ray_z_max, static_cast<double>(hi.z()));
+    }
     ray_objects.push_back(std::move(twin));
     motion_states.push_back(std::make_unique<btDefaultMotionState>(X));
     btRigidBody::btRigidBodyConstructionInfo info(0.0f, motion_states.back().get(), shape);
@@ -632,7 +638,10 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < ray_dirs.size(); ++i) {
       const Eigen::Vector3f d = Rf * ray_dirs[i];
       const Eigen::Vector3f a = o + d * static_cast<float>(lp.range_min);
-      const Eigen::Vector3f b = o + d * static_cast<float>(lp.range_max);
+      // A rising ray meets nothing above ray_z_max: cut it there (the result is the same, the cast cheaper).
+      double reach = lp.range_max;
+      if (d.z() > 1e-6f) reach = std::clamp((ray_z_max + 0.01 - o.z()) / d.z(), lp.range_min, lp.range_max);
+      const Eigen::Vector3f b = o + d * static_cast<float>(reach);
       const double r = ray(btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()));
       if (std::isfinite(r)) {
         const double range = r + lp.range_min;
