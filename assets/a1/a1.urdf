@@ -13,7 +13,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/trunk.obj"/></geometry>
+      <geometry><mesh filename="meshes/trunk.stl"/></geometry>
       <material name="silver"/>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
-      <geometry><mesh filename="meshes/hip.obj"/></geometry>
+      <geometry><mesh filename="meshes/hip.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -59,7 +59,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/thigh.obj"/></geometry>
+      <geometry><mesh filename="meshes/thigh.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -82,7 +82,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/calf.obj"/></geometry>
+      <geometry><mesh filename="meshes/calf.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -103,7 +103,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/foot.obj"/></geometry>
+      <geometry><mesh filename="meshes/foot.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -126,7 +126,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
-      <geometry><mesh filename="meshes/hip.obj"/></geometry>
+      <geometry><mesh filename="meshes/hip.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -149,7 +149,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/thigh.obj"/></geometry>
+      <geometry><mesh filename="meshes/thigh.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -172,7 +172,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/calf.obj"/></geometry>
+      <geometry><mesh filename="meshes/calf.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -193,7 +193,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/foot.obj"/></geometry>
+      <geometry><mesh filename="meshes/foot.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -216,7 +216,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
-      <geometry><mesh filename="meshes/hip.obj"/></geometry>
+      <geometry><mesh filename="meshes/hip.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -239,7 +239,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/thigh.obj"/></geometry>
+      <geometry><mesh filename="meshes/thigh.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -262,7 +262,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/calf.obj"/></geometry>
+      <geometry><mesh filename="meshes/calf.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -283,7 +283,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/foot.obj"/></geometry>
+      <geometry><mesh filename="meshes/foot.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -306,7 +306,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
-      <geometry><mesh filename="meshes/hip.obj"/></geometry>
+      <geometry><mesh filename="meshes/hip.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -329,7 +329,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/thigh.obj"/></geometry>
+      <geometry><mesh filename="meshes/thigh.stl"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -352,7 +352,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/calf.obj"/></geometry>
+      <geometry><mesh filename="meshes/calf.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
@@ -373,7 +373,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="meshes/foot.obj"/></geometry>
+      <geometry><mesh filename="meshes/foot.stl"/></geometry>
       <material name="black"/>
     </visual>
     <collision>
