@@ -1,4 +1,5 @@
 #pragma once
+#include <string_view>
 // Tunables of the reactive planner (Section III-B of the paper). Defaults are the paper's
 // (Section IV-A: T = 4 s, k_r = k_delta = 0.01, alpha = m = k_r1 = k_r2 = k_delta1 = k_delta2 = 1).
 // Velocity limits are the A1's (../shared/a1/A1-FACTS.md §1.7, §2.4): Unitree's reference
@@ -6,6 +7,22 @@
 // our simulated trot tracks 1.0 m/s forward, 0.4 m/s sideways and 1.0 rad/s, which we adopt.
 
 namespace ptnav {
+
+// Which law drives the robot to its local target.
+enum class ReactiveController {
+  kPtc,  // prescribed-time law (7) on [t0, t0 + T), then the extension (9) (the paper's method)
+  kClf,  // the CLF law (9) from the start (the paper's baseline, Section IV-A)
+};
+
+// "ptc" or "clf" (the YAML and CLI spelling).
+inline const char* controller_name(ReactiveController c) { return c == ReactiveController::kClf ? "clf" : "ptc"; }
+// Parses "ptc" / "clf"; false (and *out untouched) for anything else.
+inline bool parse_controller(std::string_view text, ReactiveController* out) {
+  if (text == "ptc") *out = ReactiveController::kPtc;
+  else if (text == "clf") *out = ReactiveController::kClf;
+  else return false;
+  return true;
+}
 
 // Gains of the prescribed-time law, eq. (7).
 struct PtLawParams {
@@ -36,13 +53,19 @@ struct VelocityLimits {
 
 // Everything the reactive planner needs.
 struct ReactiveParams {
+  ReactiveController controller{ReactiveController::kPtc};  // ptc | clf
   PtLawParams pt;                 // eq. (7)
   ClfLawParams clf;               // eq. (9)
   double alpha{1.0};              // weight of omega^2 in Proposition 1, eq. (6) [m^2]
   VelocityLimits limits;          // command saturation
   double control_rate_hz{500.0};  // rate of the discrete control loop [Hz]
-  double r_stop{0.03};            // below this distance translation stops and delta is frozen [m]
-  double delta_hysteresis{0.1};   // near delta = ±pi keep the previous side within this band [rad]
+  // Below r_stop the robot stops (zero command, delta control frozen: delta is undefined at r = 0
+  // and its noise grows like sigma_p / r); it resumes above 2 r_stop. A few cm on the robot; the
+  // numerical study uses <= 1e-4 m so that its r(T) < 1e-3 m checks mean something.
+  double r_stop{0.03};            // [m]
+  // Near delta = ±pi, (7b) flips sign with the wrap. Within this band of ±pi the controller keeps
+  // the side it came from (uses the unwrapped delta, up to pi + band) [rad].
+  double delta_hysteresis{0.1};
   bool operator==(const ReactiveParams&) const = default;
 };
 
