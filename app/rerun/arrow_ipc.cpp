@@ -128,19 +128,18 @@ void finish_message(Builder* fbb, std::uint8_t header_type, flatbuffers::Offset<
   std::memcpy(out->data() + at + 8, fbb->GetBufferPointer(), size);
 }
 
-// Body writer: nodes, buffers and the body bytes of one record batch.
+// Body layout of one record batch: nodes, buffers (offsets into the body) and where each
+// buffer's bytes are, so that the body can be copied once, straight into the output.
 struct BodyWriter {
   std::vector<FbPair> nodes;
   std::vector<FbPair> buffers;
-  std::vector<std::uint8_t> body;
+  std::vector<std::pair<const std::uint8_t*, std::size_t>> sources;  // per buffer
+  std::size_t size{0};                                                 // body length so far
 
   void add_buffer(const void* data, std::size_t n) {
-    const std::size_t at = body.size();
-    buffers.push_back({static_cast<std::int64_t>(at), static_cast<std::int64_t>(n)});
-    if (n == 0) return;
-    const std::size_t padded = (n + 7) & ~std::size_t{7};
-    body.resize(at + padded, 0);
-    std::memcpy(body.data() + at, data, n);
+    buffers.push_back({static_cast<std::int64_t>(size), static_cast<std::int64_t>(n)});
+    sources.emplace_back(static_cast<const std::uint8_t*>(data), n);
+    size += (n + 7) & ~std::size_t{7};  // every buffer starts 8-byte aligned
   }
   void add_array(const ArrowType& t, const ArrowArray& a) {
     nodes.push_back({a.length, a.null_count});
@@ -163,6 +162,16 @@ struct BodyWriter {
         for (std::size_t i = 0; i < t.children.size(); ++i) add_array(t.children[i].type, a.children[i]);
         break;
       default: add_buffer(a.values.data(), a.values.size()); break;
+    }
+  }
+  // Appends the body (buffers, zero padding) to *out.
+  void write(std::vector<std::uint8_t>* out) const {
+    const std::size_t at = out->size();
+    out->resize(at + size, 0);
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+      if (sources[i].second > 0) {
+        std::memcpy(out->data() + at + static_cast<std::size_t>(buffers[i].a), sources[i].first, sources[i].second);
+      }
     }
   }
 };
@@ -267,9 +276,10 @@ void write_ipc_stream(const ArrowRecordBatch& batch, std::vector<std::uint8_t>* 
     fbb.AddOffset(slot(1), nodes);
     fbb.AddOffset(slot(2), buffers);
     finish_message(&fbb, kHeaderRecordBatch, flatbuffers::Offset<void>(fbb.EndTable(start)),
-                   static_cast<std::int64_t>(body.body.size()), out);
+                   static_cast<std::int64_t>(body.size), out);
   }
-  out->insert(out->end(), body.body.begin(), body.body.end());
+  out->reserve(out->size() + body.size + 8);
+  body.write(out);
   // 3. End of stream.
   static constexpr std::uint8_t kEos[8] = {0xFF, 0xFF, 0xFF, 0xFF, 0, 0, 0, 0};
   out->insert(out->end(), kEos, kEos + 8);

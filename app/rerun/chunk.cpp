@@ -107,6 +107,11 @@ void ChunkBuilder::add_row(const Tuid& row_id, const std::vector<std::int64_t>& 
 }
 
 ArrowRecordBatch ChunkBuilder::build(const Tuid& chunk_id) const {
+  ChunkBuilder copy = *this;
+  return copy.take(chunk_id);
+}
+
+ArrowRecordBatch ChunkBuilder::take(const Tuid& chunk_id) {
   ArrowRecordBatch rb;
   rb.num_rows = num_rows();
   rb.schema_metadata = {{"rerun:entity_path", entity_path_},
@@ -145,14 +150,14 @@ ArrowRecordBatch ChunkBuilder::build(const Tuid& chunk_id) const {
     rb.columns.push_back(std::move(a));
   }
   // Component columns: List<inner>, outer child "item" nullable (RRD-FORMAT.md §6.4).
-  for (const Column& c : columns_) {
+  for (Column& c : columns_) {
     ArrowField inner{"item", true, *c.type, {}};
     ArrowField f{c.descriptor->component, true, ArrowType{ArrowKind::kList, 0, {std::move(inner)}},
                  {{"rerun:archetype", c.descriptor->archetype},
                   {"rerun:component", c.descriptor->component},
                   {"rerun:component_type", c.descriptor->component_type},
                   {"rerun:kind", "data"}}};
-    ArrowArray a = c.list;
+    ArrowArray a = std::move(c.list);
     if (a.null_count == 0) a.validity.clear();
     if (c.type->kind == ArrowKind::kUtf8 || c.type->kind == ArrowKind::kList) {
       if (a.children[0].offsets.empty()) a.children[0].offsets.push_back(0);
@@ -160,6 +165,10 @@ ArrowRecordBatch ChunkBuilder::build(const Tuid& chunk_id) const {
     rb.fields.push_back(std::move(f));
     rb.columns.push_back(std::move(a));
   }
+  columns_.clear();
+  row_ids_.clear();
+  for (auto& t : times_) t.clear();
+  approx_bytes_ = 0;
   return rb;
 }
 

@@ -83,6 +83,8 @@ class ChunkBuilder {
 
   // Builds the record batch (schema + columns) of the chunk with id `chunk_id`.
   ArrowRecordBatch build(const Tuid& chunk_id) const;
+  // Same, moving the accumulated columns out (the builder is empty afterwards): no copy.
+  ArrowRecordBatch take(const Tuid& chunk_id);
 
  private:
   struct Column {

@@ -140,7 +140,7 @@ void RecordingStream::send(const EncodedMessage& m) {
 
 void RecordingStream::flush_pending(Pending* p) {
   if (p->builder.num_rows() == 0) return;
-  send(encode_chunk(store_, p->builder, ids_.next(), options_.lz4));
+  send(encode_chunk_consuming(store_, &p->builder, ids_.next(), options_.lz4));
   ++stats_.chunks;
 }
 

@@ -56,35 +56,68 @@ EncodedMessage encode_set_store_info(const StoreId& store, const Tuid& row_id) {
 
 EncodedMessage encode_arrow_msg(const StoreId& store, const Tuid& chunk_id, bool is_static,
                                 std::span<const std::uint8_t> ipc, bool lz4) {
-  ptnav::rrd::ArrowMsg msg;
-  set_store_id(store, msg.mutable_store_id());
-  msg.set_uncompressed_size(ipc.size());
-  msg.set_encoding(ptnav::rrd::ENCODING_ARROW_IPC);
+  // Fields 1-4 and 6-7 are encoded by libprotobuf; field 5 (the payload, by far the largest) is
+  // appended between them by hand (tag 0x2a, varint length, bytes), so it is copied only once.
+  ptnav::rrd::ArrowMsg head;
+  set_store_id(store, head.mutable_store_id());
+  head.set_compression(lz4 ? ptnav::rrd::COMPRESSION_LZ4 : ptnav::rrd::COMPRESSION_NONE);
+  head.set_uncompressed_size(ipc.size());
+  head.set_encoding(ptnav::rrd::ENCODING_ARROW_IPC);
+  ptnav::rrd::ArrowMsg tail;
+  set_tuid(chunk_id, tail.mutable_chunk_id());
+  tail.set_is_static(is_static);
+
+  std::string compressed;
+  std::span<const std::uint8_t> payload = ipc;
   if (lz4) {
     // One raw LZ4 block, no frame (RRD-FORMAT.md §4.3).
     const int bound = LZ4_compressBound(static_cast<int>(ipc.size()));
-    std::string out(static_cast<std::size_t>(bound), '\0');
-    const int n = LZ4_compress_default(reinterpret_cast<const char*>(ipc.data()), out.data(),
+    compressed.resize(static_cast<std::size_t>(bound));
+    const int n = LZ4_compress_default(reinterpret_cast<const char*>(ipc.data()), compressed.data(),
                                        static_cast<int>(ipc.size()), bound);
     if (n <= 0) throw std::runtime_error("rrd: LZ4 compression failed");
-    out.resize(static_cast<std::size_t>(n));
-    msg.set_compression(ptnav::rrd::COMPRESSION_LZ4);
-    msg.set_payload(std::move(out));
-  } else {
-    msg.set_compression(ptnav::rrd::COMPRESSION_NONE);
-    msg.set_payload(reinterpret_cast<const char*>(ipc.data()), ipc.size());
+    payload = {reinterpret_cast<const std::uint8_t*>(compressed.data()), static_cast<std::size_t>(n)};
   }
-  set_tuid(chunk_id, msg.mutable_chunk_id());
-  msg.set_is_static(is_static);
-  const Retention r = (is_static || store.kind == StoreKind::kBlueprint) ? Retention::kAlways : Retention::kHistory;
-  return frame(MessageKind::kArrowMsg, r, msg);
+  std::uint8_t tag_len[11];
+  std::size_t tl = 0;
+  tag_len[tl++] = 0x2a;  // field 5, length-delimited
+  for (std::uint64_t v = payload.size();; v >>= 7) {
+    tag_len[tl++] = static_cast<std::uint8_t>((v & 0x7F) | (v >= 0x80 ? 0x80 : 0));
+    if (v < 0x80) break;
+  }
+  const std::size_t n_head = head.ByteSizeLong();
+  const std::size_t n_tail = tail.ByteSizeLong();
+  const std::size_t n = n_head + tl + payload.size() + n_tail;
+
+  EncodedMessage m;
+  m.kind = MessageKind::kArrowMsg;
+  m.retention = (is_static || store.kind == StoreKind::kBlueprint) ? Retention::kAlways : Retention::kHistory;
+  m.bytes.resize(16 + n);
+  std::uint8_t* p = m.bytes.data();
+  put_le64(static_cast<std::uint64_t>(MessageKind::kArrowMsg), p);
+  put_le64(n, p + 8);
+  p += 16;
+  if (!head.SerializeToArray(p, static_cast<int>(n_head))) throw std::runtime_error("rrd: protobuf serialisation failed");
+  p += n_head;
+  std::memcpy(p, tag_len, tl);
+  p += tl;
+  if (!payload.empty()) std::memcpy(p, payload.data(), payload.size());
+  p += payload.size();
+  if (!tail.SerializeToArray(p, static_cast<int>(n_tail))) throw std::runtime_error("rrd: protobuf serialisation failed");
+  return m;
 }
 
 EncodedMessage encode_chunk(const StoreId& store, const ChunkBuilder& chunk, const Tuid& chunk_id, bool lz4) {
+  ChunkBuilder copy = chunk;
+  return encode_chunk_consuming(store, &copy, chunk_id, lz4);
+}
+
+EncodedMessage encode_chunk_consuming(const StoreId& store, ChunkBuilder* chunk, const Tuid& chunk_id, bool lz4) {
+  const bool is_static = chunk->is_static();
   std::vector<std::uint8_t> ipc;
-  ipc.reserve(chunk.approx_bytes() + 2048);
-  write_ipc_stream(chunk.build(chunk_id), &ipc);
-  return encode_arrow_msg(store, chunk_id, chunk.is_static(), ipc, lz4);
+  ipc.reserve(chunk->approx_bytes() + 4096);
+  write_ipc_stream(chunk->take(chunk_id), &ipc);
+  return encode_arrow_msg(store, chunk_id, is_static, ipc, lz4);
 }
 
 EncodedMessage encode_blueprint_activation(const StoreId& blueprint) {

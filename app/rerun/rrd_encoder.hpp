@@ -54,6 +54,8 @@ EncodedMessage encode_arrow_msg(const StoreId& store, const Tuid& chunk_id, bool
 
 // Encodes `chunk` (Arrow IPC) and wraps it in an ArrowMsg.
 EncodedMessage encode_chunk(const StoreId& store, const ChunkBuilder& chunk, const Tuid& chunk_id, bool lz4);
+// Same, consuming the chunk's data (no copy of the columns); `chunk` is empty afterwards.
+EncodedMessage encode_chunk_consuming(const StoreId& store, ChunkBuilder* chunk, const Tuid& chunk_id, bool lz4);
 
 // BlueprintActivationCommand making `blueprint` active and default.
 EncodedMessage encode_blueprint_activation(const StoreId& blueprint);
