@@ -18,6 +18,10 @@ target_sources(ptnav_app PRIVATE
   cli.cpp
   commands/config_command.cpp
   commands/scenario_command.cpp
+  commands/walk_command.cpp
+  commands/study_command.cpp
+  study_output.cpp
+  commands/plan_command.cpp
   commands/view_command.cpp
   commands/rrd_demo_command.cpp
   rerun/arrow_ipc.cpp

@@ -63,6 +63,9 @@ int run_cli(int argc, char** argv) {
 
   add_config_command(&app, &ctx);
   add_scenario_command(&app, &ctx);
+  add_walk_command(&app, &ctx);
+  add_study_command(&app, &ctx);
+  add_plan_command(&app, &ctx);
   add_view_command(&app, &ctx);
   add_rrd_demo_command(&app, &ctx);
 

@@ -39,6 +39,9 @@ struct CliContext {
 // Registration hooks, one per subcommand file.
 void add_config_command(CLI::App* app, CliContext* ctx);
 void add_scenario_command(CLI::App* app, CliContext* ctx);
+void add_walk_command(CLI::App* app, CliContext* ctx);
+void add_study_command(CLI::App* app, CliContext* ctx);
+void add_plan_command(CLI::App* app, CliContext* ctx);
 void add_view_command(CLI::App* app, CliContext* ctx);
 void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 
