@@ -21,6 +21,7 @@ target_sources(ptnav_app PRIVATE
   commands/walk_command.cpp
   commands/study_command.cpp
   study_output.cpp
+  study_rerun.cpp
   commands/plan_command.cpp
   commands/view_command.cpp
   commands/rrd_demo_command.cpp

@@ -8,7 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli.hpp"
+#include "app/rerun/sink_options.hpp"
 #include "app/study_output.hpp"
+#include "app/study_rerun.hpp"
 #include "core/control/ptc_study.hpp"
 
 namespace ptnav::app {
@@ -45,9 +47,13 @@ void add_study_command(CLI::App* app, CliContext* ctx) {
       ->capture_default_str();
   ptc->add_flag("--no-plots", no_plots, "write summary.json and the CSVs only");
   ptc->add_option("--gnuplot", gnuplot, "gnuplot program")->capture_default_str();
+  static rerun::SinkOptions sinks;
+  rerun::add_sink_options(ptc, &sinks);
   ptc->callback([ctx] {
     guarded(ctx, [ctx] {
       const ReactiveParams& base = ctx->config().reactive;
+      // Open the viewer outputs first: a bad --rrd path or a busy port fails before the work.
+      auto session = rerun::RecordingSession::open(sinks, "study-ptc");
       const Fig4aControllers which = controller == "both"  ? Fig4aControllers::kBoth
                                      : controller == "clf" ? Fig4aControllers::kClf
                                                            : Fig4aControllers::kPtc;
@@ -62,6 +68,10 @@ void add_study_command(CLI::App* app, CliContext* ctx) {
       for (const StudyRun& run : study.fig4a) log_run(run);
       log_run(study.fig4bc_ptc);
       log_run(study.fig4bc_clf);
+      if (session) {
+        log_ptc_study(&session->rec(), study);
+        session->rec().flush();
+      }
 
       try {
         write_study_data(study, out_dir);
@@ -70,13 +80,17 @@ void add_study_command(CLI::App* app, CliContext* ctx) {
         return static_cast<int>(kExitIoError);
       }
       spdlog::info("wrote {}/summary.json and {} CSV files", out_dir, study.fig4a.size() + 2);
-      if (no_plots) return static_cast<int>(kExitOk);
+      if (no_plots) {
+        if (session) session->finish();
+        return static_cast<int>(kExitOk);
+      }
       const PlotResult plots = plot_study(study, out_dir, gnuplot);
       if (plots.status != PlotStatus::kOk) {
         spdlog::error("{}", plots.detail);
         return static_cast<int>(kExitFailure);
       }
       spdlog::info("wrote {0}/fig4a.png, {0}/fig4b.png, {0}/fig4c.png, {0}/fig4_commands.png", out_dir);
+      if (session) session->finish();
       return static_cast<int>(kExitOk);
     });
   });

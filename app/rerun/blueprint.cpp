@@ -62,7 +62,10 @@ std::vector<ChunkBuilder> default_blueprint_chunks(const std::string& seed, Tuid
   const auto right = blueprint_uuid(seed, "right");
   const auto tabs = blueprint_uuid(seed, "tabs");
   const auto v3d = blueprint_uuid(seed, "view-3d");
-  const auto vts = blueprint_uuid(seed, "view-timeseries");
+  const auto signals = blueprint_uuid(seed, "signals");
+  const auto vr = blueprint_uuid(seed, "view-r");
+  const auto vdelta = blueprint_uuid(seed, "view-delta");
+  const auto vcmd = blueprint_uuid(seed, "view-cmd");
   const auto vlog = blueprint_uuid(seed, "view-log");
   const auto vdoc = blueprint_uuid(seed, "view-about");
   auto cpath = [](const auto& u) { return "/container/" + uuid_string(u); };
@@ -81,7 +84,8 @@ std::vector<ChunkBuilder> default_blueprint_chunks(const std::string& seed, Tuid
     out.push_back(bp_chunk(ids, cpath(id), std::move(b)));
   };
   container(root, kHorizontal, {vpath(v3d), cpath(right)}, &kColShares, {0.62f, 0.38f});
-  container(right, kVertical, {vpath(vts), cpath(tabs)}, &kRowShares, {0.6f, 0.4f});
+  container(right, kVertical, {cpath(signals), cpath(tabs)}, &kRowShares, {0.7f, 0.3f});
+  container(signals, kVertical, {vpath(vr), vpath(vdelta), vpath(vcmd)}, nullptr, {});
   container(tabs, kTabs, {vpath(vlog), vpath(vdoc)}, nullptr, {});
   auto view = [&](const std::array<std::uint8_t, 16>& id, const char* cls, const char* name, std::string_view origin) {
     out.push_back(bp_chunk(ids, vpath(id), {make_utf8(kViewClass, one(cls)), make_utf8(kViewName, one(name)),
@@ -89,7 +93,9 @@ std::vector<ChunkBuilder> default_blueprint_chunks(const std::string& seed, Tuid
     out.push_back(bp_chunk(ids, vpath(id) + "/ViewContents", {make_utf8(kViewQuery, one("+ $origin/**"))}));
   };
   view(v3d, "3D", "World", entities::kWorld);
-  view(vts, "TimeSeries", "Signals", entities::kPlots);
+  view(vr, "TimeSeries", "r [m]", entities::kPlotR);
+  view(vdelta, "TimeSeries", "delta [rad]", entities::kPlotDelta);
+  view(vcmd, "TimeSeries", "commands [m/s, rad/s]", entities::kPlotCmd);
   view(vlog, "TextLog", "Log", entities::kLog);
   view(vdoc, "TextDocument", "About", entities::kAbout);
   return out;

@@ -1,6 +1,7 @@
 #pragma once
 // ptnav's default viewer layout as a Rerun blueprint (../shared/rerun/RRD-FORMAT.md §9): the 3D
-// world view on the left; on the right the time series above a text log / about tab pair.
+// world view (/world) on the left; on the right three time-series views (/plots/r,
+// /plots/delta, /plots/cmd) above a text log (/log) / about (/about) tab pair.
 #include <array>
 #include <cstdint>
 #include <string>
