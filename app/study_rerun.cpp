@@ -46,26 +46,25 @@ void log_ptc_study(RecordingStream* rec, const PtcStudyResult& study) {
                       "jump at t = 2 s.\n* Signals: r, delta and the commands of every run (toggle series in the legend).",
                       T, kStudyComparisonOffsetX)));
   // The target pads (the target is the origin of each group).
-  const Vec3f pad_half{0.8f, 0.8f, 0.005f};
+  const Vec3f pad_half{0.8f, 0.8f, 0.01f};
   rec->log_static(entities::child(entities::kStudy, "target"),
                   Boxes3D({pad_half, pad_half})
-                      .with_centers({{0.0f, 0.0f, -0.005f}, {kStudyComparisonOffsetX, 0.0f, -0.005f}})
+                      .with_centers({{0.0f, 0.0f, 0.01f}, {kStudyComparisonOffsetX, 0.0f, 0.01f}})
                       .with_colors({colors::kGoal})
-                      .with_fill_mode({FillMode::kSolid})
-                      .with_labels({"target (Fig. 4a)", "target (Fig. 4b, c)"}));
+                      .with_fill_mode({FillMode::kSolid}));
 
   // Static per run: the whole path, its start, the robot's body; series styling.
   for (const LoggedRun& lr : runs) {
     std::vector<Vec3f> path;
     const auto& samples = lr.run->result.samples;
     for (std::size_t k = 0; k < samples.size(); k += 5) {
-      path.push_back({static_cast<float>(samples[k].pose.x) + lr.dx, static_cast<float>(samples[k].pose.y), 0.02f});
+      path.push_back({static_cast<float>(samples[k].pose.x) + lr.dx, static_cast<float>(samples[k].pose.y), 0.03f});
     }
     if (!samples.empty()) {
-      path.push_back({static_cast<float>(samples.back().pose.x) + lr.dx, static_cast<float>(samples.back().pose.y), 0.02f});
+      path.push_back({static_cast<float>(samples.back().pose.x) + lr.dx, static_cast<float>(samples.back().pose.y), 0.03f});
     }
     rec->log_static(lr.world + "/path",
-                    LineStrips3D({path}).with_colors({lr.color}).with_radii({0.015f}).with_labels({lr.name}));
+                    LineStrips3D({path}).with_colors({lr.color}).with_radii({0.015f}));
     if (!samples.empty()) {
       rec->log_static(lr.world + "/start", Points3D({path.front()}).with_colors({lr.color}).with_radii({0.06f}));
     }

@@ -9,8 +9,9 @@ namespace ptnav::app {
 
 // Where the comparison of Fig. 4(b, c) is drawn, relative to the world origin [m].
 inline constexpr float kStudyComparisonOffsetX = 6.0f;
-// Time-series decimation: one logged sample every this many seconds of simulated time (50 Hz).
-inline constexpr double kStudyLogPeriodS = 0.02;
+// Decimation: one logged sample every this many seconds of simulated time (25 Hz; the web
+// viewer under software rendering ingests a heavier recording slowly).
+inline constexpr double kStudyLogPeriodS = 0.04;
 
 // Logs the whole study, time-major (all runs at t, then t + 20 ms …) so that sim_time only grows
 // and --realtime pacing works.

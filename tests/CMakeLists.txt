@@ -94,12 +94,16 @@ add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app pt
 add_ptnav_test(rrd_chunk_test app/rerun/chunk_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_recording_test app/rerun/recording_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 # Real-viewer tests (Debian chromium + playwright-core + @rerun-io/web-viewer 0.33.0 from assets/web):
-# a recording opened by URL (`ptnav view`) and through the live server while it is being written.
-# Serial: each needs both cores for SwiftShader. About 60–90 s each on the 2-core machine.
+# the recording of `ptnav study ptc` opened by URL (`ptnav view`) and through the live server
+# (--serve, paced at 0.1 x real time so it is still being written); each clicks the target pad.
+# Serial: each needs both cores for SwiftShader. About 60-90 s each on the 2-core machine.
+set(PTNAV_VIEWER_file_PRODUCER "study ptc --no-plots --out {tmp}/out")
+set(PTNAV_VIEWER_live_PRODUCER "study ptc --no-plots --out {tmp}/out --realtime 0.1")
 foreach(mode file live)
   add_test(NAME rrd_viewer_${mode}_browser
            COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/viewer_test.cjs --mode ${mode} --ptnav $<TARGET_FILE:ptnav>
-                   --out ${PROJECT_BINARY_DIR}/browser-test-output)
+                   --producer ${PTNAV_VIEWER_${mode}_PRODUCER} --entity /world/study/target --rgb 46,204,113
+                   --seek min --out ${PROJECT_BINARY_DIR}/browser-test-output)
   set_tests_properties(rrd_viewer_${mode}_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

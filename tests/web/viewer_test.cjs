@@ -5,7 +5,8 @@
 // that clicking the 3D view where a known logged object is drawn selects that object's entity.
 //
 //   node tests/web/viewer_test.cjs --ptnav build/release/app/ptnav --mode file|live
-//        [--producer "rrd-demo --duration 40"] [--entity /world/obstacles] [--rgb 214,96,42]
+//        [--producer "rrd-demo --duration 40"] ({tmp} = a scratch folder) [--entity /world/obstacles]
+//        [--rgb 214,96,42] [--seek min|max]
 //        [--out DIR]  (screenshot + log of a failing run; default build/browser-test-output)
 //
 // mode file: `ptnav PRODUCER --rrd F`, then `ptnav view F --port 0`; the page opens it by URL.
@@ -28,7 +29,8 @@ function arg(name, def) {
 }
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
 const mode = arg('mode', 'file');
-const producer = arg('producer', mode === 'live' ? 'rrd-demo --duration 150' : 'rrd-demo --duration 10').split(/\s+/);
+const producerArg = arg('producer', mode === 'live' ? 'rrd-demo --duration 150' : 'rrd-demo --duration 10');
+const seek = arg('seek', 'max');  // pause at the first (min) or last (max) sim_time before the click
 const entity = arg('entity', '/world/obstacles');
 const rgb = arg('rgb', '214,96,42').split(',').map(Number);
 const outDir = path.resolve(arg('out', path.join(root, 'build', 'browser-test-output')));
@@ -112,6 +114,7 @@ function findColour(png, target) {
 async function main() {
   fs.mkdirSync(outDir, { recursive: true });
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-viewer-'));
+  const producer = producerArg.replace(/\{tmp\}/g, tmp).split(/\s+/);
   let server;
   if (mode === 'file') {
     const file = path.join(tmp, 'recording.rrd');
@@ -168,20 +171,33 @@ async function main() {
     for (let i = 0; i < 60 && !r1; i++) { r1 = await range(); if (!r1) await sleep(500); }
     check(r1 !== null, 'the sim_time timeline is known');
     if (mode === 'live') {
-      await sleep(3000);
-      const r2 = await range();
+      // The viewer ingests slowly under software rendering: allow it up to 20 s to show growth.
+      let r2 = r1;
+      for (let i = 0; i < 40 && !(r2 && Number(r2.max) > Number(r1.max)); i++) { await sleep(500); r2 = await range(); }
       log('sim_time range', JSON.stringify(r1), '->', JSON.stringify(r2));
       check(r2 && r1 && Number(r2.max) > Number(r1.max), 'live data keeps arriving (sim_time max grows)');
     } else {
-      await sleep(2000);
+      // Wait until everything is ingested: the range stops growing.
+      let last = JSON.stringify(r1), stable = 0;
+      for (let i = 0; i < 120 && stable < 3; i++) {
+        await sleep(500);
+        const now = JSON.stringify(await range());
+        stable = now === last ? stable + 1 : 0;
+        last = now;
+      }
+      log('sim_time range', last);
     }
     // Deterministic picture: pause at the newest time.
-    await page.evaluate(() => {
+    await page.evaluate((where) => {
       const v = window.ptnavViewer, rec = v.get_active_recording_id();
       const r = v.get_time_range(rec, 'sim_time');
       v.set_playing(rec, false);
-      if (r) v.set_current_time(rec, 'sim_time', r.max);
-    });
+      if (r) v.set_current_time(rec, 'sim_time', where === 'min' ? r.min : r.max);
+    }, seek);
+    await sleep(1500);
+    // Reset the 3D camera to the whole scene (double-click on empty sky, as a user would): the
+    // viewer framed the scene when the first data arrived, which may have been only part of it.
+    await page.mouse.dblclick(230, 75);
     await sleep(4000);
     const shot = await page.screenshot();
     fs.writeFileSync(path.join(outDir, `${mode}-last.png`), shot);
