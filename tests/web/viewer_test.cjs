@@ -122,7 +122,8 @@ async function main() {
     log(`recorded ${file} (${fs.statSync(file).size} bytes)`);
     server = await start(['view', file, '--port', '0']);
   } else {
-    server = await start([...producer, '--serve', '0', '--realtime', '1', '--serve-linger', '0']);
+    const pace = producer.includes('--realtime') ? [] : ['--realtime', '1'];
+    server = await start([...producer, '--serve', '0', ...pace, '--serve-linger', '0']);
   }
   log(`page at ${server.url}`);
 
