@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,42 @@ TEST(ViewerCli, RrdFileAppearsOnlyWhenComplete) {
   ASSERT_TRUE(doc.contains("footer"));
   EXPECT_TRUE(doc["footer"].get<bool>());
   EXPECT_EQ(doc["header"]["compression"], 1);
+}
+
+TEST(ViewerCli, StudyPtcRecordsTrajectoriesComparisonAndSeries) {
+  const auto dir = std::filesystem::temp_directory_path() / "ptnav_study_rrd";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "study.rrd").string();
+  const auto r = testing::run_command(ptnav() + " study ptc --no-plots --out " + (dir / "out").string() + " --rrd " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto doc = testing::rrd::independent_decode(out);
+  ASSERT_TRUE(doc.contains("messages"));
+  // Eight Fig. 4(a) paths and the PT/CLF comparison, each a line strip; the target pads.
+  int fig4a_paths = 0;
+  std::set<std::string> paths;
+  for (const auto& m : doc["messages"]) {
+    if (m["kind"] != "ArrowMsg" || m["store"]["kind"] != 1) continue;
+    const std::string p = m["chunk"]["entity_path"];
+    paths.insert(p);
+    if (p.rfind("/world/study/fig4a/", 0) == 0 && p.size() > 5 && p.substr(p.size() - 5) == "/path") ++fig4a_paths;
+  }
+  EXPECT_EQ(fig4a_paths, 8);
+  EXPECT_TRUE(paths.count("/world/study/fig4bc/ptc/path"));
+  EXPECT_TRUE(paths.count("/world/study/fig4bc/clf/path"));
+  EXPECT_TRUE(paths.count("/world/study/target"));
+  EXPECT_TRUE(paths.count("/world/study/fig4bc/clf/robot"));
+  // r of the CLF run: starts at 2 m (start (sqrt 2, -sqrt 2)), logged at 25 Hz over its 15 s.
+  std::vector<double> r_clf;
+  for (const auto& c : testing::rrd::chunks_of(doc, "/plots/r/fig4bc_clf")) {
+    if (!c["columns"].contains("Scalars:scalars")) continue;
+    for (const auto& row : c["columns"]["Scalars:scalars"]) r_clf.push_back(row[0].get<double>());
+  }
+  ASSERT_GT(r_clf.size(), 300u);
+  EXPECT_NEAR(r_clf.front(), 2.0, 1e-6);
+  EXPECT_LT(r_clf.back(), 0.05);
+  for (const char* series : {"/plots/delta/fig4a_1_ptc", "/plots/cmd/vx/fig4a_1_ptc", "/plots/cmd/wz/fig4bc_ptc"}) {
+    EXPECT_TRUE(paths.count(series)) << series;
+  }
 }
 
 }  // namespace
