@@ -343,7 +343,7 @@ TrajectoryCheck check_trajectory(const TrajectoryOptimizerParams& params, const 
 }
 
 OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
-                                   const OptimizerInput& input) {
+                                   const OptimizerInput& input, const std::function<bool()>& should_stop) {
   OptimizeResult result;
   if (const std::string problem = input_problem(params, input); !problem.empty()) {
     result.status = OptimizeStatus::kInvalidInput;
@@ -370,13 +370,15 @@ OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, cons
   lp.delta = params.rel_cost_tol;
   lp.max_iterations = params.max_iterations;
   const LbfgsCost f = [&cost](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return cost.evaluate_x(x, g); };
+  LbfgsProgress progress;
+  if (should_stop) progress = [&should_stop](const Eigen::VectorXd&, double, int) { return should_stop(); };
 
   double w_o = params.weight_obstacle, w_d = params.weight_dynamics;
   for (int attempt = 0; attempt <= params.max_restarts; ++attempt) {
     result.restarts = attempt;
     cost.set_weights(w_o, w_d);
     Eigen::VectorXd x = x0;
-    const LbfgsResult r = lbfgs_minimize(lp, f, &x);
+    const LbfgsResult r = lbfgs_minimize(lp, f, &x, progress);
     result.iterations += r.iterations;
     result.evaluations += r.evaluations;
     result.solver_status = r.status;
@@ -396,6 +398,7 @@ OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, cons
       break;
     }
     result.status = collides ? OptimizeStatus::kCollision : OptimizeStatus::kLimitsViolated;
+    if (r.status == LbfgsStatus::kCanceled) break;  // out of budget: no restart
     if (collides) w_o *= params.weight_growth;
     if (over) w_d *= params.weight_growth;
   }

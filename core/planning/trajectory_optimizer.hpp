@@ -34,6 +34,7 @@
 // After the solve the result is sampled every check_dt: if it collides (map.in_collision) or
 // breaks a limit by more than limit_tolerance, the offending weight is multiplied by
 // weight_growth and the solve restarts from the input guess (EGO: <= 3 restarts, x2).
+#include <functional>
 #include <string>
 
 #include <Eigen/Core>
@@ -167,7 +168,10 @@ struct [[nodiscard]] OptimizeResult {
 };
 
 // Optimises the input guess on `map`. Never throws for bad input: returns kInvalidInput.
+// `should_stop` (optional, e.g. a time budget from the caller's clock) is polled after every
+// L-BFGS iteration; when it returns true the current iterate is post-checked and returned
+// (solver_status kCanceled) and no restart follows.
 OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
-                                   const OptimizerInput& input);
+                                   const OptimizerInput& input, const std::function<bool()>& should_stop = {});
 
 }  // namespace ptnav

@@ -242,6 +242,20 @@ TEST(OptimizeTrajectory, StaysInsideTheMapBoundsInANarrowPassageAtTheEdge) {
   EXPECT_EQ(r.check.collisions, 0) << r.detail;
 }
 
+TEST(OptimizeTrajectory, StopCallbackEndsTheSolveEarlyWithAPostCheckedResult) {
+  const DiscMap map = two_disc_map();
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {3, -1.2}, {7, 1.0}, {10, 0}}, 0.5));
+  int polls = 0;
+  const OptimizeResult r = optimize_trajectory(TrajectoryOptimizerParams{}, map, in, [&polls] { return ++polls >= 5; });
+  EXPECT_EQ(r.solver_status, LbfgsStatus::kCanceled);
+  EXPECT_EQ(r.iterations, 5);
+  EXPECT_EQ(r.restarts, 0);
+  EXPECT_FALSE(r.trajectory.empty());
+  // The early result is post-checked like any other: success only when collision-free.
+  if (r.status == OptimizeStatus::kSuccess) EXPECT_EQ(r.check.collisions, 0);
+  EXPECT_EQ(r.check, check_trajectory(TrajectoryOptimizerParams{}, map, r.trajectory, 0.01));
+}
+
 TEST(OptimizeTrajectory, DegenerateInputsGiveFiniteResults) {
   DiscMap map;
   map.bumps = {{{0.0, 0.0}, 1.0, 0.5}};  // terrain cost where the robot stands still (||v|| = 0)
