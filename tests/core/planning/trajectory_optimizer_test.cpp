@@ -252,7 +252,9 @@ TEST(OptimizeTrajectory, StopCallbackEndsTheSolveEarlyWithAPostCheckedResult) {
   EXPECT_EQ(r.restarts, 0);
   EXPECT_FALSE(r.trajectory.empty());
   // The early result is post-checked like any other: success only when collision-free.
-  if (r.status == OptimizeStatus::kSuccess) EXPECT_EQ(r.check.collisions, 0);
+  if (r.status == OptimizeStatus::kSuccess) {
+    EXPECT_EQ(r.check.collisions, 0);
+  }
   EXPECT_EQ(r.check, check_trajectory(TrajectoryOptimizerParams{}, map, r.trajectory, 0.01));
 }
 
