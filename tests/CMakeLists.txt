@@ -55,24 +55,6 @@ set_tests_properties(study_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARG
 
 add_ptnav_bench(reactive_bench bench/reactive_bench.cpp)
 
-# The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
-set(PTNAV_ASAN_TESTS
-  scenario_test
-  scenario_io_test
-  app_config_test
-  polar_model_test
-  reactive_laws_test
-  reactive_controller_test
-  closed_loop_sim_test
-  minco_test
-  lbfgs_test
-  trajectory_optimizer_test
-  ptc_study_test
-)
-add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
-foreach(t ${PTNAV_ASAN_TESTS})
-  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
-endforeach()
 add_ptnav_bench(minco_bench bench/minco_bench.cpp)
 
 # High-level planner (issue 5): maps, kinodynamic A*, local target, OMPL baselines, facade.
@@ -90,6 +72,10 @@ add_ptnav_test(walk_command_test app/commands/walk_command_test.cpp LABEL integr
 set_tests_properties(walk_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_bench(physics_bench bench/physics_bench.cpp)
 add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
+add_ptnav_test(local_target_test core/planning/local_target_test.cpp LIBS ptnav_core)
+add_ptnav_test(plan_command_test app/plan_command_test.cpp LABEL integration)
+set_tests_properties(plan_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+
 
 # Rerun .rrd encoder, recording API, sinks and viewer (app/rerun/).
 add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app ptnav_rrd_proto)
@@ -108,3 +94,28 @@ endforeach()
 add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+
+# The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
+set(PTNAV_ASAN_TESTS
+  scenario_test
+  scenario_io_test
+  app_config_test
+  polar_model_test
+  reactive_laws_test
+  reactive_controller_test
+  closed_loop_sim_test
+  minco_test
+  lbfgs_test
+  trajectory_optimizer_test
+  ptc_study_test
+  occupancy_map_test
+  elevation_map_test
+  grid_planning_map_test
+  obvp_test
+  local_target_test
+)
+add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
+foreach(t ${PTNAV_ASAN_TESTS})
+  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
+endforeach()
+add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
