@@ -61,6 +61,7 @@ add_ptnav_test(obvp_test core/planning/obvp_test.cpp LIBS ptnav_core)
 add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav_core)
 add_ptnav_test(elevation_map_test core/mapping/elevation_map_test.cpp LIBS ptnav_core)
 add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LIBS ptnav_core)
+add_ptnav_bench(planner_bench bench/planner_bench.cpp)
 
 # physics (issue 4)
 add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)

@@ -93,6 +93,59 @@ double first_collision_time(const PlanningMap& map, const Trajectory& trajectory
   return -1.0;
 }
 
+namespace {
+
+// Largest sampled speed, acceleration and jerk norms (every dt).
+Eigen::Vector3d peak_derivatives(const Trajectory& traj, double dt) {
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  const double end = traj.duration();
+  for (double t = 0.0;; t += dt) {
+    const double tc = std::min(t, end);
+    peak = peak.cwiseMax(Eigen::Vector3d(traj.velocity(tc).norm(), traj.acceleration(tc).norm(), traj.jerk(tc).norm()));
+    if (tc >= end) break;
+  }
+  return peak;
+}
+
+// Search → optimisation (Section III-C-2). The optimiser works on the norm limits of
+// params.limits (per_axis_limits = false, like the A*), from the search result with the request's
+// start acceleration as head boundary and rest at the goal. Its result replaces the search's only
+// when it passes the facade's own checks: collision-free (first_collision_time) and within
+// (1 + limit_tolerance) of v/a/j (the start may keep a start speed above v_max); otherwise the
+// search trajectory stays and the detail says why.
+void optimise_search_result(const PlanningMap& map, const PlanRequest& request, const PlannerParams& params,
+                            const Trajectory& guess, const std::function<double()>& elapsed, PlanResult* out) {
+  const double t0 = elapsed();
+  TrajectoryOptimizerParams op = params.optimizer;
+  op.max_vel = params.limits.v_max;
+  op.max_acc = params.limits.a_max;
+  op.max_jerk = params.limits.j_max;
+  op.per_axis_limits = false;
+  OptimizerInput input = make_optimizer_input(guess);
+  input.head.col(2) = request.start_acceleration;
+  const OptimizeResult opt = optimize_trajectory(op, map, input);
+  out->stats.optimisation_time_s = elapsed() - t0;
+  out->stats.optimiser_iterations = opt.iterations;
+  out->stats.optimiser_detail = std::string(to_string(opt.status)) + ": " + opt.detail;
+  if (opt.trajectory.empty()) return;
+  if (first_collision_time(map, opt.trajectory, params.check_dt) >= 0.0) {
+    out->stats.optimiser_detail += "; collides on the final check: search trajectory kept";
+    return;
+  }
+  const double tol = 1.0 + op.limit_tolerance;
+  const Eigen::Vector3d peak = peak_derivatives(opt.trajectory, params.check_dt);
+  const double v_lim = std::max(params.limits.v_max * tol, request.start_velocity.norm() + 1e-9);
+  if (peak(0) > v_lim || peak(1) > params.limits.a_max * tol || peak(2) > params.limits.j_max * tol) {
+    out->stats.optimiser_detail += "; exceeds the limits (v " + std::to_string(peak(0)) + ", a " + std::to_string(peak(1)) +
+                                   ", j " + std::to_string(peak(2)) + "): search trajectory kept";
+    return;
+  }
+  out->trajectory = opt.trajectory;
+  out->stats.optimised = true;
+}
+
+}  // namespace
+
 PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind planner, const PlannerParams& params,
                 const PlanBudget& budget) {
   if (!(params.check_dt > 0.0)) throw std::invalid_argument("plan: check_dt must be > 0");
@@ -153,11 +206,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     }
     out.trajectory = search.trajectory;
     out.detail = "kinodynamic A*: " + search.detail;
-    // Spatiotemporal optimisation: the MINCO optimiser is another module (planopt); until it is
-    // merged the search result is returned as is.
-    out.stats.optimised = false;
-    out.stats.optimiser_detail = params.optimise ? "optimiser not available in this build: A* trajectory returned"
-                                                 : "optimisation disabled";
+    if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, &out);
+    else out.stats.optimiser_detail = "optimisation disabled";
   } else {
     const OmplPlanner which = planner == PlannerKind::kRrtStar ? OmplPlanner::kRrtStar
                               : planner == PlannerKind::kBitStar ? OmplPlanner::kBitStar

@@ -175,5 +175,55 @@ TEST(Planner, OmplBaselinesSucceedOnARandomMapWithinTheLimits) {
   }
 }
 
+TEST(Planner, PtnavOnRandomClutteredMapsSucceedsCollisionFreeWithinLimits) {
+  // The full pipeline (search + optimisation) over 200 seeded maps with an independently checked
+  // path (flood fill at the planner's effective inflation + 0.1 m, as in kinodynamic_astar_test).
+  const MappingParams mp;
+  const PlannerParams pp;
+  const double required = mp.robot_radius + mp.safety_margin;
+  const double exist_radius = required + mp.resolution * (std::sqrt(2.0) + 0.45) + 0.1;
+  const double tol = 1.0 + pp.optimizer.limit_tolerance;
+  int maps = 0, solved = 0, optimised = 0;
+  double worst_clear = 1e9, worst_v = 0, worst_a = 0, worst_j = 0, sum_T = 0;
+  for (std::uint64_t seed = 1; maps < 200; ++seed) {
+    const Scenario s = testing::random_scenario(seed);
+    if (!testing::path_exists(s, s.robot.start.head<2>(), s.goals[0].position, exist_radius, 0.1)) continue;
+    ++maps;
+    const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, mp);
+    const PlanResult r = plan(map, request(s), PlannerKind::kPtnav, pp, PlanBudget{});
+    if (r.status != PlanStatus::kSuccess) {
+      ADD_FAILURE() << "seed " << seed << ": " << to_string(r.status) << " " << r.detail;
+      continue;
+    }
+    ++solved;
+    optimised += r.stats.optimised;
+    const Trajectory& traj = r.trajectory;
+    double clear = 1e9, v = 0, a = 0, j = 0;
+    for (double t = 0.0; t <= traj.duration() + 1e-12; t += 0.01) {
+      clear = std::min(clear, testing::min_footprint_distance(s, traj.position(t)));
+      v = std::max(v, traj.velocity(t).norm());
+      a = std::max(a, traj.acceleration(t).norm());
+      j = std::max(j, traj.jerk(t).norm());
+    }
+    EXPECT_GE(clear, required) << "seed " << seed;
+    EXPECT_LE(v, pp.limits.v_max * tol) << "seed " << seed;
+    EXPECT_LE(a, pp.limits.a_max * tol) << "seed " << seed;
+    if (r.stats.optimised) {
+      EXPECT_LE(j, pp.limits.j_max * tol) << "seed " << seed;
+      worst_j = std::max(worst_j, j);
+    }
+    EXPECT_LT((traj.position(traj.duration()) - s.goals[0].position).norm(), 1e-6) << "seed " << seed;
+    worst_clear = std::min(worst_clear, clear);
+    worst_v = std::max(worst_v, v);
+    worst_a = std::max(worst_a, a);
+    sum_T += traj.duration();
+  }
+  std::printf("ptnav: %d/%d maps solved, %d optimised (the rest keep the A* trajectory), mean duration %.2f s, "
+              "worst clearance %.3f m (required %.2f), max |v| %.3f, |a| %.3f, |j| (optimised) %.3f (limits %.1f/%.1f/%.1f, tolerance %.0f %%)\n",
+              solved, maps, optimised, sum_T / std::max(1, solved), worst_clear, required, worst_v, worst_a, worst_j,
+              pp.limits.v_max, pp.limits.a_max, pp.limits.j_max, 100.0 * pp.optimizer.limit_tolerance);
+  EXPECT_GE(solved, 198);  // >= 99 %
+}
+
 }  // namespace
 }  // namespace ptnav

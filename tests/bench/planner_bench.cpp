@@ -1,0 +1,181 @@
+// Planner benchmark (issue 5): ptnav (kinodynamic A* + MINCO optimisation) against OMPL RRT*,
+// BIT* and SST under the same time budget, on the indoor scenario (start -> first goal) and on
+// the fixed random set of planning-anchors §9 (20 x 20 m, 0.1 m, 60 discs r in [0.3, 1.0] m,
+// start (1, 1), goal (19, 19), seeds 1000…1019). One benchmark per (planner, map set), one
+// iteration that plans every map; the counters are medians over the solved maps:
+//   search_ms, opt_ms, total_ms (wall), duration_s, length_m, clearance_m (min map clearance),
+//   success (fraction of the reachable maps), reachable (maps with a grid path at our inflation).
+// ptnav runs each map 5 times (median time); OMPL planners are anytime and use the whole budget.
+// Run: build/release/tests/planner_bench [--benchmark_filter=...]   (env PTNAV_BENCH_BUDGET_S, default 0.5)
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "app/scenario_io.hpp"
+#include "core/mapping/grid_planning_map.hpp"
+#include "core/planning/planner.hpp"
+
+namespace ptnav {
+namespace {
+
+struct Query {
+  std::string name;
+  GridPlanningMap map;
+  Eigen::Vector2d start, goal;
+};
+
+Scenario disc_map(std::uint64_t seed) {
+  Scenario s;
+  s.name = "discs-" + std::to_string(seed);
+  s.bounds.min = Eigen::Vector2d(0, 0);
+  s.bounds.max = Eigen::Vector2d(20, 20);
+  s.robot.start = Eigen::Vector3d(1, 1, 0);
+  s.goals.push_back(Goal{Eigen::Vector2d(19, 19), std::nullopt});
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(0.0, 20.0), rad(0.3, 1.0);
+  while (s.obstacles.size() < 60) {
+    const Eigen::Vector2d c(pos(rng), pos(rng));
+    const double r = rad(rng);
+    // Keep start and goal themselves free (the §9 generator's rule).
+    if ((c - Eigen::Vector2d(1, 1)).norm() < r + 1.0 || (c - Eigen::Vector2d(19, 19)).norm() < r + 1.0) continue;
+    s.obstacles.emplace_back(CylinderObstacle{c, r, 1.5});
+  }
+  return s;
+}
+
+const std::vector<Query>& queries(bool random_set) {
+  static std::vector<Query> indoor, discs;
+  std::vector<Query>& out = random_set ? discs : indoor;
+  if (!out.empty()) return out;
+  const MappingParams mp;
+  if (random_set) {
+    for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
+      const Scenario s = disc_map(seed);
+      out.push_back({s.name, GridPlanningMap::from_scenario(s, {}, mp), s.robot.start.head<2>(), s.goals[0].position});
+    }
+  } else {
+    const Scenario s = app::load_scenario(app::resolve_scenario_path("indoor"));
+    out.push_back({"indoor", GridPlanningMap::from_scenario(s, {}, mp), s.robot.start.head<2>(), s.goals[0].position});
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double budget_s() {
+  const char* e = std::getenv("PTNAV_BENCH_BUDGET_S");
+  return e ? std::atof(e) : 0.5;
+}
+
+void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const PlannerParams params;
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> search_ms, opt_ms, total_ms, duration, length, clearance;
+  int reachable = 0, solved = 0, optimised = 0;
+  for (auto _ : state) {
+    for (const Query& q : queries(random_set)) {
+      if (!grid_reachable(q.map, q.start, q.goal)) continue;
+      ++reachable;
+      const int repeats = kind == PlannerKind::kPtnav ? 5 : 1;
+      std::vector<double> tot, se, op;
+      PlanResult r;
+      for (int k = 0; k < repeats; ++k) {
+        PlanRequest req;
+        req.start = q.start;
+        req.goal = q.goal;
+        const auto t0 = Clock::now();
+        PlanBudget budget{budget_s(), [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }};
+        r = plan(q.map, req, kind, params, budget);
+        tot.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+        se.push_back(1e3 * r.stats.search_time_s);
+        op.push_back(1e3 * r.stats.optimisation_time_s);
+      }
+      if (r.status != PlanStatus::kSuccess) continue;
+      ++solved;
+      optimised += r.stats.optimised ? 1 : 0;
+      total_ms.push_back(median(tot));
+      search_ms.push_back(median(se));
+      opt_ms.push_back(median(op));
+      duration.push_back(r.trajectory.duration());
+      length.push_back(r.trajectory.length());
+      double c = 1e9;
+      for (double t = 0.0; t <= r.trajectory.duration(); t += 0.01) c = std::min(c, q.map.clearance(r.trajectory.position(t)));
+      clearance.push_back(c);
+    }
+  }
+  state.counters["reachable"] = reachable;
+  state.counters["success"] = reachable ? static_cast<double>(solved) / reachable : 0.0;
+  state.counters["optimised"] = solved ? static_cast<double>(optimised) / solved : 0.0;
+  state.counters["search_ms"] = median(search_ms);
+  state.counters["opt_ms"] = median(opt_ms);
+  state.counters["total_ms"] = median(total_ms);
+  state.counters["total_ms_max"] = total_ms.empty() ? 0.0 : *std::max_element(total_ms.begin(), total_ms.end());
+  state.counters["duration_s"] = median(duration);
+  state.counters["length_m"] = median(length);
+  state.counters["clearance_m"] = median(clearance);
+}
+
+// Same maps, ptnav only: per-map duration ratio against each baseline is in the table above;
+// this one reports λ_heu's effect (§10.10: expansions and cost for λ_heu in {1, 2, 5}).
+void BM_AstarLambda(benchmark::State& state) {
+  PlannerParams params;
+  params.astar.lambda_heu = static_cast<double>(state.range(0));
+  params.optimise = false;
+  std::vector<double> expansions, cost, ms, duration;
+  int solved = 0, reachable = 0;
+  for (auto _ : state) {
+    for (const Query& q : queries(true)) {
+      if (!grid_reachable(q.map, q.start, q.goal)) continue;
+      ++reachable;
+      PlanRequest req;
+      req.start = q.start;
+      req.goal = q.goal;
+      const auto t0 = std::chrono::steady_clock::now();
+      const PlanResult r = plan(q.map, req, PlannerKind::kPtnav, params, PlanBudget{});
+      ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (r.status != PlanStatus::kSuccess) continue;
+      ++solved;
+      expansions.push_back(r.stats.expansions);
+      cost.push_back(r.stats.search_cost);
+      duration.push_back(r.trajectory.duration());
+    }
+  }
+  state.counters["success"] = reachable ? static_cast<double>(solved) / reachable : 0.0;
+  state.counters["expansions"] = median(expansions);
+  state.counters["cost"] = median(cost);
+  state.counters["search_ms"] = median(ms);
+  state.counters["duration_s"] = median(duration);
+}
+
+BENCHMARK_CAPTURE(BM_Plan, ptnav_indoor, PlannerKind::kPtnav, false)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, rrtstar_indoor, PlannerKind::kRrtStar, false)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, bitstar_indoor, PlannerKind::kBitStar, false)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, sst_indoor, PlannerKind::kSst, false)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, ptnav_discs, PlannerKind::kPtnav, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, rrtstar_discs, PlannerKind::kRrtStar, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, bitstar_discs, PlannerKind::kBitStar, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, sst_discs, PlannerKind::kSst, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AstarLambda)->Arg(1)->Arg(2)->Arg(3)->Arg(5)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace ptnav
+
+int main(int argc, char** argv) {
+  ompl::RNG::setSeed(42);  // repeatable OMPL runs (before any OMPL RNG exists)
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
