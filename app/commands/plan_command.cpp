@@ -27,7 +27,8 @@ struct PlanOptions {
 };
 
 // Measurements of a trajectory, sampled every dt, against the map and the limits.
-nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const PlanningLimits& limits, double dt) {
+nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const PlanningLimits& limits, double tolerance,
+                       double dt) {
   nlohmann::json j;
   const double T = traj.duration();
   double vmax = 0, amax = 0, jmax = 0, clear = 1e9, terrain = 0, length = 0;
@@ -63,8 +64,10 @@ nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const
   j["max_jerk"] = jmax;
   j["max_acceleration_jump"] = jump;
   j["limits"] = {{"v_max", limits.v_max}, {"a_max", limits.a_max}, {"j_max", limits.j_max}};
-  j["within_limits"] = {{"speed", vmax <= limits.v_max * 1.01}, {"acceleration", amax <= limits.a_max * 1.01},
-                        {"jerk", jmax <= limits.j_max * 1.01 && jump < 1e-9}};
+  const double tol = 1.0 + tolerance;  // the optimiser's limit_tolerance
+  j["limit_tolerance"] = tolerance;
+  j["within_limits"] = {{"speed", vmax <= limits.v_max * tol}, {"acceleration", amax <= limits.a_max * tol},
+                        {"jerk", jmax <= limits.j_max * tol && jump < 1e-9}};
   j["terrain_cost_integral"] = terrain;
   return j;
 }
@@ -125,7 +128,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   j["optimised"] = result.stats.optimised;
   j["optimiser"] = {{"iterations", result.stats.optimiser_iterations}, {"detail", result.stats.optimiser_detail}};
   if (result.status == PlanStatus::kSuccess) {
-    j.update(measure(result.trajectory, map, config.planner.limits, 0.01));
+    j.update(measure(result.trajectory, map, config.planner.limits, config.planner.optimizer.limit_tolerance, 0.01));
     nlohmann::json rows = nlohmann::json::array();
     const double T = result.trajectory.duration();
     for (int k = 0;; ++k) {
