@@ -31,23 +31,12 @@ const char* to_string(PlannerKind kind);
 // Parses "ptnav" | "rrtstar" | "bitstar" | "sst"; throws std::invalid_argument quoting the value.
 PlannerKind planner_kind_from_string(const std::string& name);
 
-// The optimiser's defaults as the facade uses them: d_c = 0.7 m, above GridPlanningMap's
-// inflation (0.3 + 0.1 + 0.1·(√2 + 0.45) = 0.59 m at 0.1 m cells) so that the collision force acts
-// before the post-check's in_collision does (with planopt's 0.5 m the bridge-detour plan failed its
-// post-check 4 times; 0.7 m passed on indoor, bridge, bridge-detour); norm limits like the A*'s.
-inline TrajectoryOptimizerParams default_optimizer_params() {
-  TrajectoryOptimizerParams p;
-  p.clearance = 0.7;
-  p.per_axis_limits = false;
-  return p;
-}
-
 // Everything the facade needs (AppConfig's `planner` section).
 struct PlannerParams {
   PlanningLimits limits;            // v/a/j limits shared by all planners
   KinodynamicAstarParams astar;     // search
   OmplParams ompl;                  // baselines
-  TrajectoryOptimizerParams optimizer{default_optimizer_params()};  // spatiotemporal optimisation, Section III-C-2 (limits taken from `limits`)
+  TrajectoryOptimizerParams optimizer;  // spatiotemporal optimisation, Section III-C-2 (its limits are taken from `limits`)
   bool optimise{true};              // run the spatiotemporal optimisation after the search
   double budget_s{1.0};             // default time budget per plan [s]
   double check_dt{0.01};            // final collision re-check spacing [s]

@@ -55,7 +55,7 @@ TEST(AppConfig, BadInputNamesFileLineAndKey) {
 }
 
 TEST(AppConfig, OptimizerDefaultsAreTheStructsAndBadValuesNameTheKey) {
-  EXPECT_EQ(AppConfig{}.planner.optimizer, default_optimizer_params());  // the facade's defaults (planner.hpp)
+  EXPECT_EQ(AppConfig{}.planner.optimizer, TrajectoryOptimizerParams{});
   const AppConfig c = parse_app_config("planner:\n  optimizer: {max_vel: 0.8}\n", "c.yaml");
   EXPECT_EQ(c.planner.optimizer.max_vel, 0.8);
   EXPECT_EQ(c.planner.optimizer.weight_time, 20.0);
