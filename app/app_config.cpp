@@ -223,10 +223,13 @@ void apply_override(AppConfig* config, const std::string& assignment) {
     if (dot == std::string::npos) break;
     pos = dot + 1;
   }
-  describe_fields(s, config);
+  // Apply to a copy, so a rejected override leaves the config as it was.
+  AppConfig updated = *config;
+  describe_fields(s, &updated);
   if (!s.done) throw LoadError("--set", 0, key, "unknown key");
-  const std::string problem = validate(*config);
+  const std::string problem = validate(updated);
   if (!problem.empty()) throw LoadError("--set", 0, key, problem.substr(problem.find(':') + 2));
+  *config = updated;
 }
 
 std::string default_config_path() { return std::string(PTNAV_SOURCE_DIR) + "/config/ptnav.yaml"; }

@@ -82,6 +82,12 @@ TEST(AppConfig, OverridesSetOneKeyOrFailClearly) {
   EXPECT_TRUE(o.planner.optimizer.per_axis_limits);
   EXPECT_THROW(apply_override(&o, "planner.optimizer.check_dt=0.2"), LoadError);
   EXPECT_THROW(apply_override(&c, "novalue"), LoadError);
+  // A rejected override leaves the config untouched, so the next one is judged on its own.
+  const AppConfig before = c;
+  EXPECT_THROW(apply_override(&c, "reactive.pt.prescribed_time_s=-1"), LoadError);
+  EXPECT_EQ(c, before);
+  apply_override(&c, "reactive.pt.k_delta=0.02");
+  EXPECT_EQ(c.reactive.pt.k_delta, 0.02);
 }
 
 // The controller choice is an enumerated key spelled ptc|clf in files, --set and output.
