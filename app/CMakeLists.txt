@@ -9,6 +9,9 @@ target_sources(ptnav_app PRIVATE
   cli.cpp
   commands/config_command.cpp
   commands/scenario_command.cpp
+  navigator.cpp
+  run_report.cpp
+  kinematic_backend.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

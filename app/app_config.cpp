@@ -79,6 +79,20 @@ std::string validate(const AppConfig& c) {
   if (!(r.control_rate_hz > 0.0)) return "reactive.control_rate_hz: must be positive";
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
   if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
+  const NavigatorParams& n = c.nav;
+  if (!(n.control_rate_hz > 0.0)) return "nav.control_rate_hz: must be positive";
+  if (!(n.planning_rate_hz > 0.0)) return "nav.planning_rate_hz: must be positive";
+  if (!(n.planner_latency_s >= 0.0)) return "nav.planner_latency_s: must be >= 0";
+  if (!(n.goal_tolerance > 0.0)) return "nav.goal_tolerance: must be positive";
+  if (n.max_plan_failures < 1) return "nav.max_plan_failures: must be >= 1";
+  if (!(n.arrival_tolerance > 0.0)) return "nav.arrival_tolerance: must be positive";
+  if (!(n.viewer_rate_hz > 0.0)) return "nav.viewer_rate_hz: must be positive";
+  if (!(n.field_grid_half_width > 0.0)) return "nav.field_grid_half_width: must be positive";
+  if (n.field_grid_n < 2) return "nav.field_grid_n: must be >= 2";
+  const KinematicBackendParams& k = c.kinematic;
+  if (!(k.lag_s >= 0.0)) return "kinematic.lag_s: must be >= 0";
+  if (!(k.mass > 0.0)) return "kinematic.mass: must be positive";
+  if (!(k.body_radius >= 0.0)) return "kinematic.body_radius: must be >= 0";
   return {};
 }
 

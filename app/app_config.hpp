@@ -6,6 +6,8 @@
 #include <string>
 
 #include "app/yaml_io.hpp"
+#include "app/kinematic_backend.hpp"
+#include "app/navigator.hpp"
 #include "core/control/reactive_params.hpp"
 
 namespace ptnav::app {
@@ -13,6 +15,8 @@ namespace ptnav::app {
 // Everything tunable in ptnav, by module.
 struct AppConfig {
   ReactiveParams reactive;  // the reactive planner, Section III-B
+  NavigatorParams nav;      // the navigator loop (app/navigator.hpp)
+  KinematicBackendParams kinematic;  // the ideal-robot backend (app/kinematic_backend.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -45,8 +49,28 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
 }
+template <class V> void describe_fields(V& v, NavigatorParams* p) {
+  v.field("control_rate_hz", &p->control_rate_hz, "control loop rate [Hz]");
+  v.field("planning_rate_hz", &p->planning_rate_hz, "planning cycles per second [Hz]");
+  v.field("planner_latency_s", &p->planner_latency_s, "a plan requested at t starts at t + this [s]");
+  v.field("goal_tolerance", &p->goal_tolerance, "goal reached within this distance [m]");
+  v.field("max_plan_failures", &p->max_plan_failures, "consecutive failed planning cycles before a planner fault");
+  v.field("arrival_tolerance", &p->arrival_tolerance, "local target arrived within this distance [m]");
+  v.field("viewer_rate_hz", &p->viewer_rate_hz, "viewer frames per second of sim time [Hz]");
+  v.field("field_grid_half_width", &p->field_grid_half_width, "PT field arrows: grid half width [m]");
+  v.field("field_grid_n", &p->field_grid_n, "PT field arrows per side");
+  v.field("stop_on_collision", &p->stop_on_collision, "end the run at the first collision");
+}
+template <class V> void describe_fields(V& v, KinematicBackendParams* p) {
+  v.field("lag_s", &p->lag_s, "velocity tracking time constant [s]");
+  v.field("mass", &p->mass, "trunk mass for disturbances [kg]");
+  v.field("body_radius", &p->body_radius, "collision footprint radius [m]");
+  v.field("height", &p->height, "trunk height [m]");
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
+  v.section("nav", &c->nav);
+  v.section("kinematic", &c->kinematic);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

@@ -20,6 +20,7 @@ enum ExitCode : int {
   kExitRobotFault = 4,    // the robot fell or collided; it was stopped
   kExitPlannerFault = 5,  // the planner failed repeatedly; the robot was stopped
   kExitTimeout = 6,       // the run hit its timeout before every goal was reached
+  kExitControllerFault = 7,  // the controller produced a non-finite command (never sent); the robot was stopped
 };
 
 // Options shared by every subcommand, filled before the subcommand's callback runs.
@@ -38,6 +39,7 @@ struct CliContext {
 // Registration hooks, one per subcommand file.
 void add_config_command(CLI::App* app, CliContext* ctx);
 void add_scenario_command(CLI::App* app, CliContext* ctx);
+void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -4,6 +4,8 @@ add_library(ptnav_core)
 target_sources(ptnav_core PRIVATE
   scenario/scenario.cpp
   planning/trajectory.cpp
+  navigation/run_metrics.cpp
+  navigation/clearance.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

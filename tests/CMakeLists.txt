@@ -47,3 +47,8 @@ add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
 endforeach()
+
+# Navigation (issue 6).
+add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
+add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
+add_ptnav_test(latest_worker_test app/latest_worker_test.cpp)

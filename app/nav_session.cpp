@@ -1,0 +1,95 @@
+#include "app/nav_session.hpp"
+
+#include <memory>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/cli.hpp"
+#include "app/control_adapter.hpp"
+#include "app/kinematic_backend.hpp"
+#include "app/planner_adapter.hpp"
+#include "app/rerun_nav_viewer.hpp"
+#include "app/run_report.hpp"
+#include "app/scenario_io.hpp"
+#include "app/sim_backend.hpp"
+#include "app/viewer_sinks.hpp"
+
+namespace ptnav::app {
+
+int exit_code_for(const RunResult& r) {
+  switch (r.outcome) {
+    case RunOutcome::kAllGoalsReached: return r.collisions > 0 ? kExitRobotFault : kExitOk;
+    case RunOutcome::kRobotFault: return kExitRobotFault;
+    case RunOutcome::kPlannerFault: return kExitPlannerFault;
+    case RunOutcome::kControllerFault: return kExitControllerFault;
+    case RunOutcome::kTimeout: return kExitTimeout;
+    case RunOutcome::kStopped: return kExitFailure;
+  }
+  return kExitFailure;
+}
+
+RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
+                         const std::function<void(const std::string&)>& on_viewer_ready,
+                         const std::function<bool()>& stop_flag) {
+  // options
+  if (req.map != "exact" && req.map != "sensed")
+    throw std::invalid_argument(fmt::format("--map '{}': expected exact or sensed", req.map));
+  if (req.controller != "ptc" && req.controller != "clf")
+    throw std::invalid_argument(fmt::format("--controller '{}': expected ptc or clf", req.controller));
+  if (req.backend != "sim" && req.backend != "kinematic")
+    throw std::invalid_argument(fmt::format("--backend '{}': expected sim or kinematic", req.backend));
+  if (!(req.timeout_s > 0)) throw std::invalid_argument(fmt::format("--timeout {}: must be positive", req.timeout_s));
+
+  const std::string path = resolve_scenario_path(req.scenario);
+  const Scenario scenario = load_scenario(path);
+  const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
+
+  // backend
+  std::unique_ptr<RobotBackend> backend;
+  if (req.backend == "sim") backend = make_sim_backend(scenario, path, config, req.seed);
+  else backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
+  const BackendCapabilities caps = backend->capabilities();
+  if (req.map == "sensed" && !caps.has_lidar)
+    throw std::invalid_argument(fmt::format("--map sensed needs a backend with a LiDAR; '{}' has none (use --map exact)",
+                                            caps.name));
+
+  // high level and controller
+  PlannerSetup ps;
+  ps.sensed = req.map == "sensed";
+  ps.fault_after_s = req.planner_fault_after_s;
+  std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
+  std::unique_ptr<LocalController> controller = make_local_controller(req.controller, config.reactive);
+  const std::string planner_name = planner->name();
+
+  // viewer
+  RunOutput out;
+  std::unique_ptr<ViewerSinks> sinks;
+  std::unique_ptr<RerunNavViewer> viewer;
+  const bool serve = req.serve_port.has_value() || (!req.headless && req.rrd.empty());
+  if (serve || !req.rrd.empty()) {
+    sinks = std::make_unique<ViewerSinks>(fmt::format("ptnav-run-{}-{}", scenario.name, req.seed), req.rrd,
+                                          serve ? std::optional<int>(req.serve_port.value_or(kDefaultViewerPort))
+                                                : std::nullopt,
+                                          !req.fast /* pace to real time when live */);
+    out.viewer_url = sinks->url();
+    viewer = std::make_unique<RerunNavViewer>(sinks->recording(), link_pose_source(backend.get()));
+    if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
+  }
+
+  // run
+  NavigatorParams np = config.nav;
+  Navigator nav(scenario, np, backend.get(), std::move(planner), std::move(controller), viewer.get());
+  RunOptions ro;
+  ro.fast = req.fast;
+  ro.timeout_s = req.timeout_s;
+  out.result = nav.run(ro, stop_flag);
+  out.exit_code = exit_code_for(out.result);
+  RunInfo info{scenario.name, caps.name, req.controller, req.map, planner_name, req.fast, req.seed};
+  out.report = run_report_json(info, out.result, out.exit_code);
+  if (!req.report.empty()) write_run_report(req.report, out.report);
+  if (sinks) sinks->close();
+  return out;
+}
+
+}  // namespace ptnav::app

@@ -1,0 +1,53 @@
+#pragma once
+// NavViewer over the Rerun recording API (app/rerun/): what `ptnav run` shows in the viewer.
+//   world/obstacles, world/terrain, world/goals   the scenario (static)
+//   world/robot (+ /body, /heading, /links/*)     the trunk pose every frame, the legs when the
+//                                                 backend reports link poses
+//   world/robot_path                              the path driven so far
+//   world/map/occupied                            occupied voxels of the sensed map
+//   world/plan/kinodynamic, world/plan/trajectory the A* path; the optimised trajectory coloured by speed
+//   world/plan/local_target                       the PT law's target, labelled with its T
+//   world/field                                   the PT vector field on a grid around the robot
+//   plots/r, plots/delta, plots/cmd/*, plots/speed the time series
+//   log                                           replans, goal events and faults
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/nav_viewer.hpp"
+#include "app/rerun/recording.hpp"
+
+namespace ptnav::app {
+
+// Supplies the robot's link poses for the viewer (sim backend); may be empty.
+struct LinkPose {
+  std::string name;                 // entity name under world/robot/links
+  Eigen::Vector3d p_W{0, 0, 0};     // link origin in W [m]
+  Eigen::Quaterniond R_W{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d half_size{0.02, 0.02, 0.1};  // a box drawn for the link [m]
+};
+using LinkPoseSource = std::function<std::vector<LinkPose>()>;
+
+class RerunNavViewer final : public NavViewer {
+ public:
+  // `rec` must outlive the viewer. `links` (optional) is called once per frame.
+  RerunNavViewer(rerun::RecordingStream* rec, LinkPoseSource links = {});
+  void begin(const Scenario& scenario) override;
+  void frame(const NavFrame& frame) override;
+  void plan(double t, const HighLevelResult& result) override;
+  void map(double t, const HighLevelResult& result) override;
+  void event(double t, const std::string& level, const std::string& text) override;
+  void finish() override;
+
+ private:
+  void set_time(double t, std::int64_t step);
+  rerun::RecordingStream* rec_;
+  LinkPoseSource links_;
+  std::vector<rerun::Vec3f> path_;     // robot path so far
+  double last_path_log_t_{-1e9};
+  std::int64_t step_{0};
+  double v_max_{1.0};                  // colour scale of the trajectory [m/s]
+};
+
+}  // namespace ptnav::app

@@ -1,0 +1,55 @@
+#pragma once
+// Metrics of one navigation run, accumulated tick by tick (pure: time comes in as arguments).
+// The report of `ptnav run` is written from these (app/run_report.hpp).
+//
+// Local-target arrival-time error (the paper's headline promise): a local target set at t0 with
+// planned time T "arrives" at the first tick where r <= arrival_tolerance; its error is
+// (t_arrive - t0) - T (positive = late). A target replaced before it arrived counts as
+// `superseded`, not as a sample. The distance r at t0 + T is recorded too (the PT law promises 0).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ptnav {
+
+// Running statistics of a scalar sample stream.
+struct SampleStats {
+  std::int64_t count{0};                                   // samples seen
+  double sum{0.0};                                         // their sum
+  double sum_sq{0.0};                                      // sum of squares
+  double min{std::numeric_limits<double>::infinity()};     // smallest sample
+  double max{-std::numeric_limits<double>::infinity()};    // largest sample
+  void add(double x);
+  double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
+  double stddev() const;                                   // population standard deviation
+  bool operator==(const SampleStats&) const = default;
+};
+
+// Tracks the arrival of successive local targets.
+struct ArrivalTracker {
+  double arrival_tolerance{0.10};  // r at or below this counts as arrived [m]
+  // The active target, if any.
+  bool active{false};
+  Eigen::Vector2d target{0, 0};    // in W [m]
+  double t0{0.0};                  // time the target was set [s]
+  double T{0.0};                   // planned arrival time, relative to t0 [s]
+  bool r_at_T_recorded{false};
+  // Results.
+  SampleStats error;               // (t_arrive - t0) - T [s], arrived targets only
+  SampleStats abs_error;           // |error| [s]
+  SampleStats r_at_T;              // distance to the target at t0 + T [m]
+  std::int64_t arrived{0};         // targets reached
+  std::int64_t superseded{0};      // targets replaced before they were reached
+
+  // A new target at time t with planned time T; an active one that has not arrived is superseded.
+  // A target equal to the active one (same point, same t0) is ignored.
+  void set_target(const Eigen::Vector2d& target_W, double t, double T_planned);
+  // Drops the active target (e.g. the robot stopped on a fault) without counting it.
+  void clear() { active = false; }
+  // Feeds the robot position at time t.
+  void update(const Eigen::Vector2d& p_W, double t);
+};
+
+}  // namespace ptnav

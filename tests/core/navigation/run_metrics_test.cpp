@@ -1,0 +1,48 @@
+// Tests core/navigation/run_metrics.hpp: sample statistics and the local-target arrival tracker.
+#include "core/navigation/run_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ptnav {
+namespace {
+
+TEST(SampleStats, MeanMaxStddev) {
+  SampleStats s;
+  EXPECT_EQ(s.mean(), 0.0);
+  for (double x : {1.0, 2.0, 3.0, 4.0}) s.add(x);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_DOUBLE_EQ(s.mean(), 2.5);
+  EXPECT_DOUBLE_EQ(s.max, 4.0);
+  EXPECT_DOUBLE_EQ(s.min, 1.0);
+  EXPECT_NEAR(s.stddev(), std::sqrt(1.25), 1e-12);
+}
+
+TEST(ArrivalTracker, LateArrivalGivesPositiveError) {
+  ArrivalTracker a;
+  a.arrival_tolerance = 0.1;
+  a.set_target({1.0, 0.0}, 2.0, 1.0);  // set at t = 2, planned to arrive at t = 3
+  // the robot moves along x at 0.5 m/s from x = 0 at t = 2: r <= 0.1 at x >= 0.9, t = 3.8
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 2.0 + 0.005 * k;
+    a.update({0.5 * (t - 2.0), 0.0}, t);
+  }
+  EXPECT_EQ(a.arrived, 1);
+  EXPECT_NEAR(a.error.mean(), 0.8, 0.006);
+  ASSERT_EQ(a.r_at_T.count, 1);
+  EXPECT_NEAR(a.r_at_T.max, 0.5, 0.003);
+  EXPECT_FALSE(a.active);
+}
+
+TEST(ArrivalTracker, SupersededTargetIsNotASample) {
+  ArrivalTracker a;
+  a.set_target({5.0, 0.0}, 0.0, 4.0);
+  a.update({0.0, 0.0}, 1.0);
+  a.set_target({6.0, 0.0}, 1.0, 4.0);
+  a.set_target({6.0, 0.0}, 1.0, 4.0);  // the same again: ignored
+  EXPECT_EQ(a.superseded, 1);
+  EXPECT_EQ(a.arrived, 0);
+  EXPECT_EQ(a.error.count, 0);
+}
+
+}  // namespace
+}  // namespace ptnav
