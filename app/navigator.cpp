@@ -395,6 +395,7 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
 
   // Every exit path: the robot is commanded to stop and held for a moment so the stop shows.
   m.backend->stop();
+  res.stop_commanded = true;
   if (res.outcome != RunOutcome::kAllGoalsReached) {
     const double t_end = m.backend->state().time + 0.5;
     while (m.backend->state().time < t_end) {
@@ -403,6 +404,8 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
       if (!options.fast) std::this_thread::sleep_for(std::chrono::duration<double>(dt));
     }
   }
+  res.final_speed = m.backend->state().v_WB_W.head<2>().norm();
+  res.trajectory.push_back(m.backend->state().p_WB);
   // Let a job still running finish before the worker is destroyed with the navigator.
   if (m.in_flight) m.worker->wait(*m.in_flight);
   res.wall_time = std::chrono::duration<double>(Clock::now() - wall0).count();

@@ -90,6 +90,8 @@ struct RunResult {
   std::vector<Eigen::Vector3d> trajectory; // trunk (x, y, z) every 0.05 s of sim time [m]
   std::int64_t disturbances{0};            // kicks and drags in the scenario
   bool recovered{true};                    // no fall and no collision during or after any disturbance
+  bool stop_commanded{false};              // the run ended with the robot commanded to stop (every non-success end)
+  double final_speed{0.0};                 // trunk speed at the very end (after the stop was held 0.5 s) [m/s]
   double real_time_factor() const { return wall_time > 0 ? sim_time / wall_time : 0.0; }
 };
 

@@ -55,6 +55,8 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
   j["saturated_ticks"] = r.saturated_ticks;
   j["disturbances"] = r.disturbances;
   j["recovered"] = r.recovered;
+  j["stop_commanded"] = r.stop_commanded;
+  j["final_speed"] = num(r.final_speed);
   j["arrival_time_error"] = {{"mean", num(r.arrival.error.mean())},
                              {"mean_abs", num(r.arrival.abs_error.mean())},
                              {"max_abs", r.arrival.abs_error.count ? num(r.arrival.abs_error.max) : nlohmann::json(nullptr)},
