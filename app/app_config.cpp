@@ -80,7 +80,6 @@ std::string validate(const AppConfig& c) {
   if (!(r.r_stop >= 0.0)) return "reactive.r_stop: must be >= 0";
   if (!(r.delta_hysteresis >= 0.0)) return "reactive.delta_hysteresis: must be >= 0";
   const NavigatorParams& n = c.nav;
-  if (!(n.control_rate_hz > 0.0)) return "nav.control_rate_hz: must be positive";
   if (!(n.planning_rate_hz > 0.0)) return "nav.planning_rate_hz: must be positive";
   if (!(n.planner_latency_s >= 0.0)) return "nav.planner_latency_s: must be >= 0";
   if (!(n.goal_tolerance > 0.0)) return "nav.goal_tolerance: must be positive";

@@ -50,7 +50,6 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
 }
 template <class V> void describe_fields(V& v, NavigatorParams* p) {
-  v.field("control_rate_hz", &p->control_rate_hz, "control loop rate [Hz]");
   v.field("planning_rate_hz", &p->planning_rate_hz, "planning cycles per second [Hz]");
   v.field("planner_latency_s", &p->planner_latency_s, "a plan requested at t starts at t + this [s]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal reached within this distance [m]");

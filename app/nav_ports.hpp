@@ -50,13 +50,13 @@ struct HighLevelResult {
 };
 
 // The local target and its planned time, chosen from the trajectory by the local-target rule.
-struct LocalTarget {
+struct NavTarget {
   bool valid{false};
   Eigen::Vector2d target_W{0, 0};  // [m]
   double T{0.0};                   // planned time to reach it, counted from t0 [s]
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
-  bool operator==(const LocalTarget&) const = default;
+  bool operator==(const NavTarget&) const = default;
 };
 
 // The high-level side. Runs on the planning worker thread only (never concurrently with itself).
@@ -72,8 +72,8 @@ class HighLevelPlanner {
   // given the robot pose (x, y, yaw) and the target now active (`current`, maybe invalid);
   // `new_plan` is true on the first call after a new trajectory was adopted. Returns `current`
   // unchanged to keep it. Pure, const and thread-safe (it runs on the control thread).
-  virtual LocalTarget local_target(const Trajectory& trajectory, double t, const Eigen::Vector3d& pose,
-                                   const LocalTarget& current, bool new_plan) const = 0;
+  virtual NavTarget local_target(const Trajectory& trajectory, double t, const Eigen::Vector3d& pose,
+                                   const NavTarget& current, bool new_plan) const = 0;
   // For logs ("ptnav", "direct").
   virtual std::string name() const = 0;
 };
@@ -92,7 +92,7 @@ class LocalController {
  public:
   virtual ~LocalController() = default;
   // A new local target; resets the law's clock to t0.
-  virtual void set_target(const LocalTarget& target) = 0;
+  virtual void set_target(const NavTarget& target) = 0;
   // One step at time t from the planar pose (x, y, yaw); writes the command and diagnostics.
   virtual VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) = 0;
   // The PT vector field at a hypothetical pose (viewer arrows), no state change. Returns the

@@ -20,7 +20,7 @@ struct NavFrame {
   const BackendState* state{nullptr};
   VelocityCommand command;          // as sent
   ControlDiag diag;                 // r, delta, …
-  LocalTarget target;               // the active local target
+  NavTarget target;               // the active local target
   Eigen::Vector2d goal_W{0, 0};     // the active goal
   // PT vector field on a grid around the robot: arrow origins and world-frame velocities.
   std::vector<Eigen::Vector2d> field_origins;

@@ -60,7 +60,7 @@ struct Navigator::Impl {
   Trajectory trajectory;              // being followed (start_time on the sim clock)
   bool has_plan{false};
   bool new_plan{false};
-  LocalTarget target;
+  NavTarget target;
   int consecutive_failures{0};
   std::optional<std::uint64_t> in_flight;  // ticket of the job posted and not adopted yet
   double in_flight_apply_t{0.0};           // fast mode: adopt at the first tick >= this
@@ -108,7 +108,7 @@ struct Navigator::Impl {
         // Without a valid plan the robot stops and waits for the next cycle.
         trajectory = Trajectory{};
         has_plan = false;
-        target = LocalTarget{};
+        target = NavTarget{};
         res.arrival.clear();
         log_event(t, "warn", fmt::format("planning failed for goal {} ({} of {} allowed): {}; robot stopped",
                                          goal_index + 1, consecutive_failures, params.max_plan_failures, r.reason));
@@ -292,7 +292,7 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
       m.goal_start_t = t;
       m.has_plan = false;
       m.trajectory = Trajectory{};
-      m.target = LocalTarget{};
+      m.target = NavTarget{};
       m.res.arrival.clear();
       m.consecutive_failures = 0;
       m.next_plan_t = t;  // plan for the new goal right away
@@ -343,7 +343,7 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
     }
     // 5. local target and T from the trajectory
     if (m.has_plan) {
-      const LocalTarget lt = m.planner->local_target(m.trajectory, t, pose, m.target, m.new_plan);
+      const NavTarget lt = m.planner->local_target(m.trajectory, t, pose, m.target, m.new_plan);
       m.new_plan = false;
       if (lt.valid && !(lt == m.target)) {
         m.target = lt;

@@ -42,12 +42,12 @@ class LinePlanner final : public HighLevelPlanner {
     return r;
   }
   double true_clearance(const Eigen::Vector2d&) const override { return 10.0; }
-  LocalTarget local_target(const Trajectory& tr, double t, const Eigen::Vector3d& pose, const LocalTarget& cur,
+  NavTarget local_target(const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
                            bool new_plan) const override {
     const bool reached = cur.valid && ((cur.target_W - pose.head<2>()).norm() < 0.1 || t >= cur.t0 + cur.T);
     if (cur.valid && !new_plan && !reached) return cur;
     const double tau = std::min(tr.duration(), std::max(0.0, t - tr.start_time) + 2.0);
-    LocalTarget lt;
+    NavTarget lt;
     lt.valid = true;
     lt.target_W = tr.position(tau);
     lt.T = 2.0;
@@ -61,8 +61,8 @@ class LinePlanner final : public HighLevelPlanner {
 class PController final : public LocalController {
  public:
   double nan_at{1e9};
-  LocalTarget target;
-  void set_target(const LocalTarget& t) override { target = t; }
+  NavTarget target;
+  void set_target(const NavTarget& t) override { target = t; }
   VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) override {
     if (t >= nan_at) return VelocityCommand{std::nan(""), 0.0, 0.0};
     const Eigen::Vector2d d = target.target_W - pose.head<2>();

@@ -1,0 +1,52 @@
+#include "app/control_adapter.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/control/reactive_controller.hpp"
+
+namespace ptnav::app {
+
+namespace {
+
+class ReactiveLocalController final : public LocalController {
+ public:
+  explicit ReactiveLocalController(const ReactiveParams& p) : params_(p) {}
+  void set_target(const NavTarget& t) override { set_reactive_target(t.target_W, t.t0, t.T, &state_); }
+  VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) override {
+    const ReactiveOutput o = step_reactive(params_, Pose2{pose.x(), pose.y(), pose.z()}, t, &state_);
+    if (diag) {
+      diag->r = o.polar.r;
+      diag->delta = o.polar.delta;
+      diag->t_rel = o.tau;
+      diag->saturated = o.saturated;
+      diag->extended = o.phase == ReactivePhase::kExtended;
+    }
+    return VelocityCommand{o.twist.v_x, o.twist.v_y, o.twist.omega};
+  }
+  Eigen::Vector2d field(const Eigen::Vector3d& pose, double t) const override {
+    ReactiveState probe = state_;  // the law at a hypothetical pose, without touching the real state
+    const ReactiveOutput o = step_reactive(params_, Pose2{pose.x(), pose.y(), pose.z()}, t, &probe);
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
+    return {c * o.twist.v_x - s * o.twist.v_y, s * o.twist.v_x + c * o.twist.v_y};
+  }
+  std::string name() const override {
+    return params_.controller == ReactiveController::kPtc ? "ptc (PT law (7) + (9) after T)" : "clf (CLF law (9))";
+  }
+
+ private:
+  ReactiveParams params_;
+  ReactiveState state_;
+};
+
+}  // namespace
+
+std::unique_ptr<LocalController> make_local_controller(const std::string& kind, const ReactiveParams& params) {
+  ReactiveParams p = params;
+  if (kind == "ptc") p.controller = ReactiveController::kPtc;
+  else if (kind == "clf") p.controller = ReactiveController::kClf;
+  else throw std::invalid_argument("controller '" + kind + "': expected ptc or clf");
+  return std::make_unique<ReactiveLocalController>(p);
+}
+
+}  // namespace ptnav::app
