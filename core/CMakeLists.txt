@@ -4,6 +4,19 @@ add_library(ptnav_core)
 target_sources(ptnav_core PRIVATE
   scenario/scenario.cpp
   planning/trajectory.cpp
+  control/polar_model.cpp
+  control/reactive_laws.cpp
+  control/reactive_controller.cpp
+  control/closed_loop_sim.cpp
+  control/ptc_study.cpp
+  planning/minco.cpp
+  planning/lbfgs.cpp
+  planning/trajectory_optimizer.cpp
+  mapping/occupancy_map.cpp
+  mapping/elevation_map.cpp
+  mapping/grid_planning_map.cpp
+  planning/obvp.cpp
+  planning/kinodynamic_astar.cpp
   navigation/run_metrics.cpp
   navigation/clearance.cpp
 )
