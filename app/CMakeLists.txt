@@ -12,6 +12,10 @@ target_sources(ptnav_app PRIVATE
   navigator.cpp
   run_report.cpp
   kinematic_backend.cpp
+  control_adapter.cpp
+  planner_adapter.cpp
+  nav_session.cpp
+  commands/run_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

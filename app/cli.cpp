@@ -56,7 +56,7 @@ int run_cli(int argc, char** argv) {
 
   add_config_command(&app, &ctx);
   add_scenario_command(&app, &ctx);
-  // add_run_command(&app, &ctx);  // enabled once the parts are merged (nav branch)
+  add_run_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

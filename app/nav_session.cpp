@@ -9,11 +9,18 @@
 #include "app/control_adapter.hpp"
 #include "app/kinematic_backend.hpp"
 #include "app/planner_adapter.hpp"
-#include "app/rerun_nav_viewer.hpp"
 #include "app/run_report.hpp"
 #include "app/scenario_io.hpp"
+// The parts land in main one by one; what has not landed yet is reported as unavailable.
+#if __has_include("physics/simulation.hpp")
 #include "app/sim_backend.hpp"
+#define PTNAV_HAVE_SIM 1
+#endif
+#if __has_include("app/rerun/recording.hpp")
+#include "app/rerun_nav_viewer.hpp"
 #include "app/viewer_sinks.hpp"
+#define PTNAV_HAVE_RERUN 1
+#endif
 
 namespace ptnav::app {
 
@@ -43,12 +50,23 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
 
   const std::string path = resolve_scenario_path(req.scenario);
   const Scenario scenario = load_scenario(path);
+#ifdef PTNAV_HAVE_SIM
   const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
+#else
+  const ClearanceModel truth = make_clearance_model(scenario);
+#endif
 
   // backend
   std::unique_ptr<RobotBackend> backend;
-  if (req.backend == "sim") backend = make_sim_backend(scenario, path, config, req.seed);
-  else backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
+  if (req.backend == "sim") {
+#ifdef PTNAV_HAVE_SIM
+    backend = make_sim_backend(scenario, path, config, req.seed);
+#else
+    throw std::invalid_argument("--backend sim: the simulated A1 (issue 4) is not in this build; use --backend kinematic");
+#endif
+  } else {
+    backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
+  }
   const BackendCapabilities caps = backend->capabilities();
   if (req.map == "sensed" && !caps.has_lidar)
     throw std::invalid_argument(fmt::format("--map sensed needs a backend with a LiDAR; '{}' has none (use --map exact)",
@@ -64,31 +82,45 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
 
   // viewer
   RunOutput out;
+  const bool serve = req.serve_port.has_value() || (!req.headless && req.rrd.empty());
+  NavViewer* viewer_ptr = nullptr;
+#ifdef PTNAV_HAVE_RERUN
   std::unique_ptr<ViewerSinks> sinks;
   std::unique_ptr<RerunNavViewer> viewer;
-  const bool serve = req.serve_port.has_value() || (!req.headless && req.rrd.empty());
   if (serve || !req.rrd.empty()) {
     sinks = std::make_unique<ViewerSinks>(fmt::format("ptnav-run-{}-{}", scenario.name, req.seed), req.rrd,
                                           serve ? std::optional<int>(req.serve_port.value_or(kDefaultViewerPort))
-                                                : std::nullopt,
-                                          !req.fast /* pace to real time when live */);
+                                                : std::nullopt);
     out.viewer_url = sinks->url();
+#ifdef PTNAV_HAVE_SIM
     viewer = std::make_unique<RerunNavViewer>(sinks->recording(), link_pose_source(backend.get()));
+#else
+    viewer = std::make_unique<RerunNavViewer>(sinks->recording());
+#endif
+    viewer_ptr = viewer.get();
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
+#else
+  if (serve || !req.rrd.empty())
+    spdlog::warn("the viewer (issue 3) is not in this build: running headless, no .rrd written");
+#endif
 
   // run
   NavigatorParams np = config.nav;
-  Navigator nav(scenario, np, backend.get(), std::move(planner), std::move(controller), viewer.get());
+  np.control_rate_hz = config.reactive.control_rate_hz;  // one rate: the law is discretised at it
+  Navigator nav(scenario, np, backend.get(), std::move(planner), std::move(controller), viewer_ptr);
   RunOptions ro;
   ro.fast = req.fast;
   ro.timeout_s = req.timeout_s;
   out.result = nav.run(ro, stop_flag);
   out.exit_code = exit_code_for(out.result);
+  (void)on_viewer_ready;  // used when the viewer is in the build
   RunInfo info{scenario.name, caps.name, req.controller, req.map, planner_name, req.fast, req.seed};
   out.report = run_report_json(info, out.result, out.exit_code);
   if (!req.report.empty()) write_run_report(req.report, out.report);
+#ifdef PTNAV_HAVE_RERUN
   if (sinks) sinks->close();
+#endif
   return out;
 }
 

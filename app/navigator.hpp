@@ -41,7 +41,7 @@ struct NavigatorParams {
   double planner_latency_s{0.1};      // L: a plan requested at t starts at t + L [s]
   double goal_tolerance{0.25};        // goal reached when the trunk is this close [m]
   int max_plan_failures{5};           // consecutive failed planning cycles before a planner fault
-  double arrival_tolerance{0.10};     // local target "arrived" at this distance [m]
+  double arrival_tolerance{0.05};     // local target "arrived" at this distance [m] (the rule's reach radius)
   double viewer_rate_hz{25.0};        // viewer frames per second of sim time [Hz]
   double field_grid_half_width{2.0};  // PT vector field arrows: grid half width around the robot [m]
   int field_grid_n{9};                // … arrows per side

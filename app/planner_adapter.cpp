@@ -12,9 +12,15 @@
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/mapping/occupancy_map.hpp"
 #include "core/planning/kinodynamic_astar.hpp"
-#include "core/planning/local_target.hpp"
 #include "core/planning/trajectory_optimizer.hpp"
+#if __has_include("core/planning/local_target.hpp")
+#include "core/planning/local_target.hpp"
+#define PTNAV_HAVE_LOCAL_TARGET 1
+#endif
+#if __has_include("physics/mesh_io.hpp")
 #include "physics/mesh_io.hpp"
+#define PTNAV_HAVE_MESH_IO 1
+#endif
 
 namespace ptnav::app {
 
@@ -23,9 +29,61 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+#ifndef PTNAV_HAVE_LOCAL_TARGET
+// Interim stand-in until core/planning/local_target.hpp (issue 5) is in main: the same rule
+// (planning-anchors §10.5, §10.17) reduced to what the navigator needs.
+struct LocalTargetParams {
+  double look_ahead{2.0};
+  double min_time{0.5};
+  double reach_radius{0.05};
+  double check_horizon{6.0};
+  double check_dt{0.05};
+  double max_deviation{0.3};
+};
+struct LocalTarget {
+  bool feasible{false};
+  Eigen::Vector2d position{0, 0};
+  double T{0.0};
+  double trajectory_time{0.0};
+  bool is_goal{false};
+};
+LocalTarget choose_local_target(const LocalTargetParams& p, const PlanningLimits& lim, double k_r, int m,
+                                const Trajectory& tr, double t_now, const Eigen::Vector2d& robot) {
+  LocalTarget lt;
+  if (tr.empty()) return lt;
+  const double tt = std::min(tr.duration(), std::max(0.0, t_now) + p.look_ahead);
+  lt.position = tr.position(tt);
+  lt.trajectory_time = tt;
+  lt.is_goal = tt >= tr.duration() - 1e-9;
+  const double r0 = (lt.position - robot).norm();
+  if (k_r * r0 >= lim.v_max) return lt;
+  lt.T = std::max({tt - t_now, (1 + m) * r0 / (lim.v_max - k_r * r0), p.min_time});
+  lt.feasible = true;
+  return lt;
+}
+enum class ReplanReason { kNone, kPlanBlocked, kDeviated };
+const char* to_string(ReplanReason r) {
+  return r == ReplanReason::kPlanBlocked ? "plan blocked" : r == ReplanReason::kDeviated ? "deviated" : "none";
+}
+ReplanReason should_replan(const LocalTargetParams& p, const PlanningMap& map, const Trajectory& tr, double t_now,
+                           const Eigen::Vector2d& robot, const Eigen::Vector2d&) {
+  for (double t = std::max(0.0, t_now); t <= std::min(tr.duration(), t_now + p.check_horizon); t += p.check_dt)
+    if (map.in_collision(tr.position(t))) return ReplanReason::kPlanBlocked;
+  if ((tr.position(t_now) - robot).norm() > p.max_deviation) return ReplanReason::kDeviated;
+  return ReplanReason::kNone;
+}
+#endif
+
 // The scenario's mesh obstacles loaded and placed in W (for the exact maps).
 std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& scenario_file) {
   std::vector<TriangleMesh> out;
+#ifndef PTNAV_HAVE_MESH_IO
+  for (const Obstacle& o : sc.obstacles)
+    if (std::holds_alternative<MeshObstacle>(o))
+      throw std::invalid_argument("exact map of '" + sc.name + "': mesh obstacles need physics/mesh_io (issue 4) ("
+                                  + scenario_file + ")");
+  return out;
+#else
   for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
     const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
     if (!m) continue;
@@ -43,6 +101,7 @@ std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& s
     out.push_back(std::move(w));
   }
   return out;
+#endif
 }
 
 class PtnavHighLevel final : public HighLevelPlanner {
@@ -161,7 +220,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= local_.reach_radius);
     if (cur.valid && !new_plan && !reached) return cur;
     if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
-    const LocalTarget lt = choose_local_target(local_, limits_, k_r_, m_, tr, t - tr.start_time, p);
+    const LocalTarget lt = choose_local_target(local_, law_limits_, k_r_, m_, tr, t - tr.start_time, p);
     if (!lt.feasible) return NavTarget{};
     NavTarget out;
     out.valid = true;
@@ -210,7 +269,8 @@ class PtnavHighLevel final : public HighLevelPlanner {
   int m_;
   MappingParams mapping_;
   KinodynamicAstarParams astar_;
-  PlanningLimits limits_;
+  PlanningLimits limits_;      // the search's and the optimiser's
+  PlanningLimits law_limits_;  // for the local-target rule's T bound
   TrajectoryOptimizerParams optimizer_;
   double optimizer_piece_length_{0.75};
   LocalTargetParams local_;
@@ -221,7 +281,22 @@ class PtnavHighLevel final : public HighLevelPlanner {
 };
 
 void PtnavHighLevel::read_params(const AppConfig& config) {
-  (void)config;  // filled from the planner's config sections once they are in AppConfig (see below)
+  optimizer_ = config.planner.optimizer;
+  // One set of limits for the search and the optimiser (the optimiser's, from the config).
+  limits_.v_max = optimizer_.max_vel;
+  limits_.a_max = optimizer_.max_acc;
+  limits_.j_max = optimizer_.max_jerk;
+  // The local-target rule bounds the PT law's initial command by the law's own limit (the
+  // reactive planner's v_x limit), not by the planner's: the law peaks at (1 + m)·r0/T, twice
+  // the trajectory's average speed for m = 1, so a trajectory planned at v_max / (1 + m) is one
+  // the law can follow on schedule (planning-anchors §5, §10.5).
+  law_limits_ = limits_;
+  law_limits_.v_max = config.reactive.limits.vx_max;
+  // The PT law front-loads each local target (r(t) = r0·exp(-c·Phi(t)): 87 % of the way after
+  // half of T), so the robot runs up to ~0.4 r0 ahead of the trajectory's clock by design; a
+  // 0.3 m deviation trigger (§10.17) then replans on every target. 0.6 m keeps the trigger for
+  // real deviations (kicks, drags, slips).
+  local_.max_deviation = 0.6;
 }
 
 }  // namespace

@@ -5,3 +5,8 @@ reactive:
   clf: {k_r1: 1.0, k_r2: 1.0, k_delta1: 1.0, k_delta2: 1.0}
   alpha: 1.0
   control_rate_hz: 500.0
+# The high-level planner plans at half the law's speed limit: the PT law (7) with m = 1 peaks at
+# twice its average speed (planning-anchors §5), so a trajectory at v_max / 2 is one the law can
+# follow on schedule. Limits on the norm, as the kinodynamic A* (core/planning/planning_limits.hpp).
+planner:
+  optimizer: {max_vel: 0.5, max_acc: 0.5, per_axis_limits: false}

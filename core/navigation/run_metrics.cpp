@@ -21,8 +21,9 @@ double SampleStats::stddev() const {
 
 void ArrivalTracker::set_target(const Eigen::Vector2d& target_W, double t, double T_planned) {
   if (active && target_W == target && t == t0) return;
-  if (active) ++superseded;
+  if (active && !arrived_now) ++superseded;
   active = true;
+  arrived_now = false;
   target = target_W;
   t0 = t;
   T = T_planned;
@@ -37,13 +38,14 @@ void ArrivalTracker::update(const Eigen::Vector2d& p_W, double t) {
     r_at_T.add(r);
     r_at_T_recorded = true;
   }
-  if (r <= arrival_tolerance) {
+  if (!arrived_now && r <= arrival_tolerance) {
     const double e = (t - t0) - T;
     error.add(e);
     abs_error.add(std::abs(e));
     ++arrived;
-    active = false;
+    arrived_now = true;
   }
+  if (arrived_now && r_at_T_recorded) active = false;  // nothing left to measure
 }
 
 }  // namespace ptnav

@@ -5,7 +5,10 @@
 // Local-target arrival-time error (the paper's headline promise): a local target set at t0 with
 // planned time T "arrives" at the first tick where r <= arrival_tolerance; its error is
 // (t_arrive - t0) - T (positive = late). A target replaced before it arrived counts as
-// `superseded`, not as a sample. The distance r at t0 + T is recorded too (the PT law promises 0).
+// `superseded`, not as a sample. The distance r at t0 + T is recorded too, for every target still
+// active at t0 + T (the PT law promises r(T) = 0). Note: the PT law's r(t) = r0·exp(-c·Phi(t))
+// decays super-exponentially, so with any tolerance > 0 the ideal law "arrives" early (at about
+// 0.77 T for 3 cm from 1 m with the paper's gains); r(T) is the sharper measure of the promise.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -36,6 +39,7 @@ struct ArrivalTracker {
   double t0{0.0};                  // time the target was set [s]
   double T{0.0};                   // planned arrival time, relative to t0 [s]
   bool r_at_T_recorded{false};
+  bool arrived_now{false};          // the active target has arrived (r(T) still to record)
   // Results.
   SampleStats error;               // (t_arrive - t0) - T [s], arrived targets only
   SampleStats abs_error;           // |error| [s]

@@ -33,6 +33,19 @@ TEST(ArrivalTracker, LateArrivalGivesPositiveError) {
   EXPECT_FALSE(a.active);
 }
 
+TEST(ArrivalTracker, EarlyArrivalStillRecordsRAtT) {
+  ArrivalTracker a;
+  a.arrival_tolerance = 0.1;
+  a.set_target({1.0, 0.0}, 0.0, 4.0);
+  for (int k = 0; k <= 1000; ++k) a.update({std::min(1.0, 0.5 * 0.005 * k), 0.0}, 0.005 * k);  // there at t = 2
+  EXPECT_EQ(a.arrived, 1);
+  EXPECT_NEAR(a.error.mean(), 1.8 - 4.0, 0.006);
+  ASSERT_EQ(a.r_at_T.count, 1);
+  EXPECT_NEAR(a.r_at_T.max, 0.0, 1e-12);
+  a.set_target({2.0, 0.0}, 5.0, 1.0);  // replacing an arrived target is not "superseded"
+  EXPECT_EQ(a.superseded, 0);
+}
+
 TEST(ArrivalTracker, SupersededTargetIsNotASample) {
   ArrivalTracker a;
   a.set_target({5.0, 0.0}, 0.0, 4.0);
