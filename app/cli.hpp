@@ -16,11 +16,12 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,       // the job ran and failed (e.g. no path, goal not reached)
   kExitBadInput = 2,      // bad command line, config or scenario (LoadError)
-  kExitIoError = 3,       // cannot write an output, port in use, …
+  kExitIoError = 3,       // cannot write an output (unwritable path, disk full, …)
   kExitRobotFault = 4,    // the robot fell or collided; it was stopped
   kExitPlannerFault = 5,  // the planner failed repeatedly; the robot was stopped
   kExitTimeout = 6,       // the run hit its timeout before every goal was reached
-  kExitControllerFault = 7,  // the controller produced a non-finite command (never sent); the robot was stopped
+  kExitPortInUse = 7,     // cannot listen on the requested port (in use, no permission)
+  kExitControllerFault = 8,  // the controller produced a non-finite command (never sent); the robot was stopped
 };
 
 // Options shared by every subcommand, filled before the subcommand's callback runs.
@@ -39,13 +40,19 @@ struct CliContext {
 // Registration hooks, one per subcommand file.
 void add_config_command(CLI::App* app, CliContext* ctx);
 void add_scenario_command(CLI::App* app, CliContext* ctx);
+void add_walk_command(CLI::App* app, CliContext* ctx);
+void add_study_command(CLI::App* app, CliContext* ctx);
+void add_plan_command(CLI::App* app, CliContext* ctx);
+void add_view_command(CLI::App* app, CliContext* ctx);
+void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);
 
-// Runs a subcommand body, turning LoadError into kExitBadInput and other exceptions into
-// kExitFailure, each reported once on the log.
+// Runs a subcommand body, turning LoadError and std::invalid_argument into kExitBadInput,
+// rerun::ListenError into kExitPortInUse, rerun::SinkError into kExitIoError and other
+// exceptions into kExitFailure, each reported once on the log.
 void guarded(CliContext* ctx, const std::function<int()>& body);
 
 }  // namespace ptnav::app

@@ -12,15 +12,8 @@
 #include "app/run_report.hpp"
 #include "app/scenario_io.hpp"
 // The parts land in main one by one; what has not landed yet is reported as unavailable.
-#if __has_include("physics/simulation.hpp")
 #include "app/sim_backend.hpp"
-#define PTNAV_HAVE_SIM 1
-#endif
-#if __has_include("app/rerun/recording.hpp")
 #include "app/rerun_nav_viewer.hpp"
-#include "app/viewer_sinks.hpp"
-#define PTNAV_HAVE_RERUN 1
-#endif
 
 namespace ptnav::app {
 
@@ -50,20 +43,12 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
 
   const std::string path = resolve_scenario_path(req.scenario);
   const Scenario scenario = load_scenario(path);
-#ifdef PTNAV_HAVE_SIM
   const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
-#else
-  const ClearanceModel truth = make_clearance_model(scenario);
-#endif
 
   // backend
   std::unique_ptr<RobotBackend> backend;
   if (req.backend == "sim") {
-#ifdef PTNAV_HAVE_SIM
     backend = make_sim_backend(scenario, path, config, req.seed);
-#else
-    throw std::invalid_argument("--backend sim: the simulated A1 (issue 4) is not in this build; use --backend kinematic");
-#endif
   } else {
     backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
   }
@@ -76,34 +61,28 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   PlannerSetup ps;
   ps.sensed = req.map == "sensed";
   ps.fault_after_s = req.planner_fault_after_s;
+  ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty();
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
   std::unique_ptr<LocalController> controller = make_local_controller(req.controller, config.reactive);
   const std::string planner_name = planner->name();
 
-  // viewer
+  // viewer: the recording session (file / stdout / live page) and what the run shows in it
   RunOutput out;
-  const bool serve = req.serve_port.has_value() || (!req.headless && req.rrd.empty());
-  NavViewer* viewer_ptr = nullptr;
-#ifdef PTNAV_HAVE_RERUN
-  std::unique_ptr<ViewerSinks> sinks;
+  rerun::SinkOptions so = req.sinks;
+  if (!req.headless && so.rrd_path.empty()) so.serve = true;  // the default: watch it live
+  std::unique_ptr<rerun::RecordingSession> session =
+      rerun::RecordingSession::open(so, fmt::format("run {} (seed {})", scenario.name, req.seed));
   std::unique_ptr<RerunNavViewer> viewer;
-  if (serve || !req.rrd.empty()) {
-    sinks = std::make_unique<ViewerSinks>(fmt::format("ptnav-run-{}-{}", scenario.name, req.seed), req.rrd,
-                                          serve ? std::optional<int>(req.serve_port.value_or(kDefaultViewerPort))
-                                                : std::nullopt);
-    out.viewer_url = sinks->url();
-#ifdef PTNAV_HAVE_SIM
-    viewer = std::make_unique<RerunNavViewer>(sinks->recording(), link_pose_source(backend.get()));
-#else
-    viewer = std::make_unique<RerunNavViewer>(sinks->recording());
-#endif
-    viewer_ptr = viewer.get();
+  if (session) {
+    if (session->server()) out.viewer_url = session->server()->url();
+    viewer = std::make_unique<RerunNavViewer>(&session->rec(), link_pose_source(backend.get()));
+    if (const auto* sim = dynamic_cast<const SimBackend*>(backend.get())) {
+      log_robot_visuals(&session->rec(), sim->simulation().model());
+      viewer->set_articulated(true);
+    }
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
-#else
-  if (serve || !req.rrd.empty())
-    spdlog::warn("the viewer (issue 3) is not in this build: running headless, no .rrd written");
-#endif
+  NavViewer* viewer_ptr = viewer.get();
 
   // run
   NavigatorParams np = config.nav;
@@ -114,13 +93,11 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   ro.timeout_s = req.timeout_s;
   out.result = nav.run(ro, stop_flag);
   out.exit_code = exit_code_for(out.result);
-  (void)on_viewer_ready;  // used when the viewer is in the build
   RunInfo info{scenario.name, caps.name, req.controller, req.map, planner_name, req.fast, req.seed};
   out.report = run_report_json(info, out.result, out.exit_code);
   if (!req.report.empty()) write_run_report(req.report, out.report);
-#ifdef PTNAV_HAVE_RERUN
-  if (sinks) sinks->close();
-#endif
+  viewer.reset();
+  if (session) session->finish();  // the file appears; a live page lingers
   return out;
 }
 

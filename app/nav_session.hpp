@@ -11,6 +11,7 @@
 
 #include "app/app_config.hpp"
 #include "app/navigator.hpp"
+#include "app/rerun/sink_options.hpp"
 
 namespace ptnav::app {
 
@@ -23,8 +24,7 @@ struct RunRequest {
   std::string map{"sensed"};          // --map exact|sensed
   std::string controller{"ptc"};      // --controller ptc|clf
   std::string backend{"sim"};         // --backend sim|kinematic
-  std::string rrd;                    // --rrd FILE ("-" = stdout; "" = none)
-  std::optional<int> serve_port;      // --serve [PORT] (0 = pick a free port)
+  rerun::SinkOptions sinks;           // --rrd FILE|-, --serve [PORT], --realtime, --serve-linger
   std::string report;                 // --report FILE ("" = none)
   double timeout_s{300.0};            // --timeout (sim time) [s]
   // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
@@ -42,7 +42,9 @@ struct RunOutput {
 // Maps an outcome (and the collision count) to the process exit status (ExitCode in cli.hpp).
 int exit_code_for(const RunResult& result);
 
-// Runs it. `on_viewer_ready(url)` is called once the live page serves (before the run starts).
+// Runs it. Without --headless and without any sink option the live page is served on the default
+// port. `on_viewer_ready(url)` is called once the live page serves (before the run starts). When
+// serving, returns after the page has lingered (sinks.linger_s, default until Ctrl-C).
 // Throws LoadError for a bad scenario, std::invalid_argument for a bad option value.
 RunOutput run_navigation(const RunRequest& request, const AppConfig& config,
                          const std::function<void(const std::string&)>& on_viewer_ready = {},

@@ -11,16 +11,9 @@
 
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/mapping/occupancy_map.hpp"
-#include "core/planning/kinodynamic_astar.hpp"
-#include "core/planning/trajectory_optimizer.hpp"
-#if __has_include("core/planning/local_target.hpp")
 #include "core/planning/local_target.hpp"
-#define PTNAV_HAVE_LOCAL_TARGET 1
-#endif
-#if __has_include("physics/mesh_io.hpp")
+#include "core/planning/planner.hpp"
 #include "physics/mesh_io.hpp"
-#define PTNAV_HAVE_MESH_IO 1
-#endif
 
 namespace ptnav::app {
 
@@ -29,61 +22,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-#ifndef PTNAV_HAVE_LOCAL_TARGET
-// Interim stand-in until core/planning/local_target.hpp (issue 5) is in main: the same rule
-// (planning-anchors §10.5, §10.17) reduced to what the navigator needs.
-struct LocalTargetParams {
-  double look_ahead{2.0};
-  double min_time{0.5};
-  double reach_radius{0.05};
-  double check_horizon{6.0};
-  double check_dt{0.05};
-  double max_deviation{0.3};
-};
-struct LocalTarget {
-  bool feasible{false};
-  Eigen::Vector2d position{0, 0};
-  double T{0.0};
-  double trajectory_time{0.0};
-  bool is_goal{false};
-};
-LocalTarget choose_local_target(const LocalTargetParams& p, const PlanningLimits& lim, double k_r, int m,
-                                const Trajectory& tr, double t_now, const Eigen::Vector2d& robot) {
-  LocalTarget lt;
-  if (tr.empty()) return lt;
-  const double tt = std::min(tr.duration(), std::max(0.0, t_now) + p.look_ahead);
-  lt.position = tr.position(tt);
-  lt.trajectory_time = tt;
-  lt.is_goal = tt >= tr.duration() - 1e-9;
-  const double r0 = (lt.position - robot).norm();
-  if (k_r * r0 >= lim.v_max) return lt;
-  lt.T = std::max({tt - t_now, (1 + m) * r0 / (lim.v_max - k_r * r0), p.min_time});
-  lt.feasible = true;
-  return lt;
-}
-enum class ReplanReason { kNone, kPlanBlocked, kDeviated };
-const char* to_string(ReplanReason r) {
-  return r == ReplanReason::kPlanBlocked ? "plan blocked" : r == ReplanReason::kDeviated ? "deviated" : "none";
-}
-ReplanReason should_replan(const LocalTargetParams& p, const PlanningMap& map, const Trajectory& tr, double t_now,
-                           const Eigen::Vector2d& robot, const Eigen::Vector2d&) {
-  for (double t = std::max(0.0, t_now); t <= std::min(tr.duration(), t_now + p.check_horizon); t += p.check_dt)
-    if (map.in_collision(tr.position(t))) return ReplanReason::kPlanBlocked;
-  if ((tr.position(t_now) - robot).norm() > p.max_deviation) return ReplanReason::kDeviated;
-  return ReplanReason::kNone;
-}
-#endif
 
 // The scenario's mesh obstacles loaded and placed in W (for the exact maps).
 std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& scenario_file) {
   std::vector<TriangleMesh> out;
-#ifndef PTNAV_HAVE_MESH_IO
-  for (const Obstacle& o : sc.obstacles)
-    if (std::holds_alternative<MeshObstacle>(o))
-      throw std::invalid_argument("exact map of '" + sc.name + "': mesh obstacles need physics/mesh_io (issue 4) ("
-                                  + scenario_file + ")");
-  return out;
-#else
   for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
     const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
     if (!m) continue;
@@ -101,7 +43,6 @@ std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& s
     out.push_back(std::move(w));
   }
   return out;
-#endif
 }
 
 class PtnavHighLevel final : public HighLevelPlanner {
@@ -135,7 +76,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       ++scans_;
     }
     r.map_update_s = since(t_map);
-    if (want_visuals && (cycles_ % 10 == 1)) fill_visuals(&r);
+    if (want_visuals && setup_.viewer && (cycles_ % 10 == 1)) fill_visuals(&r);
     if (setup_.sensed && scans_ == 0) return r;  // nothing seen yet: wait for the first sweep
 
     // 2. fault injection (tests)
@@ -173,7 +114,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       }
       v0.setZero();
     }
-    AstarQuery q;
+    PlanRequest q;
     q.start = p0;
     q.start_velocity = v0;
     q.goal = job.goal_W;
@@ -181,33 +122,39 @@ class PtnavHighLevel final : public HighLevelPlanner {
       q.previous = &job.current;
       q.previous_time = job.plan_start_t - job.current.start_time;
     }
-    const auto t_search = Clock::now();
-    AstarResult a = kinodynamic_astar(astar_, limits_, *map_, q);
-    r.search_s = since(t_search);
-    if (a.status != AstarStatus::kReachedGoal) {
+    const auto t_plan = Clock::now();
+    PlanBudget budget;
+    budget.seconds = params_.budget_s;
+    budget.now = [t_plan] { return since(t_plan); };
+    PlanResult a = plan(*map_, q, PlannerKind::kPtnav, params_, budget);
+    r.search_s = a.stats.search_time_s;
+    r.optimise_s = a.stats.optimisation_time_s;
+    if (a.status != PlanStatus::kSuccess) {
       r.event = PlanEvent::kFailed;
-      r.fatal = a.status == AstarStatus::kGoalInCollision || a.status == AstarStatus::kGoalOutOfBounds;
-      if (setup_.sensed && a.status == AstarStatus::kGoalInCollision) r.fatal = false;  // the map may still change
-      r.reason = fmt::format("kinodynamic A*: {} ({})", ptnav::to_string(a.status), a.detail);
+      // Retrying cannot help on the exact map when the goal itself is blocked, outside the map or
+      // walled off; on the sensed map the map may still change, so those are retried too.
+      r.fatal = !setup_.sensed && (a.status == PlanStatus::kGoalInCollision || a.status == PlanStatus::kGoalOutOfBounds ||
+                                   a.status == PlanStatus::kUnreachable);
+      if (a.status == PlanStatus::kGoalOutOfBounds) r.fatal = true;
+      r.reason = fmt::format("planner: {} ({})", ptnav::to_string(a.status), a.detail);
       return r;
     }
-    const auto t_opt = Clock::now();
-    Trajectory traj = a.trajectory;
-    std::string opt_note = "optimised";
-    try {
-      const OptimizerInput in = make_optimizer_input(a.trajectory, optimizer_piece_length_);
-      OptimizeResult o = optimize_trajectory(optimizer_, *map_, in);
-      if (o.status == OptimizeStatus::kSuccess) traj = std::move(o.trajectory);
-      else opt_note = fmt::format("A* path kept (optimiser: {})", ptnav::to_string(o.status));
-    } catch (const std::exception& e) {
-      opt_note = fmt::format("A* path kept (optimiser: {})", e.what());
+    if (setup_.viewer) {
+      // The facade returns the final trajectory only; the viewer's kinodynamic path is the same
+      // search run again (about a millisecond), only when a viewer is attached.
+      AstarQuery aq;
+      aq.start = q.start;
+      aq.start_velocity = q.start_velocity;
+      aq.goal = q.goal;
+      aq.previous = q.previous;
+      aq.previous_time = q.previous_time;
+      const AstarResult k = kinodynamic_astar(params_.astar, params_.limits, *map_, aq);
+      for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) r.kino_path.push_back(k.trajectory.position(t));
     }
-    r.optimise_s = since(t_opt);
+    Trajectory traj = std::move(a.trajectory);
     traj.start_time = job.plan_start_t;
     r.event = PlanEvent::kNewPlan;
-    r.reason = fmt::format("{}; {}", why, opt_note);
-    for (double t = 0; t <= a.trajectory.duration() + 1e-9; t += 0.1) r.kino_path.push_back(a.trajectory.position(t));
-    r.kino_path.push_back(a.trajectory.position(a.trajectory.duration()));
+    r.reason = fmt::format("{}; {}", why, a.stats.optimised ? "optimised" : "search path (" + a.stats.optimiser_detail + ")");
     r.trajectory = std::move(traj);
     return r;
   }
@@ -235,6 +182,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
  private:
   void read_params(const AppConfig& config);
+  PlannerParams params_;
 
   bool nearest_free(const Eigen::Vector2d& p, double max_r, Eigen::Vector2d* out) const {
     const double res = map_->resolution();
@@ -268,11 +216,8 @@ class PtnavHighLevel final : public HighLevelPlanner {
   double k_r_;
   int m_;
   MappingParams mapping_;
-  KinodynamicAstarParams astar_;
   PlanningLimits limits_;      // the search's and the optimiser's
   PlanningLimits law_limits_;  // for the local-target rule's T bound
-  TrajectoryOptimizerParams optimizer_;
-  double optimizer_piece_length_{0.75};
   LocalTargetParams local_;
   std::unique_ptr<GridPlanningMap> map_;
   std::unique_ptr<OccupancyMap> octo_;
@@ -281,22 +226,16 @@ class PtnavHighLevel final : public HighLevelPlanner {
 };
 
 void PtnavHighLevel::read_params(const AppConfig& config) {
-  optimizer_ = config.planner.optimizer;
-  // One set of limits for the search and the optimiser (the optimiser's, from the config).
-  limits_.v_max = optimizer_.max_vel;
-  limits_.a_max = optimizer_.max_acc;
-  limits_.j_max = optimizer_.max_jerk;
+  params_ = config.planner;
+  mapping_ = config.mapping;
+  local_ = config.local_target;
+  limits_ = params_.limits;
   // The local-target rule bounds the PT law's initial command by the law's own limit (the
   // reactive planner's v_x limit), not by the planner's: the law peaks at (1 + m)·r0/T, twice
   // the trajectory's average speed for m = 1, so a trajectory planned at v_max / (1 + m) is one
-  // the law can follow on schedule (planning-anchors §5, §10.5).
+  // the law can follow on schedule (planning-anchors §5, §10.5; config/ptnav.yaml sets it).
   law_limits_ = limits_;
   law_limits_.v_max = config.reactive.limits.vx_max;
-  // The PT law front-loads each local target (r(t) = r0·exp(-c·Phi(t)): 87 % of the way after
-  // half of T), so the robot runs up to ~0.4 r0 ahead of the trajectory's clock by design; a
-  // 0.3 m deviation trigger (§10.17) then replans on every target. 0.6 m keeps the trigger for
-  // real deviations (kicks, drags, slips).
-  local_.max_deviation = 0.6;
 }
 
 }  // namespace

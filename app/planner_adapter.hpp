@@ -18,6 +18,7 @@ struct PlannerSetup {
   bool sensed{true};             // maps from the LiDAR (else the exact scenario map)
   double fault_after_s{-1.0};    // fault injection: every cycle from this sim time on fails (< 0: never)
   double octomap_range{6.0};     // rays inserted into the OctoMap up to this range [m] (viewer/record)
+  bool viewer{false};            // a viewer is attached: also produce the kinodynamic path and map visuals
 };
 
 std::unique_ptr<HighLevelPlanner> make_high_level_planner(const Scenario& scenario, const std::string& scenario_file,

@@ -82,6 +82,67 @@ rr::Mesh3D terrain_mesh(const Scenario& sc, Eigen::Vector2d lo, Eigen::Vector2d 
 
 }  // namespace
 
+void log_robot_visuals(rr::RecordingStream* rec, const physics::RobotModel& model) {
+  for (const physics::RobotLink& link : model.links) {
+    const std::string base = ent::child(ent::child(ent::kWorld, "a1"), link.name);
+    int k = 0;
+    for (const physics::Shape& sh : link.visuals) {
+      const std::string path = ent::child(base, fmt::format("visual_{}", k++));
+      const rr::Color c{static_cast<std::uint8_t>(255 * sh.rgba.x()), static_cast<std::uint8_t>(255 * sh.rgba.y()),
+                        static_cast<std::uint8_t>(255 * sh.rgba.z()), 255};
+      const Eigen::Isometry3d& X = sh.X_LS;
+      const Eigen::Quaterniond q(X.rotation());
+      const Eigen::Vector3d t = X.translation();
+      switch (sh.kind) {
+        case physics::Shape::Kind::kBox:
+          rec->log_static(path, rr::Boxes3D({v3(sh.size.x() / 2, sh.size.y() / 2, sh.size.z() / 2)})
+                                    .with_centers({v3(t.x(), t.y(), t.z())})
+                                    .with_quaternions({quat(q)})
+                                    .with_colors({c})
+                                    .with_fill_mode({rr::FillMode::kSolid}));
+          break;
+        case physics::Shape::Kind::kSphere:
+          rec->log_static(path, rr::Points3D({v3(t.x(), t.y(), t.z())})
+                                    .with_radii({static_cast<float>(sh.size.x())})
+                                    .with_colors({c}));
+          break;
+        case physics::Shape::Kind::kCylinder:
+        case physics::Shape::Kind::kMesh: {
+          std::vector<rr::Vec3f> v;
+          std::vector<rr::TriangleIndices> f;
+          if (sh.kind == physics::Shape::Kind::kMesh) {
+            for (const Eigen::Vector3f& p : sh.mesh.vertices) {
+              const Eigen::Vector3d w = X * (sh.mesh_scale.cwiseProduct(p.cast<double>()));
+              v.push_back(v3(w.x(), w.y(), w.z()));
+            }
+            for (const Eigen::Vector3i& tri : sh.mesh.triangles)
+              f.push_back({static_cast<std::uint32_t>(tri.x()), static_cast<std::uint32_t>(tri.y()),
+                           static_cast<std::uint32_t>(tri.z())});
+          } else {  // a 12-sided prism along the shape's z
+            const int n = 12;
+            const double r = sh.size.x(), h = sh.size.z();
+            for (int i = 0; i < n; ++i) {
+              const double a = 2 * M_PI * i / n;
+              for (double z : {-h / 2, h / 2}) {
+                const Eigen::Vector3d w = X * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z);
+                v.push_back(v3(w.x(), w.y(), w.z()));
+              }
+            }
+            for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(n); ++i) {
+              const std::uint32_t a = 2 * i, b = 2 * ((i + 1) % n);
+              f.push_back({a, b, b + 1});
+              f.push_back({a, b + 1, a + 1});
+            }
+          }
+          if (!f.empty())
+            rec->log_static(path, rr::Mesh3D(std::move(v)).with_triangle_indices(std::move(f)).with_albedo_factor({c}));
+          break;
+        }
+      }
+    }
+  }
+}
+
 RerunNavViewer::RerunNavViewer(rr::RecordingStream* rec, LinkPoseSource links) : rec_(rec), links_(std::move(links)) {}
 
 void RerunNavViewer::set_time(double t, std::int64_t step) {
@@ -140,10 +201,12 @@ void RerunNavViewer::begin(const Scenario& sc) {
     labels.push_back(fmt::format("goal {}", i + 1));
   }
   rec_->log_static(ent::kGoals, rr::Points3D(goals).with_radii({0.15f}).with_colors({col::kGoal}).with_labels(labels));
-  // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) and its heading, in the base frame
-  rec_->log_static(ent::kRobotBody, rr::Boxes3D({v3(0.1335, 0.097, 0.057)})
-                                        .with_colors({col::kRobot})
-                                        .with_fill_mode({rr::FillMode::kSolid}));
+  // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) unless its links are drawn,
+  // and its heading, in the base frame
+  if (!articulated_)
+    rec_->log_static(ent::kRobotBody, rr::Boxes3D({v3(0.1335, 0.097, 0.057)})
+                                          .with_colors({col::kRobot})
+                                          .with_fill_mode({rr::FillMode::kSolid}));
   rec_->log_static(ent::kRobotHeading, rr::Arrows3D({v3(0.4, 0, 0)}).with_origins({v3(0, 0, 0.08)})
                                            .with_colors({col::kRobot})
                                            .with_radii({0.015f}));
@@ -164,7 +227,7 @@ void RerunNavViewer::frame(const NavFrame& f) {
   rec_->log(ent::kRobot, rr::Transform3D(v3(s.p_WB.x(), s.p_WB.y(), s.p_WB.z()), quat(s.R_WB)));
   if (links_) {
     for (const LinkPose& l : links_()) {
-      const std::string path = ent::child(ent::child(ent::kWorld, "links"), l.name);
+      const std::string path = ent::child(ent::child(ent::kWorld, "a1"), l.name);
       rec_->log(path, rr::Transform3D(v3(l.p_W.x(), l.p_W.y(), l.p_W.z()), quat(l.R_W)));
     }
   }

@@ -17,22 +17,28 @@
 
 #include "app/nav_viewer.hpp"
 #include "app/rerun/recording.hpp"
+#include "physics/simulation.hpp"
 
 namespace ptnav::app {
 
 // Supplies the robot's link poses for the viewer (sim backend); may be empty.
 struct LinkPose {
-  std::string name;                 // entity name under world/robot/links
+  std::string name;                 // entity name under world/a1
   Eigen::Vector3d p_W{0, 0, 0};     // link origin in W [m]
   Eigen::Quaterniond R_W{Eigen::Quaterniond::Identity()};
-  Eigen::Vector3d half_size{0.02, 0.02, 0.1};  // a box drawn for the link [m]
 };
 using LinkPoseSource = std::function<std::vector<LinkPose>()>;
+
+// Logs the robot's link visuals (boxes, cylinders, spheres, meshes of the URDF) statically at
+// world/a1/<link>, in each link's frame; the per-frame link poses then animate them.
+void log_robot_visuals(rerun::RecordingStream* rec, const physics::RobotModel& model);
 
 class RerunNavViewer final : public NavViewer {
  public:
   // `rec` must outlive the viewer. `links` (optional) is called once per frame.
   RerunNavViewer(rerun::RecordingStream* rec, LinkPoseSource links = {});
+  // The robot is drawn from its links (log_robot_visuals) instead of the trunk box.
+  void set_articulated(bool articulated) { articulated_ = articulated; }
   void begin(const Scenario& scenario) override;
   void frame(const NavFrame& frame) override;
   void plan(double t, const HighLevelResult& result) override;
@@ -47,7 +53,8 @@ class RerunNavViewer final : public NavViewer {
   std::vector<rerun::Vec3f> path_;     // robot path so far
   double last_path_log_t_{-1e9};
   std::int64_t step_{0};
-  double v_max_{1.0};                  // colour scale of the trajectory [m/s]
+  double v_max_{0.5};                  // colour scale of the trajectory [m/s]
+  bool articulated_{false};
 };
 
 }  // namespace ptnav::app

@@ -78,7 +78,7 @@ LinkPoseSource link_pose_source(RobotBackend* backend) {
     const physics::RobotModel& model = s.model();
     const std::vector<Eigen::Isometry3d> X = s.link_transforms();
     std::vector<LinkPose> out;
-    for (std::size_t i = 1; i < model.links.size() && i < X.size(); ++i) {  // links[0] is the trunk
+    for (std::size_t i = 0; i < model.links.size() && i < X.size(); ++i) {
       LinkPose l;
       l.name = model.links[i].name;
       l.p_W = X[i].translation();

@@ -17,6 +17,9 @@ target_sources(ptnav_core PRIVATE
   mapping/grid_planning_map.cpp
   planning/obvp.cpp
   planning/kinodynamic_astar.cpp
+  planning/ompl_planners.cpp
+  planning/local_target.cpp
+  planning/planner.cpp
   navigation/run_metrics.cpp
   navigation/clearance.cpp
 )

@@ -30,7 +30,7 @@ int print_summary(const RunOutput& out) {
   return out.exit_code;
 }
 
-void add_run_options(CLI::App* cmd, RunRequest* req, int* serve_port) {
+void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_flag("--headless", req->headless, "no live viewer page (a --rrd file is still written)");
   cmd->add_flag("--fast", req->fast, "as fast as the machine allows (deterministic planner handoff), not real time");
   cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain");
@@ -40,10 +40,7 @@ void add_run_options(CLI::App* cmd, RunRequest* req, int* serve_port) {
       ->check(CLI::IsMember({"ptc", "clf"}));
   cmd->add_option("--backend", req->backend, "sim (Bullet A1) or kinematic (ideal robot, exact map only)")
       ->check(CLI::IsMember({"sim", "kinematic"}));
-  cmd->add_option("--rrd", req->rrd, "record to FILE.rrd (- for stdout)");
-  cmd->add_option("--serve", *serve_port, "serve the live viewer page on PORT (default 9090)")
-      ->expected(0, 1)
-      ->default_str("9090");
+  rerun::add_sink_options(cmd, &req->sinks);
   cmd->add_option("--report", req->report, "write the JSON report to FILE");
   cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");
 }
@@ -52,15 +49,13 @@ void add_run_options(CLI::App* cmd, RunRequest* req, int* serve_port) {
 
 void add_run_command(CLI::App* app, CliContext* ctx) {
   static RunRequest req;
-  static int serve_port = -1;
   CLI::App* cmd = app->add_subcommand("run", "drive the robot through a scenario's goals (mapping, planning, PT law)");
   cmd->add_option("SCENARIO", req.scenario, "built-in name (indoor, disturbances, bridge, bridge-detour, grassland) or file")
       ->required();
-  add_run_options(cmd, &req, &serve_port);
-  cmd->callback([ctx, cmd] {
+  add_run_options(cmd, &req);
+  cmd->callback([ctx] {
     guarded(ctx, [&] {
       RunRequest r = req;
-      if (cmd->count("--serve") > 0) r.serve_port = serve_port >= 0 ? serve_port : 9090;
       std::signal(SIGINT, on_sigint);
       const RunOutput out = run_navigation(
           r, ctx->config(), [](const std::string& url) { spdlog::info("viewer: open {}", url); },
@@ -78,7 +73,8 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
     guarded(ctx, [&] {
       RunRequest r;
       r.scenario = "indoor";
-      r.serve_port = demo_port;
+      r.sinks.serve = true;
+      r.sinks.port = demo_port;
       r.fast = demo_fast;
       std::signal(SIGINT, on_sigint);
       const RunOutput out = run_navigation(
