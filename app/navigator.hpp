@@ -37,7 +37,7 @@ namespace ptnav::app {
 // Tunables of the navigator loop.
 struct NavigatorParams {
   double control_rate_hz{500.0};      // control loop rate [Hz]; `ptnav run` takes reactive.control_rate_hz
-  double planning_rate_hz{10.0};      // planning cycles per second (= the LiDAR rate) [Hz]
+  double planning_rate_hz{5.0};       // planning cycles per second (each takes the LiDAR sweeps since the last) [Hz]
   double planner_latency_s{0.1};      // L: a plan requested at t starts at t + L [s]
   double goal_tolerance{0.25};        // goal reached when the trunk is this close [m]
   int max_plan_failures{5};           // consecutive failed planning cycles before a planner fault

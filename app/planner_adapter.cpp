@@ -13,6 +13,7 @@
 #include "core/mapping/occupancy_map.hpp"
 #include "core/planning/local_target.hpp"
 #include "core/planning/planner.hpp"
+#include "core/planning/trajectory_optimizer.hpp"
 #include "physics/mesh_io.hpp"
 
 namespace ptnav::app {
@@ -72,7 +73,10 @@ class PtnavHighLevel final : public HighLevelPlanner {
     const auto t_map = Clock::now();
     if (setup_.sensed && job.scan && !job.scan->points_W.empty()) {
       map_->insert_point_cloud(job.scan->points_W);
-      octo_->insert_point_cloud(job.scan->points_W, job.scan->origin_W, setup_.octomap_range);
+      // The OctoMap is the 3-D record the viewer draws; ray insertion costs tens of ms per sweep
+      // on this machine, so it runs only with a viewer attached, on every 5th sweep.
+      if (setup_.viewer && scans_ % 5 == 0)
+        octo_->insert_point_cloud(job.scan->points_W, job.scan->origin_W, setup_.octomap_range);
       ++scans_;
     }
     r.map_update_s = since(t_map);
@@ -152,9 +156,27 @@ class PtnavHighLevel final : public HighLevelPlanner {
       for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) r.kino_path.push_back(k.trajectory.position(t));
     }
     Trajectory traj = std::move(a.trajectory);
+    std::string opt_note = a.stats.optimised ? "optimised" : "";
+    if (!a.stats.optimised && params_.optimise) {
+      // The facade does not call the MINCO optimiser yet (planner.cpp); this adapter runs it on
+      // the facade's search result and keeps it only when it passes the same final check.
+      const auto t_opt = Clock::now();
+      try {
+        OptimizeResult o = optimize_trajectory(params_.optimizer, *map_, make_optimizer_input(traj));
+        if (o.status == OptimizeStatus::kSuccess && first_collision_time(*map_, o.trajectory, params_.check_dt) < 0) {
+          traj = std::move(o.trajectory);
+          opt_note = "optimised";
+        } else {
+          opt_note = fmt::format("A* path kept (optimiser: {})", ptnav::to_string(o.status));
+        }
+      } catch (const std::exception& e) {
+        opt_note = fmt::format("A* path kept (optimiser: {})", e.what());
+      }
+      r.optimise_s = since(t_opt);
+    }
     traj.start_time = job.plan_start_t;
     r.event = PlanEvent::kNewPlan;
-    r.reason = fmt::format("{}; {}", why, a.stats.optimised ? "optimised" : "search path (" + a.stats.optimiser_detail + ")");
+    r.reason = fmt::format("{}; {}", why, opt_note);
     r.trajectory = std::move(traj);
     return r;
   }

@@ -112,3 +112,7 @@ add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core
 add_ptnav_test(latest_worker_test app/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/navigator_test.cpp)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+add_ptnav_test(run_command_test app/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
+set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+# End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
+add_ptnav_test(nav_session_test app/nav_session_test.cpp LABEL integration TIMEOUT 1800)
