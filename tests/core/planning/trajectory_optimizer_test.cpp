@@ -72,6 +72,7 @@ double gradient_error(TrajectoryCost* cost, const Eigen::Matrix2Xd& q, const Eig
 TEST(TrajectoryCost, FullCostGradientMatchesFiniteDifferences) {
   DiscMap map = two_disc_map();
   map.bumps = {{{5.0, 1.0}, 1.0, 0.8}, {{1.5, -1.0}, 0.7, 0.5}};
+  map.lo = {-5.0, -0.2};  // the lower bound is within a cell of the noisy waypoints: its penalty is active
   std::mt19937 rng(21);
   std::normal_distribution<double> nd(0.0, 0.15);
   double worst = 0.0;
@@ -196,14 +197,15 @@ TEST(OptimizeTrajectory, TerrainTermDetoursAroundAHighCostPatch) {
   };
   EXPECT_LT(y_at_x5(b.trajectory), -0.4);
   EXPECT_NEAR(y_at_x5(a.trajectory), 0.0, 0.05);
-  // The detour costs little time (with per-axis limits a sideways detour is nearly free).
+  // The detour costs little time.
   EXPECT_LT(b.trajectory.duration(), 1.3 * a.trajectory.duration());
 }
 
 TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) {
   DiscMap map;
   map.discs = {{{5.0, 0.0}, 1.0}};
-  // Hugging the disc; with norm limits straightening pays, so a weak J_o lets the path cut in.
+  // Hugging the disc; with norm limits (the default) straightening pays, so a weak J_o lets the
+  // path cut in.
   const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {5, -1.6}, {10, 0}}, 0.5));
   // A collision weight far too small even after 3 doublings: the result cuts through and says so.
   TrajectoryOptimizerParams weak;
@@ -223,6 +225,37 @@ TEST(OptimizeTrajectory, RestartsRaiseTheCollisionWeightAndFailuresAreReported) 
   EXPECT_EQ(s.check.collisions, 0);
   EXPECT_GE(s.restarts, 1);
   RecordProperty("restarts_needed_at_30", fmt_g(s.restarts));
+}
+
+TEST(OptimizeTrajectory, StaysInsideTheMapBoundsInANarrowPassageAtTheEdge) {
+  // The only way past the disc is a 0.3 m strip between its inflated edge (y = -0.5) and the
+  // map's lower bound (y = -0.8); J_o (d_c = 0.5 m) pushes the path toward the bound, which
+  // must hold it.
+  DiscMap map;
+  map.lo = {-1.0, -0.8};
+  map.hi = {11.0, 5.0};
+  map.discs = {{{5.0, 0.8}, 1.0}, {{5.0, 3.0}, 1.0}};  // the top passage is closed too
+  const Trajectory guess = polyline({{0, 0}, {4.0, -0.65}, {6.0, -0.65}, {10, 0}}, 0.5);
+  ASSERT_EQ(check_trajectory(TrajectoryOptimizerParams{}, map, guess, 0.01).collisions, 0);
+  const OptimizeResult r = optimize_trajectory(TrajectoryOptimizerParams{}, map, rest_to_rest(guess));
+  EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+  EXPECT_EQ(r.check.collisions, 0) << r.detail;
+}
+
+TEST(OptimizeTrajectory, StopCallbackEndsTheSolveEarlyWithAPostCheckedResult) {
+  const DiscMap map = two_disc_map();
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {3, -1.2}, {7, 1.0}, {10, 0}}, 0.5));
+  int polls = 0;
+  const OptimizeResult r = optimize_trajectory(TrajectoryOptimizerParams{}, map, in, [&polls] { return ++polls >= 5; });
+  EXPECT_EQ(r.solver_status, LbfgsStatus::kCanceled);
+  EXPECT_EQ(r.iterations, 5);
+  EXPECT_EQ(r.restarts, 0);
+  EXPECT_FALSE(r.trajectory.empty());
+  // The early result is post-checked like any other: success only when collision-free.
+  if (r.status == OptimizeStatus::kSuccess) {
+    EXPECT_EQ(r.check.collisions, 0);
+  }
+  EXPECT_EQ(r.check, check_trajectory(TrajectoryOptimizerParams{}, map, r.trajectory, 0.01));
 }
 
 TEST(OptimizeTrajectory, DegenerateInputsGiveFiniteResults) {
