@@ -40,6 +40,10 @@ RunOutput run(const std::string& scenario, const std::string& map = "sensed", co
   return out;
 }
 
+// A successful run may pass through transient planning failures (a kick pushes the robot into an
+// obstacle's safety zone, a sweep reveals a wall across the plan): they are warnings in the log,
+// and the run must still end with every goal reached. Each end-to-end test therefore allows
+// warnings (AllowLogWarnings) and asserts the outcome instead.
 void expect_success(const RunOutput& out) {
   EXPECT_EQ(out.result.outcome, RunOutcome::kAllGoalsReached) << out.result.reason;
   for (std::size_t i = 0; i < out.result.goals.size(); ++i) EXPECT_TRUE(out.result.goals[i].reached) << "goal " << i + 1;
@@ -60,9 +64,13 @@ std::string variant(const std::string& base, const std::function<void(Scenario*)
   return path;
 }
 
-TEST(NavSession, Indoor) { expect_success(run("indoor")); }
+TEST(NavSession, Indoor) {
+  testing::AllowLogWarnings allow;
+  expect_success(run("indoor"));
+}
 
 TEST(NavSession, DisturbancesRecovered) {
+  testing::AllowLogWarnings allow;
   const RunOutput out = run("disturbances");
   expect_success(out);
   EXPECT_EQ(out.result.disturbances, 5);
@@ -79,6 +87,7 @@ bool on_detour(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && p.y()
 // plank edges steps); on the exact map the plan crosses the plank but the simulated A1 falls off
 // the 0.35 m ramp at x = -2.2 m (also with v_y <= 0.1 m/s or a 0.3 m/s plan). Enable once fixed.
 TEST(NavSession, DISABLED_BridgeCrossesThePlank) {
+  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge");
   expect_success(out);
   int on = 0;
@@ -87,6 +96,7 @@ TEST(NavSession, DISABLED_BridgeCrossesThePlank) {
 }
 
 TEST(NavSession, BridgeDetourGoesAround) {
+  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge-detour");
   expect_success(out);
   int plank = 0, detour = 0;
@@ -98,7 +108,10 @@ TEST(NavSession, BridgeDetourGoesAround) {
   EXPECT_GT(detour, 5);
 }
 
-TEST(NavSession, Grassland) { expect_success(run("grassland")); }
+TEST(NavSession, Grassland) {
+  testing::AllowLogWarnings allow;
+  expect_success(run("grassland"));
+}
 
 // --- faults: the robot is stopped, the reason is given, the exit status is distinct ---
 
