@@ -35,6 +35,15 @@ target_sources(ptnav_app PRIVATE
   rerun/blueprint.cpp
   rerun/live_server.cpp
   rerun/sink_options.cpp
+  navigator.cpp
+  run_report.cpp
+  kinematic_backend.cpp
+  control_adapter.cpp
+  planner_adapter.cpp
+  nav_session.cpp
+  sim_backend.cpp
+  rerun_nav_viewer.cpp
+  commands/run_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

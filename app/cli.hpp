@@ -21,6 +21,7 @@ enum ExitCode : int {
   kExitPlannerFault = 5,  // the planner failed repeatedly; the robot was stopped
   kExitTimeout = 6,       // the run hit its timeout before every goal was reached
   kExitPortInUse = 7,     // cannot listen on the requested port (in use, no permission)
+  kExitControllerFault = 8,  // the controller produced a non-finite command (never sent); the robot was stopped
 };
 
 // Options shared by every subcommand, filled before the subcommand's callback runs.
@@ -44,6 +45,7 @@ void add_study_command(CLI::App* app, CliContext* ctx);
 void add_plan_command(CLI::App* app, CliContext* ctx);
 void add_view_command(CLI::App* app, CliContext* ctx);
 void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
+void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -20,6 +20,8 @@ target_sources(ptnav_core PRIVATE
   planning/ompl_planners.cpp
   planning/local_target.cpp
   planning/planner.cpp
+  navigation/run_metrics.cpp
+  navigation/clearance.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)
