@@ -2,7 +2,7 @@
 // Takes the README's picture: a `ptnav run` recording opened in our viewer page (Rerun 0.33 web
 // viewer) in Debian's chromium (playwright-core, WebGL through SwiftShader, the recipe of
 // viewer_test.cjs and RRD-FORMAT.md §12), saved as a PNG.
-//   node tests/web/nav_screenshot.cjs --rrd run.rrd --out docs/images/indoor-run.png [--wait 25]
+//   node tests/web/nav_screenshot.cjs --rrd run.rrd --out assets/readme/indoor-run.png [--wait 25]
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
