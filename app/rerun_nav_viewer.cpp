@@ -84,7 +84,7 @@ rr::Mesh3D terrain_mesh(const Scenario& sc, Eigen::Vector2d lo, Eigen::Vector2d 
 
 void log_robot_visuals(rr::RecordingStream* rec, const physics::RobotModel& model) {
   for (const physics::RobotLink& link : model.links) {
-    const std::string base = ent::child(ent::child(ent::kWorld, "a1"), link.name);
+    const std::string base = ent::child(ent::kRobotLinks, link.name);
     int k = 0;
     for (const physics::Shape& sh : link.visuals) {
       const std::string path = ent::child(base, fmt::format("visual_{}", k++));
@@ -150,15 +150,8 @@ void RerunNavViewer::set_time(double t, std::int64_t step) {
   rec_->set_time_duration_secs(rr::timelines::kSimTime, t);
 }
 
-void RerunNavViewer::begin(const Scenario& sc) {
-  rec_->log_static(ent::kWorld, rr::ViewCoordinates::right_hand_z_up());
-  rec_->log_static(ent::kAbout,
-                   rr::TextDocument(fmt::format("# ptnav run: {}\n\n{}\n\n{} goals (green), {} obstacles (orange). "
-                                                "The robot (blue) follows the optimised trajectory (coloured by "
-                                                "speed, blue slow → red fast) through local targets (magenta, "
-                                                "labelled with their prescribed time T). Teal arrows: the PT "
-                                                "vector field around the robot. Yellow: the kinodynamic A* path.",
-                                                sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
+void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc) {
+  rec->log_static(ent::kWorld, rr::ViewCoordinates::right_hand_z_up());
   // obstacles
   std::vector<rr::Vec3f> half, centers;
   std::vector<rr::Quaternion> quats;
@@ -169,14 +162,14 @@ void RerunNavViewer::begin(const Scenario& sc) {
       centers.push_back(v3(b->center.x(), b->center.y(), b->center.z()));
       quats.push_back(yaw_quat(b->yaw));
     } else if (const auto* c = std::get_if<CylinderObstacle>(&o)) {
-      rec_->log_static(ent::child(ent::kObstacles, fmt::format("cylinder_{}", n_cyl++)), cylinder_mesh(*c));
+      rec->log_static(ent::child(ent::kObstacles, fmt::format("cylinder_{}", n_cyl++)), cylinder_mesh(*c));
     } else if (const auto* m = std::get_if<MeshObstacle>(&o)) {
       const std::string path = ent::child(ent::kObstacles, fmt::format("mesh_{}", n_mesh++));
       try {
         std::filesystem::path file(m->file);
         if (file.is_relative() && !std::filesystem::exists(file)) file = std::filesystem::path(PTNAV_SOURCE_DIR) / file;
-        rec_->log_static(path, rr::Asset3D::from_file(file.string()).with_albedo_factor({{60, 140, 60, 255}}));
-        rec_->log_static(path, rr::Transform3D(v3(m->position.x(), m->position.y(), m->position.z()), yaw_quat(m->yaw))
+        rec->log_static(path, rr::Asset3D::from_file(file.string()).with_albedo_factor({{60, 140, 60, 255}}));
+        rec->log_static(path, rr::Transform3D(v3(m->position.x(), m->position.y(), m->position.z()), yaw_quat(m->yaw))
                                    .with_scale({v3(m->scale, m->scale, m->scale)}));
       } catch (const std::exception& e) {
         spdlog::debug("viewer: mesh '{}' not shown: {}", m->file, e.what());
@@ -184,14 +177,17 @@ void RerunNavViewer::begin(const Scenario& sc) {
     }
   }
   if (!half.empty()) {
-    rec_->log_static(ent::child(ent::kObstacles, "boxes"), rr::Boxes3D(half)
+    rec->log_static(ent::child(ent::kObstacles, "boxes"), rr::Boxes3D(half)
                                                                .with_centers(centers)
                                                                .with_quaternions(quats)
                                                                .with_colors({col::kObstacle})
                                                                .with_fill_mode({rr::FillMode::kSolid}));
   }
-  // terrain: the ground as a height field over the bounds (fine where features are)
-  rec_->log_static(ent::kTerrain, terrain_mesh(sc, sc.bounds.min, sc.bounds.max, 0.1));
+  // terrain: the ground as a height field over the bounds, 0.1 m cells (coarser on large open
+  // grounds such as the 100 m flat field of `ptnav walk`: at most ~250 cells a side)
+  const Eigen::Vector2d extent = sc.bounds.max - sc.bounds.min;
+  const double cell = std::max(0.1, extent.maxCoeff() / 250.0);
+  rec->log_static(ent::kTerrain, terrain_mesh(sc, sc.bounds.min, sc.bounds.max, cell));
   // goals
   std::vector<rr::Vec3f> goals;
   std::vector<std::string> labels;
@@ -200,7 +196,18 @@ void RerunNavViewer::begin(const Scenario& sc) {
     goals.push_back(v3(g.x(), g.y(), terrain_height(sc, g.x(), g.y()) + 0.05));
     labels.push_back(fmt::format("goal {}", i + 1));
   }
-  rec_->log_static(ent::kGoals, rr::Points3D(goals).with_radii({0.15f}).with_colors({col::kGoal}).with_labels(labels));
+  rec->log_static(ent::kGoals, rr::Points3D(goals).with_radii({0.15f}).with_colors({col::kGoal}).with_labels(labels));
+}
+
+void RerunNavViewer::begin(const Scenario& sc) {
+  rec_->log_static(ent::kAbout,
+                   rr::TextDocument(fmt::format("# ptnav run: {}\n\n{}\n\n{} goals (green), {} obstacles (orange). "
+                                                "The robot (blue) follows the optimised trajectory (coloured by "
+                                                "speed, blue slow → red fast) through local targets (magenta, "
+                                                "labelled with their prescribed time T). Teal arrows: the PT "
+                                                "vector field around the robot. Yellow: the kinodynamic A* path.",
+                                                sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
+  log_scenario_world(rec_, sc);
   // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) unless its links are drawn,
   // and its heading, in the base frame
   if (!articulated_)
@@ -225,12 +232,7 @@ void RerunNavViewer::frame(const NavFrame& f) {
   set_time(f.t, f.step);
   const BackendState& s = *f.state;
   rec_->log(ent::kRobot, rr::Transform3D(v3(s.p_WB.x(), s.p_WB.y(), s.p_WB.z()), quat(s.R_WB)));
-  if (links_) {
-    for (const LinkPose& l : links_()) {
-      const std::string path = ent::child(ent::child(ent::kWorld, "a1"), l.name);
-      rec_->log(path, rr::Transform3D(v3(l.p_W.x(), l.p_W.y(), l.p_W.z()), quat(l.R_W)));
-    }
-  }
+  if (links_) log_link_poses(rec_, links_());
   // path driven so far (every 0.5 s)
   if (f.t - last_path_log_t_ >= 0.5) {
     path_.push_back(v3(s.p_WB.x(), s.p_WB.y(), s.p_WB.z() - 0.2));
@@ -267,15 +269,15 @@ void RerunNavViewer::frame(const NavFrame& f) {
   rec_->log(ent::child(ent::kPlots, "speed"), rr::Scalars(s.v_WB_W.head<2>().norm()));
 }
 
-void RerunNavViewer::plan(double t, const HighLevelResult& r) {
-  set_time(t, step_);
-  if (r.kino_path.size() >= 2) {
-    std::vector<rr::Vec3f> k;
-    for (const Eigen::Vector2d& p : r.kino_path) k.push_back(v3(p.x(), p.y(), 0.05));
-    rec_->log(ent::kPlanKinodynamic, rr::LineStrips3D({k}).with_colors({col::kKinodynamic}).with_radii({0.02f}));
-  }
+void log_kinodynamic_path(rr::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() < 2) return;
+  std::vector<rr::Vec3f> k;
+  for (const Eigen::Vector2d& p : path) k.push_back(v3(p.x(), p.y(), 0.05));
+  rec->log(ent::kPlanKinodynamic, rr::LineStrips3D({k}).with_colors({col::kKinodynamic}).with_radii({0.02f}));
+}
+
+void log_trajectory(rr::RecordingStream* rec, const Trajectory& tr, double v_max) {
   // the optimised trajectory in short segments coloured by speed
-  const Trajectory& tr = r.trajectory;
   if (tr.empty()) return;
   const double T = tr.duration();
   const int n = std::clamp(static_cast<int>(T / 0.1), 2, 400);
@@ -287,10 +289,37 @@ void RerunNavViewer::plan(double t, const HighLevelResult& r) {
     const Eigen::Vector2d p = tr.position(ti);
     const double speed = tr.velocity(T * (i - 0.5) / n).norm();
     strips.push_back({v3(prev.x(), prev.y(), 0.08), v3(p.x(), p.y(), 0.08)});
-    colors.push_back(speed_color(speed / v_max_));
+    colors.push_back(speed_color(speed / v_max));
     prev = p;
   }
-  rec_->log(ent::kPlanTrajectory, rr::LineStrips3D(std::move(strips)).with_colors(std::move(colors)).with_radii({0.035f}));
+  rec->log(ent::kPlanTrajectory, rr::LineStrips3D(std::move(strips)).with_colors(std::move(colors)).with_radii({0.035f}));
+}
+
+std::vector<LinkPose> link_poses(const physics::Simulation& sim) {
+  const physics::RobotModel& model = sim.model();
+  const std::vector<Eigen::Isometry3d> X = sim.link_transforms();
+  std::vector<LinkPose> out;
+  for (std::size_t i = 0; i < model.links.size() && i < X.size(); ++i) {
+    LinkPose l;
+    l.name = model.links[i].name;
+    l.p_W = X[i].translation();
+    l.R_W = Eigen::Quaterniond(X[i].rotation());
+    out.push_back(l);
+  }
+  return out;
+}
+
+void log_link_poses(rr::RecordingStream* rec, const std::vector<LinkPose>& links) {
+  for (const LinkPose& l : links) {
+    const std::string path = ent::child(ent::kRobotLinks, l.name);
+    rec->log(path, rr::Transform3D(v3(l.p_W.x(), l.p_W.y(), l.p_W.z()), quat(l.R_W)));
+  }
+}
+
+void RerunNavViewer::plan(double t, const HighLevelResult& r) {
+  set_time(t, step_);
+  log_kinodynamic_path(rec_, r.kino_path);
+  log_trajectory(rec_, r.trajectory, v_max_);
 }
 
 void RerunNavViewer::map(double t, const HighLevelResult& r) {

@@ -29,6 +29,20 @@ struct LinkPose {
 };
 using LinkPoseSource = std::function<std::vector<LinkPose>()>;
 
+// Computes the link poses of the simulated robot (world frame) from its model and link transforms.
+std::vector<LinkPose> link_poses(const physics::Simulation& sim);
+// Logs the link poses as Transform3D at world/a1/<link> (at the stream's current time).
+void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& links);
+
+// Logs the scenario statically: the Z-up world, obstacles (boxes, cylinders, meshes), the terrain
+// as a height field over the bounds, and the goals. Shared by `ptnav run`, `walk` and `plan`.
+void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario);
+// Logs the kinodynamic (front-end) path at world/plan/kinodynamic (nothing if < 2 points).
+void log_kinodynamic_path(rerun::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path);
+// Logs the trajectory at world/plan/trajectory in short segments coloured by speed (blue slow →
+// red at v_max [m/s]); nothing if empty.
+void log_trajectory(rerun::RecordingStream* rec, const Trajectory& trajectory, double v_max);
+
 // Logs the robot's link visuals (boxes, cylinders, spheres, meshes of the URDF) statically at
 // world/a1/<link>, in each link's frame; the per-frame link poses then animate them.
 void log_robot_visuals(rerun::RecordingStream* rec, const physics::RobotModel& model);

@@ -73,20 +73,7 @@ std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const s
 LinkPoseSource link_pose_source(RobotBackend* backend) {
   auto* sim = dynamic_cast<SimBackend*>(backend);
   if (!sim) return {};
-  return [sim] {
-    const physics::Simulation& s = sim->simulation();
-    const physics::RobotModel& model = s.model();
-    const std::vector<Eigen::Isometry3d> X = s.link_transforms();
-    std::vector<LinkPose> out;
-    for (std::size_t i = 0; i < model.links.size() && i < X.size(); ++i) {
-      LinkPose l;
-      l.name = model.links[i].name;
-      l.p_W = X[i].translation();
-      l.R_W = Eigen::Quaterniond(X[i].rotation());
-      out.push_back(l);
-    }
-    return out;
-  };
+  return [sim] { return link_poses(sim->simulation()); };
 }
 
 std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::string& scenario_file) {

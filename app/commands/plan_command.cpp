@@ -1,5 +1,7 @@
 // `ptnav plan SCENARIO [--planner ptnav|rrtstar|bitstar|sst] [--budget SECONDS] [--json FILE]`:
 // plans from the robot start to the first goal on the scenario's exact map and reports the result.
+// With --rrd/--serve it records the world, the kinodynamic path, the trajectory (coloured by
+// speed), start and goal markers and a log line with the status and stats.
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -10,8 +12,12 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli.hpp"
+#include "app/rerun/entities.hpp"
+#include "app/rerun/sink_options.hpp"
+#include "app/rerun_nav_viewer.hpp"
 #include "app/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
+#include "core/planning/kinodynamic_astar.hpp"
 #include "core/planning/planner.hpp"
 
 namespace ptnav::app {
@@ -24,7 +30,44 @@ struct PlanOptions {
   std::string json_file;
   std::vector<double> start, goal;
   int goal_index{0};
+  rerun::SinkOptions sinks;
 };
+
+// Logs the plan for the viewer: start and goal markers, the kinodynamic path (ptnav planner: the
+// same search run again, about a millisecond), the trajectory coloured by speed, a status line.
+void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const GridPlanningMap& map,
+                     const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
+                     const std::string& summary) {
+  namespace ent = rerun::entities;
+  namespace col = rerun::colors;
+  rec->log_static(ent::kAbout, rerun::TextDocument(fmt::format(
+                                   "# ptnav plan: {}\n\nPlanner {} from the start (blue) to the goal (green) on the "
+                                   "scenario's exact map.\n\nYellow: the kinodynamic search path. The trajectory is "
+                                   "coloured by speed (blue slow, red at v_max = {} m/s).",
+                                   scenario.name, to_string(kind), params.limits.v_max)));
+  log_scenario_world(rec, scenario);
+  rec->set_time_sequence(rerun::timelines::kStep, 0);
+  rec->set_time_duration_secs(rerun::timelines::kSimTime, 0.0);
+  const auto marker = [&](const Eigen::Vector2d& p) {
+    return rerun::Vec3f{static_cast<float>(p.x()), static_cast<float>(p.y()),
+                        static_cast<float>(terrain_height(scenario, p.x(), p.y()) + 0.1)};
+  };
+  rec->log(ent::kStart, rerun::Points3D({marker(request.start)}).with_radii({0.15f}).with_colors({col::kStart}).with_labels({"start"}));
+  rec->log(ent::child(ent::kGoals, "target"),
+           rerun::Points3D({marker(request.goal)}).with_radii({0.18f}).with_colors({col::kGoal}).with_labels({"goal"}));
+  if (kind == PlannerKind::kPtnav && result.status == PlanStatus::kSuccess) {
+    AstarQuery aq;
+    aq.start = request.start;
+    aq.start_velocity = request.start_velocity;
+    aq.goal = request.goal;
+    const AstarResult k = kinodynamic_astar(params.astar, params.limits, map, aq);
+    std::vector<Eigen::Vector2d> kino;
+    for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) kino.push_back(k.trajectory.position(t));
+    log_kinodynamic_path(rec, kino);
+  }
+  log_trajectory(rec, result.trajectory, params.limits.v_max);
+  rec->log(ent::kLog, rerun::TextLog(summary, result.status == PlanStatus::kSuccess ? "INFO" : "ERROR"));
+}
 
 // Measurements of a trajectory, sampled every dt, against the map and the limits.
 nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const PlanningLimits& limits, double tolerance,
@@ -75,6 +118,8 @@ nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const
 int run_plan(CliContext* ctx, const PlanOptions& o) {
   const AppConfig& config = ctx->config();
   const Scenario scenario = load_scenario(resolve_scenario_path(o.scenario));
+  // Open the viewer outputs first: a bad --rrd path or a busy port fails before the work.
+  auto session = rerun::RecordingSession::open(o.sinks, "plan " + scenario.name);
   PlannerKind kind;
   try {
     kind = planner_kind_from_string(o.planner);
@@ -139,6 +184,20 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
     }
     j["trajectory"] = rows;
   }
+  if (session) {
+    std::string summary = fmt::format("{} on {}: {}: {} (search {:.1f} ms, {} expansions, optimisation {:.1f} ms, {})",
+                                      to_string(kind), scenario.name, to_string(result.status), result.detail,
+                                      1e3 * result.stats.search_time_s, result.stats.expansions,
+                                      1e3 * result.stats.optimisation_time_s,
+                                      result.stats.optimised ? "optimised" : "not optimised: " + result.stats.optimiser_detail);
+    if (result.status == PlanStatus::kSuccess) {
+      summary += fmt::format("; duration {:.2f} s, length {:.2f} m, min clearance {:.2f} m, max speed {:.3f} m/s",
+                             j["duration"].get<double>(), j["length"].get<double>(), j["min_clearance"].get<double>(),
+                             j["max_speed"].get<double>());
+    }
+    log_plan_result(&session->rec(), scenario, map, request, kind, config.planner, result, summary);
+    session->finish();
+  }
   if (!o.json_file.empty()) {
     std::ofstream out(o.json_file);
     if (!out || !(out << j.dump(1) << "\n")) {
@@ -179,6 +238,7 @@ void add_plan_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--start", o.start, "override the start: X Y [VX VY]")->expected(2, 4);
   cmd->add_option("--goal", o.goal, "override the goal: X Y")->expected(2);
   cmd->add_option("--goal-index", o.goal_index, "which scenario goal (default 0)");
+  rerun::add_sink_options(cmd, &o.sinks);
   cmd->callback([ctx] { guarded(ctx, [ctx] { return run_plan(ctx, o); }); });
 }
 

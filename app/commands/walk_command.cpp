@@ -1,6 +1,8 @@
 // `ptnav walk [SCENARIO] --cmd VX,VY,WZ | --cmds "T:VX,VY,WZ;..." --duration S [--json FILE]`:
 // walks the simulated A1 (physics/simulation.hpp) on constant or timed body-frame commands and
 // reports what it achieved (mean body velocity over the last 80 % of the run, tilt, falls, ...).
+// With --rrd/--serve it records the world, the animated A1, its trunk path and commanded vs
+// achieved velocities and roll/pitch (25 Hz of sim time) for the Rerun viewer.
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -11,6 +13,9 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli.hpp"
+#include "app/rerun/entities.hpp"
+#include "app/rerun/sink_options.hpp"
+#include "app/rerun_nav_viewer.hpp"
 #include "app/scenario_io.hpp"
 #include "physics/simulation.hpp"
 #include "physics/walk_metrics.hpp"
@@ -86,6 +91,61 @@ Scenario flat_scenario() {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
+namespace rr = rerun;
+namespace ent = rerun::entities;
+namespace col = rerun::colors;
+
+// One logged sample every this many seconds of simulated time (25 Hz).
+constexpr double kWalkLogPeriodS = 0.04;
+// The trunk path gets a point every this many seconds.
+constexpr double kWalkPathPeriodS = 0.2;
+
+rr::Vec3f v3(const Eigen::Vector3d& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())}; }
+
+// What `ptnav walk` shows: the world, the A1's links, series styling (static).
+void log_walk_static(rr::RecordingStream* rec, const Scenario& scenario, const physics::Simulation& sim,
+                     const std::vector<TimedCommand>& schedule) {
+  std::string cmds;
+  for (const TimedCommand& c : schedule) cmds += fmt::format("\n* t = {} s: ({}, {}, {})", c.t, c.cmd.x(), c.cmd.y(), c.cmd.z());
+  rec->log_static(ent::kAbout, rr::TextDocument(fmt::format(
+                                   "# ptnav walk: {}\n\nThe simulated A1 walking on body-frame velocity commands "
+                                   "(v_x, v_y, omega):{}\n\nLight blue: the trunk path. Time series: commanded "
+                                   "(plots/cmd/vx, vy, wz) vs achieved (*_achieved, body frame) velocities; trunk "
+                                   "roll and pitch under plots/attitude.",
+                                   scenario.name, cmds)));
+  log_scenario_world(rec, scenario);
+  log_robot_visuals(rec, sim.model());
+  rec->log_static(ent::kRobotHeading, rr::Arrows3D({{0.4f, 0.0f, 0.0f}}).with_origins({{0.0f, 0.0f, 0.08f}})
+                                          .with_colors({col::kRobot})
+                                          .with_radii({0.015f}));
+  rec->log_static(ent::kPlotCmdVx, rr::SeriesLines().with_colors({col::kCmdVx}).with_names({"cmd v_x [m/s]"}));
+  rec->log_static(ent::kPlotCmdVy, rr::SeriesLines().with_colors({col::kCmdVy}).with_names({"cmd v_y [m/s]"}));
+  rec->log_static(ent::kPlotCmdWz, rr::SeriesLines().with_colors({col::kCmdWz}).with_names({"cmd omega [rad/s]"}));
+  rec->log_static(ent::kPlotVelVx, rr::SeriesLines().with_colors({col::kCmdVx}).with_names({"v_x [m/s]"}));
+  rec->log_static(ent::kPlotVelVy, rr::SeriesLines().with_colors({col::kCmdVy}).with_names({"v_y [m/s]"}));
+  rec->log_static(ent::kPlotVelWz, rr::SeriesLines().with_colors({col::kCmdWz}).with_names({"omega [rad/s]"}));
+  rec->log_static(ent::kPlotRoll, rr::SeriesLines().with_colors({col::kRoll}).with_names({"roll [rad]"}));
+  rec->log_static(ent::kPlotPitch, rr::SeriesLines().with_colors({col::kPitch}).with_names({"pitch [rad]"}));
+}
+
+// One frame of the walk at the simulation's current time.
+void log_walk_frame(rr::RecordingStream* rec, const physics::Simulation& sim, std::int64_t step) {
+  const physics::RobotState& s = sim.state();
+  rec->set_time_sequence(rr::timelines::kStep, step);
+  rec->set_time_duration_secs(rr::timelines::kSimTime, s.time);
+  rec->log(ent::kRobot, rr::Transform3D(v3(s.p_WB), {static_cast<float>(s.q_WB.x()), static_cast<float>(s.q_WB.y()),
+                                                    static_cast<float>(s.q_WB.z()), static_cast<float>(s.q_WB.w())}));
+  log_link_poses(rec, link_poses(sim));
+  rec->log(ent::kPlotCmdVx, rr::Scalars(s.command.x()));
+  rec->log(ent::kPlotCmdVy, rr::Scalars(s.command.y()));
+  rec->log(ent::kPlotCmdWz, rr::Scalars(s.command.z()));
+  rec->log(ent::kPlotVelVx, rr::Scalars(s.v_B.x()));
+  rec->log(ent::kPlotVelVy, rr::Scalars(s.v_B.y()));
+  rec->log(ent::kPlotVelWz, rr::Scalars(s.w_B.z()));
+  rec->log(ent::kPlotRoll, rr::Scalars(s.roll));
+  rec->log(ent::kPlotPitch, rr::Scalars(s.pitch));
+}
+
 }  // namespace
 
 void add_walk_command(CLI::App* app, CliContext* ctx) {
@@ -99,6 +159,7 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
     std::string urdf;
   };
   static Options o;
+  static rerun::SinkOptions sinks;
   CLI::App* cmd = app->add_subcommand("walk", "walk the simulated A1 on velocity commands and report what it achieved");
   cmd->add_option("SCENARIO", o.scenario, "scenario file or built-in name (default: flat open ground)");
   cmd->add_option("--cmd", o.cmd, "constant body-frame command VX,VY,WZ [m/s, m/s, rad/s]");
@@ -107,11 +168,15 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--json", o.json, "write the report as JSON to FILE ('-' for stdout)");
   cmd->add_option("--seed", o.seed, "seed of the noise model");
   cmd->add_option("--urdf", o.urdf, "robot URDF (default: assets/a1/a1.urdf)");
+  rerun::add_sink_options(cmd, &sinks);
   cmd->callback([ctx] {
     guarded(ctx, [ctx] {
       const AppConfig& config = ctx->config();
       std::vector<TimedCommand> schedule = o.cmds.empty() ? std::vector<TimedCommand>{{0.0, parse_triple(o.cmd, "--cmd")}}
                                                           : parse_schedule(o.cmds);
+      if (o.json == "-" && sinks.rrd_path == "-") {
+        throw LoadError("--json", 0, "-", "stdout already carries the recording of --rrd -; write the report to a file");
+      }
       Scenario scenario = flat_scenario();
       physics::SimPaths paths;
       paths.source_root = PTNAV_SOURCE_DIR;
@@ -120,7 +185,17 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
         paths.scenario_file = resolve_scenario_path(o.scenario);
         scenario = load_scenario(paths.scenario_file);
       }
+      // Open the viewer outputs first: a bad --rrd path or a busy port fails before the walk.
+      auto session = rerun::RecordingSession::open(sinks, fmt::format("walk {} (seed {})", scenario.name, o.seed));
       physics::Simulation sim(scenario, config.sim, o.seed, paths);
+      rr::RecordingStream* rec = session ? &session->rec() : nullptr;
+      std::vector<rr::Vec3f> path;
+      double next_log_t = 0.0, next_path_t = 0.0;
+      if (rec) {
+        log_walk_static(rec, scenario, sim, schedule);
+        log_walk_frame(rec, sim, 0);
+        next_log_t = kWalkLogPeriodS;
+      }
       physics::WalkRecorder recorder(0.2 * o.duration);
       const double h = config.sim.physics.step_s;
       const long steps = std::lround(o.duration / h);
@@ -139,6 +214,16 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
         (void)sim.lidar_scan();
         const physics::RobotState& s = sim.state();
         recorder.add(s, terrain_height(scenario, s.p_WB.x(), s.p_WB.y()));
+        if (rec && s.time + 0.5 * h >= next_log_t) {
+          log_walk_frame(rec, sim, i + 1);
+          next_log_t += kWalkLogPeriodS;
+          if (s.time + 0.5 * h >= next_path_t || i + 1 == steps) {
+            path.push_back(v3(s.p_WB));
+            if (path.size() >= 2)
+              rec->log(ent::kRobotPath, rr::LineStrips3D({path}).with_colors({col::kRobotPath}).with_radii({0.02f}));
+            next_path_t += kWalkPathPeriodS;
+          }
+        }
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       const physics::WalkMetrics& m = recorder.metrics();
@@ -179,6 +264,15 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
       spdlog::info("walk: {:.1f} s, mean v = ({:.3f}, {:.3f}, {:.3f}), max roll {:.1f} deg, pitch {:.1f} deg, {}fallen, {:.2f} m, {:.1f}x real time",
                    m.duration, m.mean_velocity.x(), m.mean_velocity.y(), m.mean_velocity.z(), j["max_roll_deg"].get<double>(),
                    j["max_pitch_deg"].get<double>(), m.fallen ? "" : "not ", m.distance, j["real_time_factor"].get<double>());
+      if (rec) {
+        rec->log(ent::kLog, rr::TextLog(fmt::format("walk: {:.1f} s, mean v = ({:.3f}, {:.3f}, {:.3f}), max roll {:.1f} deg, "
+                                                    "pitch {:.1f} deg, {}fallen, {:.2f} m",
+                                                    m.duration, m.mean_velocity.x(), m.mean_velocity.y(), m.mean_velocity.z(),
+                                                    j["max_roll_deg"].get<double>(), j["max_pitch_deg"].get<double>(),
+                                                    m.fallen ? "" : "not ", m.distance),
+                                        m.fallen ? "WARN" : "INFO"));
+      }
+      if (session) session->finish();
       return static_cast<int>(m.fallen ? kExitRobotFault : kExitOk);
     });
   });

@@ -17,7 +17,9 @@ inline constexpr std::string_view kGoals = "world/goals";                 // goa
 inline constexpr std::string_view kRobot = "world/robot";                 // Transform3D of the base; children move with it
 inline constexpr std::string_view kRobotBody = "world/robot/body";        // body box / mesh in the base frame
 inline constexpr std::string_view kRobotHeading = "world/robot/heading";  // heading arrow in the base frame
+inline constexpr std::string_view kRobotLinks = "world/a1";               // the A1's links: world/a1/<link> (Transform3D in W + visuals)
 inline constexpr std::string_view kRobotPath = "world/robot_path";        // the path driven so far
+inline constexpr std::string_view kStart = "world/start";                 // start marker (ptnav plan)
 inline constexpr std::string_view kMapOccupied = "world/map/occupied";    // occupied map cells (points)
 inline constexpr std::string_view kPlanKinodynamic = "world/plan/kinodynamic";  // front-end search path
 inline constexpr std::string_view kPlanTrajectory = "world/plan/trajectory";    // optimised trajectory
@@ -31,6 +33,11 @@ inline constexpr std::string_view kPlotCmd = "plots/cmd";                 // com
 inline constexpr std::string_view kPlotCmdVx = "plots/cmd/vx";            // commanded forward speed [m/s]
 inline constexpr std::string_view kPlotCmdVy = "plots/cmd/vy";            // commanded lateral speed [m/s]
 inline constexpr std::string_view kPlotCmdWz = "plots/cmd/wz";            // commanded yaw rate [rad/s]
+inline constexpr std::string_view kPlotVelVx = "plots/cmd/vx_achieved";  // achieved forward speed (body frame) [m/s]
+inline constexpr std::string_view kPlotVelVy = "plots/cmd/vy_achieved";  // achieved lateral speed (body frame) [m/s]
+inline constexpr std::string_view kPlotVelWz = "plots/cmd/wz_achieved";  // achieved yaw rate [rad/s]
+inline constexpr std::string_view kPlotRoll = "plots/attitude/roll";      // trunk roll [rad] (no view in the default blueprint)
+inline constexpr std::string_view kPlotPitch = "plots/attitude/pitch";    // trunk pitch [rad]
 inline constexpr std::string_view kLog = "log";                           // text log (TextLog)
 inline constexpr std::string_view kAbout = "about";                       // what this recording is (TextDocument)
 inline constexpr std::string_view kProperties = "__properties";           // RecordingInfo (recording name)
@@ -52,6 +59,9 @@ inline constexpr Color kKinodynamic{241, 196, 15, 255};  // yellow
 inline constexpr Color kTrajectory{231, 76, 60, 255};    // red
 inline constexpr Color kLocalTarget{255, 0, 255, 255};   // magenta
 inline constexpr Color kField{26, 188, 156, 255};        // teal
+inline constexpr Color kStart{52, 152, 219, 255};       // start marker: sky blue
+inline constexpr Color kRoll{192, 57, 43, 255};          // roll: dark red
+inline constexpr Color kPitch{41, 128, 185, 255};        // pitch: dark blue
 inline constexpr Color kR{231, 76, 60, 255};             // r: red
 inline constexpr Color kDelta{52, 152, 219, 255};        // δ: blue
 inline constexpr Color kCmdVx{46, 204, 113, 255};        // vx: green
