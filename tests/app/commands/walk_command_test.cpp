@@ -121,7 +121,7 @@ TEST(WalkCommand, UnwritableRrdIsAnIoErrorBeforeTheWalk) {
 }
 
 TEST(WalkCommand, ReportAndRecordingCannotBothGoToStdout) {
-  const CommandResult r = run_command(bin() + " walk --duration 1 --json - --rrd - > /dev/null");
+  const CommandResult r = run_command(bin() + " walk --duration 1 --json - --rrd -");
   EXPECT_EQ(r.status, app::kExitBadInput) << r.output;
   EXPECT_NE(r.output.find("--json"), std::string::npos) << r.output;
 }
