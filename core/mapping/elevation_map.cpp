@@ -105,19 +105,10 @@ void ElevationMap::fill_from_scenario(const Scenario& scenario, const std::vecto
   // Meshes: sample each triangle at a third of a cell; every sample raises its cell to its height.
   const double step = res_ / 3.0;
   for (const TriangleMesh& mesh : meshes) {
-    for (const Eigen::Vector3i& tri : mesh.indices) {
-      const Eigen::Vector3d& a = mesh.vertices.at(static_cast<std::size_t>(tri(0)));
-      const Eigen::Vector3d& b = mesh.vertices.at(static_cast<std::size_t>(tri(1)));
-      const Eigen::Vector3d& c = mesh.vertices.at(static_cast<std::size_t>(tri(2)));
-      const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / step)));
-      for (int u = 0; u <= n; ++u) {
-        for (int v = 0; u + v <= n; ++v) {
-          const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(u) / n) + (c - a) * (static_cast<double>(v) / n);
-          const Eigen::Vector2i cell = cell_of(p.head<2>());
-          if (contains(cell.x(), cell.y())) raise(cell.x(), cell.y(), p.z(), p.z());
-        }
-      }
-    }
+    for_each_surface_sample(mesh, step, [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector2i cell = cell_of(p.head<2>());
+      if (contains(cell.x(), cell.y())) raise(cell.x(), cell.y(), p.z(), p.z());
+    });
   }
   update_layers(all());
 }

@@ -119,19 +119,10 @@ void OccupancyMap::insert_scenario(const Scenario& scenario, const std::vector<T
   // Mesh surfaces: sample each triangle at half-voxel spacing and mark the voxels hit.
   const double step = 0.5 * tree->getResolution();
   for (const TriangleMesh& mesh : meshes) {
-    for (const Eigen::Vector3i& tri : mesh.indices) {
-      const Eigen::Vector3d& a = mesh.vertices.at(static_cast<std::size_t>(tri(0)));
-      const Eigen::Vector3d& b = mesh.vertices.at(static_cast<std::size_t>(tri(1)));
-      const Eigen::Vector3d& c = mesh.vertices.at(static_cast<std::size_t>(tri(2)));
-      const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / step)));
-      for (int i = 0; i <= n; ++i) {
-        for (int j = 0; i + j <= n; ++j) {
-          const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / n) + (c - a) * (static_cast<double>(j) / n);
-          octomap::OcTreeKey key;
-          if (tree->coordToKeyChecked(p.x(), p.y(), p.z(), key)) set_occupied(tree, key);
-        }
-      }
-    }
+    for_each_surface_sample(mesh, step, [&](const Eigen::Vector3d& p) {
+      octomap::OcTreeKey key;
+      if (tree->coordToKeyChecked(p.x(), p.y(), p.z(), key)) set_occupied(tree, key);
+    });
   }
   tree->updateInnerOccupancy();
 }

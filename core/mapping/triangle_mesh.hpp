@@ -2,6 +2,9 @@
 // A triangle soup already placed in the world frame W: how mesh obstacles reach core. Loading the
 // file (OBJ/STL/glTF via assimp) and applying the scenario's position/yaw/scale happen in app or
 // physics (STYLE.md §2); core only rasterises the triangles.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,5 +17,22 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> indices;   // one row of three vertex indices per triangle
   bool operator==(const TriangleMesh&) const = default;
 };
+
+// Calls visit(p) for points covering every triangle of `mesh` on a barycentric grid whose spacing
+// along the two edges from the first corner is at most `step` [m] (corners and edges included).
+template <class Visit>
+void for_each_surface_sample(const TriangleMesh& mesh, double step, Visit&& visit) {
+  for (const Eigen::Vector3i& tri : mesh.indices) {
+    const Eigen::Vector3d& a = mesh.vertices.at(static_cast<std::size_t>(tri(0)));
+    const Eigen::Vector3d& b = mesh.vertices.at(static_cast<std::size_t>(tri(1)));
+    const Eigen::Vector3d& c = mesh.vertices.at(static_cast<std::size_t>(tri(2)));
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / step)));
+    for (int u = 0; u <= n; ++u) {
+      for (int v = 0; u + v <= n; ++v) {
+        visit(Eigen::Vector3d(a + (b - a) * (static_cast<double>(u) / n) + (c - a) * (static_cast<double>(v) / n)));
+      }
+    }
+  }
+}
 
 }  // namespace ptnav
