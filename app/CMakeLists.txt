@@ -43,6 +43,8 @@ target_sources(ptnav_app PRIVATE
   nav_session.cpp
   sim_backend.cpp
   rerun_nav_viewer.cpp
+  terrain_layer.cpp
+  scenario_meshes.cpp
   commands/run_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt

@@ -16,6 +16,8 @@
 
 namespace ptnav::app {
 
+struct TerrainSnapshot;  // app/terrain_layer.hpp
+
 // What the control thread hands to the high-level side once per planning cycle.
 struct HighLevelJob {
   double t{0.0};                        // sim time of the request [s]
@@ -47,6 +49,7 @@ struct HighLevelResult {
   // Map visuals (filled only when the job asked for them; cheap copies for the viewer).
   std::vector<Eigen::Vector3f> occupied;    // occupied voxel centres [m]
   float voxel_size{0.1f};                   // [m]
+  std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
 };
 
 // The local target and its planned time, chosen from the trajectory by the local-target rule.

@@ -83,7 +83,7 @@ struct Navigator::Impl {
     const HighLevelResult& r = done.result;
     ++res.planning_cycles;
     res.map_update_s.add(r.map_update_s);
-    if (viewer && !r.occupied.empty()) viewer->map(t, r);
+    if (viewer && (!r.occupied.empty() || r.terrain)) viewer->map(t, r);
     switch (r.event) {
       case PlanEvent::kKeep:
         break;

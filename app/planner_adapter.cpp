@@ -9,12 +9,13 @@
 #include <octomap/OcTree.h>
 #include <spdlog/spdlog.h>
 
+#include "app/scenario_meshes.hpp"
+#include "app/terrain_layer.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/mapping/occupancy_map.hpp"
 #include "core/planning/local_target.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/trajectory_optimizer.hpp"
-#include "physics/mesh_io.hpp"
 
 namespace ptnav::app {
 
@@ -23,28 +24,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-
-// The scenario's mesh obstacles loaded and placed in W (for the exact maps).
-std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& scenario_file) {
-  std::vector<TriangleMesh> out;
-  for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
-    const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
-    if (!m) continue;
-    std::filesystem::path file(m->file);
-    if (file.is_relative()) {
-      const auto root = std::filesystem::path(PTNAV_SOURCE_DIR) / file;
-      file = std::filesystem::exists(root) ? root : std::filesystem::path(scenario_file).parent_path() / file;
-    }
-    const physics::TriangleMesh mesh = physics::load_mesh(file.string(), fmt::format("obstacles[{}].mesh.file", i));
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(m->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    TriangleMesh w;
-    w.vertices.reserve(mesh.vertices.size());
-    for (const Eigen::Vector3f& v : mesh.vertices) w.vertices.push_back(m->position + R * (m->scale * v.cast<double>()));
-    w.indices = mesh.triangles;
-    out.push_back(std::move(w));
-  }
-  return out;
-}
 
 class PtnavHighLevel final : public HighLevelPlanner {
  public:
@@ -58,7 +37,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       map_ = std::make_unique<GridPlanningMap>(ElevationMap(sc.bounds.min, sc.bounds.max, mapping_));
       octo_ = std::make_unique<OccupancyMap>(mapping_.resolution);
     } else {
-      const std::vector<TriangleMesh> meshes = load_meshes_W(sc, scenario_file);
+      const std::vector<TriangleMesh> meshes = load_scenario_meshes(sc, scenario_file);
       map_ = std::make_unique<GridPlanningMap>(GridPlanningMap::from_scenario(sc, meshes, mapping_));
       octo_ = std::make_unique<OccupancyMap>(mapping_.resolution);
       octo_->insert_scenario(sc, meshes);
@@ -222,6 +201,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
   }
 
   void fill_visuals(HighLevelResult* r) const {
+    r->terrain = std::make_shared<const TerrainSnapshot>(snapshot_terrain(map_->elevation()));
     r->voxel_size = static_cast<float>(octo_->resolution());
     const octomap::OcTree& tree = octo_->tree();
     for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/rerun/entities.hpp"
+#include "app/terrain_layer.hpp"
 
 namespace ptnav::app {
 
@@ -205,7 +206,10 @@ void RerunNavViewer::begin(const Scenario& sc) {
                                                 "The robot (blue) follows the optimised trajectory (coloured by "
                                                 "speed, blue slow → red fast) through local targets (magenta, "
                                                 "labelled with their prescribed time T). Teal arrows: the PT "
-                                                "vector field around the robot. Yellow: the kinodynamic A* path.",
+                                                "vector field around the robot. Yellow: the kinodynamic A* path. Grey: occupied voxels of the "
+                                                "map. The terrain cost layer (world/map/terrain_cost) shades the "
+                                                "ground that costs: pale yellow (cheap) to deep orange (h = 1), "
+                                                "crimson where the robot may not stand (slope or step too large).",
                                                 sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
   log_scenario_world(rec_, sc);
   // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) unless its links are drawn,
@@ -327,7 +331,13 @@ void RerunNavViewer::map(double t, const HighLevelResult& r) {
   std::vector<rr::Vec3f> pts;
   pts.reserve(r.occupied.size());
   for (const Eigen::Vector3f& p : r.occupied) pts.push_back({p.x(), p.y(), p.z()});
-  rec_->log(ent::kMapOccupied, rr::Points3D(std::move(pts)).with_radii({0.5f * r.voxel_size}).with_colors({col::kMapOccupied}));
+  if (!pts.empty())
+    rec_->log(ent::kMapOccupied, rr::Points3D(std::move(pts)).with_radii({0.5f * r.voxel_size}).with_colors({col::kMapOccupied}));
+  // the terrain cost layer, at most once per second of sim time, only its changed tiles
+  if (r.terrain && t - last_terrain_t_ >= kTerrainPeriod) {
+    terrain_.log(rec_, *r.terrain);
+    last_terrain_t_ = t;
+  }
 }
 
 void RerunNavViewer::event(double t, const std::string& level, const std::string& text) {
@@ -336,6 +346,11 @@ void RerunNavViewer::event(double t, const std::string& level, const std::string
   rec_->log(ent::kLog, rr::TextLog(fmt::format("[t={:.2f} s] {}", t, text), lvl));
 }
 
-void RerunNavViewer::finish() { rec_->flush(); }
+void RerunNavViewer::finish() {
+  const TerrainCostLayer::Stats& s = terrain_.stats();
+  spdlog::debug("viewer: terrain cost layer: {} snapshots, {} tiles, {} cells, {:.1f} kB", s.snapshots, s.tiles,
+                s.cells, s.bytes / 1e3);
+  rec_->flush();
+}
 
 }  // namespace ptnav::app

@@ -5,6 +5,8 @@
 //                                                 backend reports link poses
 //   world/robot_path                              the path driven so far
 //   world/map/occupied                            occupied voxels of the sensed map
+//   world/map/terrain_cost/<tile>                 the elevation map's terrain cost h and traversable
+//                                                 mask (app/terrain_layer.hpp), at most 1 Hz, changed tiles only
 //   world/plan/kinodynamic, world/plan/trajectory the A* path; the optimised trajectory coloured by speed
 //   world/plan/local_target                       the PT law's target, labelled with its T
 //   world/field                                   the PT vector field on a grid around the robot
@@ -17,6 +19,7 @@
 
 #include "app/nav_viewer.hpp"
 #include "app/rerun/recording.hpp"
+#include "app/terrain_layer.hpp"
 #include "physics/simulation.hpp"
 
 namespace ptnav::app {
@@ -69,6 +72,9 @@ class RerunNavViewer final : public NavViewer {
   std::int64_t step_{0};
   double v_max_{0.5};                  // colour scale of the trajectory [m/s]
   bool articulated_{false};
+  static constexpr double kTerrainPeriod = 1.0;  // terrain cost layer at most this often [s of sim time]
+  TerrainCostLayer terrain_;
+  double last_terrain_t_{-1e9};
 };
 
 }  // namespace ptnav::app

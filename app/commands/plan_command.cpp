@@ -15,6 +15,8 @@
 #include "app/rerun/entities.hpp"
 #include "app/rerun/sink_options.hpp"
 #include "app/rerun_nav_viewer.hpp"
+#include "app/scenario_meshes.hpp"
+#include "app/terrain_layer.hpp"
 #include "app/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/planning/kinodynamic_astar.hpp"
@@ -46,6 +48,7 @@ void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, cons
                                    "coloured by speed (blue slow, red at v_max = {} m/s).",
                                    scenario.name, to_string(kind), params.limits.v_max)));
   log_scenario_world(rec, scenario);
+  TerrainCostLayer().log(rec, snapshot_terrain(map.elevation()), /*is_static=*/true);
   rec->set_time_sequence(rerun::timelines::kStep, 0);
   rec->set_time_duration_secs(rerun::timelines::kSimTime, 0.0);
   const auto marker = [&](const Eigen::Vector2d& p) {
@@ -117,7 +120,8 @@ nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const
 
 int run_plan(CliContext* ctx, const PlanOptions& o) {
   const AppConfig& config = ctx->config();
-  const Scenario scenario = load_scenario(resolve_scenario_path(o.scenario));
+  const std::string scenario_file = resolve_scenario_path(o.scenario);
+  const Scenario scenario = load_scenario(scenario_file);
   // Open the viewer outputs first: a bad --rrd path or a busy port fails before the work.
   auto session = rerun::RecordingSession::open(o.sinks, "plan " + scenario.name);
   PlannerKind kind;
@@ -125,12 +129,6 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
     kind = planner_kind_from_string(o.planner);
   } catch (const std::invalid_argument& e) {
     throw LoadError("--planner", 0, "planner", e.what());
-  }
-  for (const Obstacle& obstacle : scenario.obstacles) {
-    if (std::holds_alternative<MeshObstacle>(obstacle)) {
-      spdlog::warn("{}: mesh obstacles are not loaded by `ptnav plan` yet and are ignored", o.scenario);
-      break;
-    }
   }
   PlanRequest request;
   request.start = scenario.robot.start.head<2>();
@@ -149,7 +147,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL info lines and the harmless BIT* name warning
   using Clock = std::chrono::steady_clock;
   const auto t_map = Clock::now();
-  const GridPlanningMap map = GridPlanningMap::from_scenario(scenario, {}, config.mapping);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(scenario, load_scenario_meshes(scenario, scenario_file), config.mapping);
   const double map_s = std::chrono::duration<double>(Clock::now() - t_map).count();
   PlanBudget budget;
   budget.seconds = o.budget_s > 0.0 ? o.budget_s : config.planner.budget_s;

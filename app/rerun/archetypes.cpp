@@ -87,6 +87,14 @@ std::vector<ComponentBatch> LineStrips3D::as_components() const {
 std::vector<ComponentBatch> Boxes3D::as_components() const {
   std::vector<ComponentBatch> out;
   out.push_back(make_vec3(kBoxesHalfSizes, half_sizes));
+  if (half_sizes.empty()) {
+    // No boxes: also empty the poses and colours a previous row of the entity may have logged
+    // (the viewer repeats the last half size over extra poses).
+    out.push_back(make_vec3(kBoxesCenters, {}));
+    out.push_back(make_quaternion(kBoxesQuaternions, {}));
+    out.push_back(make_colors(kBoxesColors, {}));
+    return out;
+  }
   opt(&out, centers, [](auto s) { return make_vec3(kBoxesCenters, s); });
   opt(&out, quaternions, [](auto s) { return make_quaternion(kBoxesQuaternions, s); });
   opt(&out, colors, [](auto s) { return make_colors(kBoxesColors, s); });
@@ -113,6 +121,15 @@ std::vector<ComponentBatch> Arrows3D::as_components() const {
 std::vector<ComponentBatch> Mesh3D::as_components() const {
   std::vector<ComponentBatch> out;
   out.push_back(make_vec3(kMeshPositions, vertex_positions));
+  if (vertex_positions.empty()) {
+    // An empty mesh also empties the per-vertex components a previous row of the entity may have
+    // logged, so the viewer never pairs old indices with no vertices.
+    out.push_back(make_uvec3(kMeshIndices, {}));
+    out.push_back(make_vec3(kMeshNormals, {}));
+    out.push_back(make_colors(kMeshColors, {}));
+    opt(&out, albedo_factor, [](auto s) { return make_colors(kMeshAlbedo, s); });
+    return out;
+  }
   opt(&out, triangle_indices, [](auto s) { return make_uvec3(kMeshIndices, s); });
   opt(&out, vertex_normals, [](auto s) { return make_vec3(kMeshNormals, s); });
   opt(&out, vertex_colors, [](auto s) { return make_colors(kMeshColors, s); });

@@ -59,7 +59,8 @@ struct LineStrips3D {
 // How Boxes3D are drawn (Rerun's FillMode enum).
 enum class FillMode : std::uint8_t { kMajorWireframe = 1, kDenseWireframe = 2, kSolid = 3 };
 
-// Oriented boxes.
+// Oriented boxes; a single half size applies to every centre. Boxes3D() with no half sizes also
+// logs empty centres, rotations and colours (it clears the entity's boxes).
 struct Boxes3D {
   std::vector<Vec3f> half_sizes;         // [m]
   std::vector<Vec3f> centers;            // [m]
@@ -95,7 +96,8 @@ struct Arrows3D {
   std::vector<ComponentBatch> as_components() const;
 };
 
-// A triangle mesh.
+// A triangle mesh. One with no vertices also logs empty indices, normals and colours (it clears
+// the entity's mesh).
 struct Mesh3D {
   std::vector<Vec3f> vertex_positions;                     // [m]
   std::vector<TriangleIndices> triangle_indices;  // 0-based

@@ -21,6 +21,7 @@ inline constexpr std::string_view kRobotLinks = "world/a1";               // the
 inline constexpr std::string_view kRobotPath = "world/robot_path";        // the path driven so far
 inline constexpr std::string_view kStart = "world/start";                 // start marker (ptnav plan)
 inline constexpr std::string_view kMapOccupied = "world/map/occupied";    // occupied map cells (points)
+inline constexpr std::string_view kMapTerrainCost = "world/map/terrain_cost";  // terrain cost h / traversable mask: tiles world/map/terrain_cost/<i>_<j>
 inline constexpr std::string_view kPlanKinodynamic = "world/plan/kinodynamic";  // front-end search path
 inline constexpr std::string_view kPlanTrajectory = "world/plan/trajectory";    // optimised trajectory
 inline constexpr std::string_view kPlanLocalTarget = "world/plan/local_target"; // the PT law's current target
