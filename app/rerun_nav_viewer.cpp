@@ -227,7 +227,7 @@ void RerunNavViewer::begin(const Scenario& sc) {
   rec_->log_static(ent::kPlotCmdVx, rr::SeriesLines().with_colors({col::kCmdVx}).with_names({"cmd v_x [m/s]"}));
   rec_->log_static(ent::kPlotCmdVy, rr::SeriesLines().with_colors({col::kCmdVy}).with_names({"cmd v_y [m/s]"}));
   rec_->log_static(ent::kPlotCmdWz, rr::SeriesLines().with_colors({col::kCmdWz}).with_names({"cmd omega [rad/s]"}));
-  rec_->log_static(ent::child(ent::kPlots, "speed"),
+  rec_->log_static(ent::kPlotSpeed,
                    rr::SeriesLines().with_colors({{80, 80, 80, 255}}).with_names({"speed [m/s]"}));
 }
 
@@ -270,7 +270,7 @@ void RerunNavViewer::frame(const NavFrame& f) {
   rec_->log(ent::kPlotCmdVx, rr::Scalars(f.command.v_x));
   rec_->log(ent::kPlotCmdVy, rr::Scalars(f.command.v_y));
   rec_->log(ent::kPlotCmdWz, rr::Scalars(f.command.omega));
-  rec_->log(ent::child(ent::kPlots, "speed"), rr::Scalars(s.v_WB_W.head<2>().norm()));
+  rec_->log(ent::kPlotSpeed, rr::Scalars(s.v_WB_W.head<2>().norm()));
 }
 
 void log_kinodynamic_path(rr::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path) {

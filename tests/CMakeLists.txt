@@ -96,6 +96,14 @@ foreach(mode file live)
   set_tests_properties(rrd_viewer_${mode}_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# The recording of a short `ptnav run indoor` in the real viewer: entities, no console error, the
+# 3D view against tests/golden/run_indoor_viewer.png (regenerate: UPDATE_GOLDEN=1 ctest -R run_viewer_browser).
+# About 70-80 s on the 2-core machine (serial: SwiftShader needs both cores).
+add_test(NAME run_viewer_browser
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/run_viewer_test.cjs --ptnav $<TARGET_FILE:ptnav>
+                 --out ${PROJECT_BINARY_DIR}/browser-test-output)
+set_tests_properties(run_viewer_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")

@@ -87,15 +87,18 @@ std::vector<ChunkBuilder> default_blueprint_chunks(const std::string& seed, Tuid
   container(right, kVertical, {cpath(signals), cpath(tabs)}, &kRowShares, {0.7f, 0.3f});
   container(signals, kVertical, {vpath(vr), vpath(vdelta), vpath(vcmd)}, nullptr, {});
   container(tabs, kTabs, {vpath(vlog), vpath(vdoc)}, nullptr, {});
-  auto view = [&](const std::array<std::uint8_t, 16>& id, const char* cls, const char* name, std::string_view origin) {
+  auto view = [&](const std::array<std::uint8_t, 16>& id, const char* cls, const char* name, std::string_view origin,
+                  std::vector<std::string> query = {"+ $origin/**"}) {
     out.push_back(bp_chunk(ids, vpath(id), {make_utf8(kViewClass, one(cls)), make_utf8(kViewName, one(name)),
                                        make_utf8(kViewOrigin, one("/" + std::string(origin)))}));
-    out.push_back(bp_chunk(ids, vpath(id) + "/ViewContents", {make_utf8(kViewQuery, one("+ $origin/**"))}));
+    out.push_back(bp_chunk(ids, vpath(id) + "/ViewContents", {make_utf8(kViewQuery, query)}));
   };
   view(v3d, "3D", "World", entities::kWorld);
   view(vr, "TimeSeries", "r [m]", entities::kPlotR);
   view(vdelta, "TimeSeries", "delta [rad]", entities::kPlotDelta);
-  view(vcmd, "TimeSeries", "commands [m/s, rad/s]", entities::kPlotCmd);
+  // the commands with the achieved speed, so that a user sees the robot follow them
+  view(vcmd, "TimeSeries", "commands, speed [m/s, rad/s]", entities::kPlotCmd,
+       {"+ $origin/**", "+ /" + std::string(entities::kPlotSpeed)});
   view(vlog, "TextLog", "Log", entities::kLog);
   view(vdoc, "TextDocument", "About", entities::kAbout);
   return out;

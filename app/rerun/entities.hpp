@@ -34,6 +34,7 @@ inline constexpr std::string_view kPlotCmd = "plots/cmd";                 // com
 inline constexpr std::string_view kPlotCmdVx = "plots/cmd/vx";            // commanded forward speed [m/s]
 inline constexpr std::string_view kPlotCmdVy = "plots/cmd/vy";            // commanded lateral speed [m/s]
 inline constexpr std::string_view kPlotCmdWz = "plots/cmd/wz";            // commanded yaw rate [rad/s]
+inline constexpr std::string_view kPlotSpeed = "plots/speed";             // robot speed |v_xy| [m/s] (shown in the commands view)
 inline constexpr std::string_view kPlotVelVx = "plots/cmd/vx_achieved";  // achieved forward speed (body frame) [m/s]
 inline constexpr std::string_view kPlotVelVy = "plots/cmd/vy_achieved";  // achieved lateral speed (body frame) [m/s]
 inline constexpr std::string_view kPlotVelWz = "plots/cmd/wz_achieved";  // achieved yaw rate [rad/s]
