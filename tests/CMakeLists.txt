@@ -104,6 +104,7 @@ add_test(NAME run_viewer_browser
                  --out ${PROJECT_BINARY_DIR}/browser-test-output)
 set_tests_properties(run_viewer_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_ptnav_test(terrain_layer_test app/terrain_layer_test.cpp)
 add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")

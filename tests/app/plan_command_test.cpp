@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -118,6 +119,74 @@ TEST(PlanCommand, UnwritableRrdIsAnIoError) {
   const CommandResult r = run_command(bin() + " plan indoor --rrd /nonexistent-dir/plan.rrd");
   EXPECT_EQ(r.status, app::kExitIoError) << r.output;
   EXPECT_NE(r.output.find("/nonexistent-dir/plan.rrd"), std::string::npos) << r.output;
+}
+
+// Distance from p to the square footprint (half size h, yaw) centred at c [m].
+double distance_to_square(Eigen::Vector2d p, Eigen::Vector2d c, double h, double yaw) {
+  const Eigen::Vector2d d = Eigen::Rotation2Dd(-yaw) * (p - c);
+  const Eigen::Vector2d out = (d.cwiseAbs() - Eigen::Vector2d(h, h)).cwiseMax(0.0);
+  return out.norm();
+}
+
+TEST(PlanCommand, PlansAroundMeshObstaclesLikeTheSameBox) {
+  // A 0.8 m cube (tests/physics/testdata/cube.stl, a unit cube scaled 0.8), turned by 0.3 rad,
+  // across the straight line from the start to the goal; once as a mesh, once as a box.
+  const auto dir = std::filesystem::temp_directory_path() / "ptnav_plan_mesh_test";
+  std::filesystem::create_directories(dir);
+  const std::string head = "bounds: {min: [0, -3], max: [10, 3]}\nrobot: {start: [1, 0, 0]}\ngoals: [[9, 0]]\nobstacles:\n";
+  const std::string mesh_file = (dir / "mesh.yaml").string(), box_file = (dir / "box.yaml").string();
+  {
+    std::ofstream(mesh_file) << "name: mesh\n" << head
+                             << "  - mesh: {file: tests/physics/testdata/cube.stl, position: [5, 0, 0.4], yaw: 0.3, scale: 0.8}\n";
+    std::ofstream(box_file) << "name: box\n" << head << "  - box: {center: [5, 0, 0.4], size: [0.8, 0.8, 0.8], yaw: 0.3}\n";
+  }
+  nlohmann::json result[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string json = (dir / (k == 0 ? "mesh.json" : "box.json")).string();
+    const CommandResult r = run_command(bin() + " plan " + (k == 0 ? mesh_file : box_file) + " --json " + json);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("ignored"), std::string::npos) << r.output;  // the old "mesh obstacles ... ignored" warning
+    std::ifstream in(json);
+    result[k] = nlohmann::json::parse(in);
+    ASSERT_TRUE(result[k]["success"].get<bool>());
+  }
+  // The path keeps the robot's radius (0.3 m) from the cube at every sample (straight through
+  // would touch it), and it is about as long as around the box.
+  double closest = 1e9;
+  for (const auto& row : result[0]["trajectory"]) {
+    closest = std::min(closest, distance_to_square({row[1].get<double>(), row[2].get<double>()}, {5, 0}, 0.4, 0.3));
+  }
+  EXPECT_GE(closest, 0.3);
+  const double lm = result[0]["length"].get<double>(), lb = result[1]["length"].get<double>();
+  EXPECT_GT(lm, 8.0 + 0.05);  // not the straight 8 m
+  EXPECT_NEAR(lm, lb, 0.1 * lb);
+  // A mesh file that does not exist is an input error naming the obstacle's field.
+  const std::string missing = (dir / "missing.yaml").string();
+  std::ofstream(missing) << "name: missing\n" << head << "  - mesh: {file: no_such_mesh.stl, position: [5, 0, 0]}\n";
+  const CommandResult r = run_command(bin() + " plan " + missing);
+  EXPECT_EQ(r.status, app::kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("obstacles[0].mesh.file"), std::string::npos) << r.output;
+}
+
+TEST(PlanCommand, RrdOfTheBridgeDrawsTheTerrainCost) {
+  // The bridge's planks have steep edges: the terrain cost layer draws them (crimson).
+  const auto dir = std::filesystem::temp_directory_path() / "ptnav_plan_test";
+  std::filesystem::create_directories(dir);
+  const std::string rrd = (dir / "bridge.rrd").string();
+  const CommandResult r = run_command(bin() + " plan bridge --rrd " + rrd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json doc = rrd::independent_decode(rrd);
+  ASSERT_TRUE(doc.contains("messages"));
+  int tiles = 0, crimson = 0;
+  for (const auto& m : doc["messages"]) {
+    if (m["kind"] != "ArrowMsg" || m["chunk"]["entity_path"].get<std::string>().rfind("/world/map/terrain_cost/", 0) != 0) continue;
+    ++tiles;
+    EXPECT_TRUE(m["is_static"].get<bool>());
+    for (const auto& row : m["chunk"]["columns"]["Boxes3D:colors"])
+      for (const auto& c : row) crimson += c.get<std::uint32_t>() == 0xC8143CFFu ? 1 : 0;
+  }
+  EXPECT_GT(tiles, 0);
+  EXPECT_GT(crimson, 0);
 }
 
 }  // namespace
