@@ -100,6 +100,10 @@ add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_ap
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
+# Navigation metrics (issue 6), pure core.
+add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
+add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
+
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
 set(PTNAV_ASAN_TESTS
   scenario_test
@@ -118,6 +122,8 @@ set(PTNAV_ASAN_TESTS
   grid_planning_map_test
   obvp_test
   local_target_test
+  run_metrics_test
+  clearance_test
 )
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
@@ -126,8 +132,6 @@ endforeach()
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 
 # Navigation (issue 6): metrics, clearance, the handoff, the navigator loop, `ptnav run`, end to end.
-add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
-add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 add_ptnav_test(latest_worker_test app/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/navigator_test.cpp)
 add_ptnav_test(run_command_test app/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
