@@ -240,6 +240,9 @@ struct Simulation::Impl {
       heightfields.push_back(std::move(data));
       auto hf = std::make_unique<btHeightfieldTerrainShape>(nx, ny, heightfields.back().data(), 1.0f, lo, hi, 2, PHY_FLOAT, false);
       hf->setLocalScaling(btVector3(static_cast<btScalar>(sx), static_cast<btScalar>(sy), 1.0f));
+      // Per-chunk height bounds (16 x 16 cells) let a ray skip the chunks it passes above; without
+      // them every LiDAR ray over the patch visits each cell under it (70 % of a grassland run's CPU).
+      hf->buildAccelerator();
       const Eigen::Vector3d centre(0.5 * (rmin.x() + rmax.x()), 0.5 * (rmin.y() + rmax.y()), 0.5 * (lo + hi));
       add_static(keep(std::move(hf)), btTransform(btQuaternion::getIdentity(), bt(centre)), kTerrain, -1);
       // The flat ground around the patch: four rectangles at z = 0 as one static triangle mesh

@@ -1,5 +1,5 @@
 // Benchmarks of the simulated A1 (physics/simulation.hpp): real-time factor trotting at 0.5 m/s in
-// the indoor scenario with the LiDAR off and on, and the cost of one LiDAR revolution.
+// the indoor scenario with the LiDAR off and on, and the cost of one LiDAR revolution (indoor, grassland).
 // Run: build/release/tests/physics_bench   (counters: rtf = simulated seconds per CPU second)
 #include <benchmark/benchmark.h>
 
@@ -12,11 +12,11 @@ using ptnav::physics::SimParams;
 using ptnav::physics::SimPaths;
 using ptnav::physics::Simulation;
 
-SimPaths paths() {
+SimPaths paths(const char* scenario = "indoor") {
   SimPaths p;
   p.urdf_file = std::string(PTNAV_SOURCE_DIR) + "/assets/a1/a1.urdf";
   p.source_root = PTNAV_SOURCE_DIR;
-  p.scenario_file = ptnav::app::resolve_scenario_path("indoor");
+  p.scenario_file = ptnav::app::resolve_scenario_path(scenario);
   return p;
 }
 
@@ -44,10 +44,13 @@ void trot(benchmark::State& state, bool lidar) {
 void BM_TrotIndoorLidarOff(benchmark::State& state) { trot(state, false); }
 void BM_TrotIndoorLidarOn(benchmark::State& state) { trot(state, true); }
 
-// One 16 x 360 LiDAR revolution in the indoor scenario.
-void BM_LidarScanIndoor(benchmark::State& state) {
-  const SimPaths p = paths();
-  const ptnav::Scenario scenario = ptnav::app::load_scenario(p.scenario_file);
+// One 16 x 360 LiDAR revolution at the robot's start in the indoor scenario (boxes and cylinders
+// on flat ground) and in grassland standing in its rough band (x in [-4.5, -1]: heightfields
+// around, furrow ramps, tree and rock meshes).
+void lidar_scan(benchmark::State& state, const char* name, const Eigen::Vector3d* start = nullptr) {
+  const SimPaths p = paths(name);
+  ptnav::Scenario scenario = ptnav::app::load_scenario(p.scenario_file);
+  if (start) scenario.robot.start = *start;
   Simulation sim(scenario, SimParams{}, 1, p);
   std::size_t points = 0;
   for (auto _ : state) {
@@ -58,10 +61,16 @@ void BM_LidarScanIndoor(benchmark::State& state) {
   state.counters["rays"] = static_cast<double>(sim.params().lidar.beams * sim.params().lidar.samples_per_rev);
   state.counters["points"] = static_cast<double>(points);
 }
+void BM_LidarScanIndoor(benchmark::State& state) { lidar_scan(state, "indoor"); }
+void BM_LidarScanGrassland(benchmark::State& state) {
+  const Eigen::Vector3d in_rough_band(-3.0, 0.0, 0.0);
+  lidar_scan(state, "grassland", &in_rough_band);
+}
 
 BENCHMARK(BM_TrotIndoorLidarOff)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->MinTime(3.0);
 BENCHMARK(BM_TrotIndoorLidarOn)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->MinTime(3.0);
 BENCHMARK(BM_LidarScanIndoor)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_LidarScanGrassland)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 }  // namespace
 
