@@ -100,6 +100,7 @@ std::string validate(const AppConfig& c) {
   if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
   if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
   if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
+  if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
   if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";

@@ -87,6 +87,7 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
   v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
   v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
+  v.field("piece_length", &p->piece_length, "arc length per MINCO piece of the search guess [m]");
   v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");
   v.field("memory_size", &p->memory_size, "L-BFGS correction pairs");
   v.field("max_iterations", &p->max_iterations, "L-BFGS iterations per solve");
@@ -94,6 +95,7 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("past", &p->past, "L-BFGS iterations spanned by the decrease test");
   v.field("max_restarts", &p->max_restarts, "re-solves with raised weights after a failed post-check");
   v.field("weight_growth", &p->weight_growth, "weight factor per re-solve");
+  v.field("warm_restarts", &p->warm_restarts, "re-solve from the last result (true) or from the guess");
   v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
   v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
 }

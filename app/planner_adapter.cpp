@@ -13,7 +13,6 @@
 #include "core/mapping/occupancy_map.hpp"
 #include "core/planning/local_target.hpp"
 #include "core/planning/planner.hpp"
-#include "core/planning/trajectory_optimizer.hpp"
 #include "physics/mesh_io.hpp"
 
 namespace ptnav::app {
@@ -144,36 +143,15 @@ class PtnavHighLevel final : public HighLevelPlanner {
       return r;
     }
     if (setup_.viewer) {
-      // The facade returns the final trajectory only; the viewer's kinodynamic path is the same
-      // search run again (about a millisecond), only when a viewer is attached.
-      AstarQuery aq;
-      aq.start = q.start;
-      aq.start_velocity = q.start_velocity;
-      aq.goal = q.goal;
-      aq.previous = q.previous;
-      aq.previous_time = q.previous_time;
-      const AstarResult k = kinodynamic_astar(params_.astar, params_.limits, *map_, aq);
-      for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) r.kino_path.push_back(k.trajectory.position(t));
+      const Trajectory& k = a.search_trajectory;  // the facade's kinodynamic search result
+      for (double t = 0; t <= k.duration() + 1e-9; t += 0.1) r.kino_path.push_back(k.position(t));
     }
     Trajectory traj = std::move(a.trajectory);
-    std::string opt_note = a.stats.optimised ? "optimised" : "";
-    if (!a.stats.optimised && params_.optimise) {
-      // The facade does not call the MINCO optimiser yet (planner.cpp); this adapter runs it on
-      // the facade's search result and keeps it only when it passes the same final check.
-      const auto t_opt = Clock::now();
-      try {
-        OptimizeResult o = optimize_trajectory(params_.optimizer, *map_, make_optimizer_input(traj));
-        if (o.status == OptimizeStatus::kSuccess && first_collision_time(*map_, o.trajectory, params_.check_dt) < 0) {
-          traj = std::move(o.trajectory);
-          opt_note = "optimised";
-        } else {
-          opt_note = fmt::format("A* path kept (optimiser: {})", ptnav::to_string(o.status));
-        }
-      } catch (const std::exception& e) {
-        opt_note = fmt::format("A* path kept (optimiser: {})", e.what());
-      }
-      r.optimise_s = since(t_opt);
-    }
+    // (The facade runs the optimiser and keeps the search's trajectory when its result fails the checks.)
+    const std::string& od = a.stats.optimiser_detail;
+    const std::string opt_note = a.stats.optimised ? "optimised"
+                                 : params_.optimise ? fmt::format("A* path kept (optimiser: {})", od.substr(0, od.find(':')))
+                                                    : "";
     traj.start_time = job.plan_start_t;
     r.event = PlanEvent::kNewPlan;
     r.reason = fmt::format("{}; {}", why, opt_note);

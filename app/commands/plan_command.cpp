@@ -17,7 +17,6 @@
 #include "app/rerun_nav_viewer.hpp"
 #include "app/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
-#include "core/planning/kinodynamic_astar.hpp"
 #include "core/planning/planner.hpp"
 
 namespace ptnav::app {
@@ -34,9 +33,8 @@ struct PlanOptions {
 };
 
 // Logs the plan for the viewer: start and goal markers, the kinodynamic path (ptnav planner: the
-// same search run again, about a millisecond), the trajectory coloured by speed, a status line.
-void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const GridPlanningMap& map,
-                     const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
+// facade's PlanResult::search_trajectory), the trajectory coloured by speed, a status line.
+void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
                      const std::string& summary) {
   namespace ent = rerun::entities;
   namespace col = rerun::colors;
@@ -55,14 +53,10 @@ void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, cons
   rec->log(ent::kStart, rerun::Points3D({marker(request.start)}).with_radii({0.15f}).with_colors({col::kStart}).with_labels({"start"}));
   rec->log(ent::child(ent::kGoals, "target"),
            rerun::Points3D({marker(request.goal)}).with_radii({0.18f}).with_colors({col::kGoal}).with_labels({"goal"}));
-  if (kind == PlannerKind::kPtnav && result.status == PlanStatus::kSuccess) {
-    AstarQuery aq;
-    aq.start = request.start;
-    aq.start_velocity = request.start_velocity;
-    aq.goal = request.goal;
-    const AstarResult k = kinodynamic_astar(params.astar, params.limits, map, aq);
+  if (!result.search_trajectory.empty()) {
+    const Trajectory& k = result.search_trajectory;
     std::vector<Eigen::Vector2d> kino;
-    for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) kino.push_back(k.trajectory.position(t));
+    for (double t = 0; t <= k.duration() + 1e-9; t += 0.1) kino.push_back(k.position(t));
     log_kinodynamic_path(rec, kino);
   }
   log_trajectory(rec, result.trajectory, params.limits.v_max);
@@ -195,7 +189,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
                              j["duration"].get<double>(), j["length"].get<double>(), j["min_clearance"].get<double>(),
                              j["max_speed"].get<double>());
     }
-    log_plan_result(&session->rec(), scenario, map, request, kind, config.planner, result, summary);
+    log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, summary);
     session->finish();
   }
   if (!o.json_file.empty()) {

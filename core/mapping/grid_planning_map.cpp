@@ -82,7 +82,13 @@ void nearest_sites(const std::vector<std::uint8_t>& site, bool value, int nx, in
 
 }  // namespace
 
-GridPlanningMap::GridPlanningMap(ElevationMap elevation) : elevation_(std::move(elevation)) {
+GridPlanningMap::GridPlanningMap(ElevationMap elevation)
+    : elevation_(std::move(elevation)),
+      origin_(elevation_.origin()),
+      hi_(elevation_.max_corner()),
+      inv_res_(1.0 / elevation_.resolution()),
+      nx_(elevation_.nx()),
+      ny_(elevation_.ny()) {
   const MappingParams& p = elevation_.params();
   const double res = elevation_.resolution();
   inflation_ = p.robot_radius + p.safety_margin + res * std::sqrt(2.0) + kSampleSlack * res;
@@ -136,6 +142,26 @@ void GridPlanningMap::update_distances() {
   const int nx = elevation_.nx(), ny = elevation_.ny();
   nearest_sites(obstacle_, true, nx, ny, &nearest_obstacle_);
   nearest_sites(obstacle_, false, nx, ny, &nearest_free_);
+  // Signed distance at each cell centre: to the nearest O cell square outside O, minus the
+  // distance to the nearest free cell square inside it (the transforms' sites, centre to square).
+  const double res = elevation_.resolution();
+  const auto centre_to_square = [&](int k, int site) {
+    const double dx = std::max(0.0, std::abs(site % nx - k % nx) * res - 0.5 * res);
+    const double dy = std::max(0.0, std::abs(site / nx - k / nx) * res - 0.5 * res);
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  sdf_.assign(obstacle_.size(), static_cast<float>(kMaxClearance));
+  for (int k = 0; k < nx * ny; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    if (obstacle_[ks] != 0) {
+      sdf_[ks] = nearest_free_[ks] < 0 ? static_cast<float>(-kMaxClearance) : static_cast<float>(-centre_to_square(k, nearest_free_[ks]));
+    } else if (nearest_obstacle_[ks] >= 0) {
+      sdf_[ks] = static_cast<float>(centre_to_square(k, nearest_obstacle_[ks]));
+    }
+  }
+  any_terrain_cost_ = false;
+  for (int j = 0; j < ny && !any_terrain_cost_; ++j)
+    for (int i = 0; i < nx && !any_terrain_cost_; ++i) any_terrain_cost_ = elevation_.terrain_cost(i, j) != 0.0;
   sat_.assign(static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny + 1), 0);
   for (int j = 0; j < ny; ++j) {
     std::int32_t row = 0;
@@ -147,15 +173,15 @@ void GridPlanningMap::update_distances() {
 }
 
 bool GridPlanningMap::inside(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d lo = min_corner(), hi = max_corner();
-  return p.allFinite() && p.x() >= lo.x() && p.y() >= lo.y() && p.x() < hi.x() && p.y() < hi.y();
+  // (NaN fails every comparison.)
+  return p.x() >= origin_.x() && p.y() >= origin_.y() && p.x() < hi_.x() && p.y() < hi_.y();
 }
 
 bool GridPlanningMap::in_collision(const Eigen::Vector2d& p) const {
   if (!inside(p)) return true;
-  const Eigen::Vector2i c = elevation_.cell_of(p);
-  if (!elevation_.contains(c.x(), c.y())) return true;
-  return blocked(c.x(), c.y());
+  const int i = column(p.x()), j = row(p.y());
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return true;
+  return blocked_[static_cast<std::size_t>(j * nx_ + i)] != 0;
 }
 
 double GridPlanningMap::clearance(const Eigen::Vector2d& p) const {
@@ -200,7 +226,32 @@ bool GridPlanningMap::nearest_obstacle(const Eigen::Vector2d& p, double max_rang
   return true;
 }
 
+bool GridPlanningMap::obstacle_distance(const Eigen::Vector2d& p, double max_range, double* distance,
+                                        Eigen::Vector2d* gradient) const {
+  const int nx = nx_, ny = ny_;
+  const double u = (p.x() - origin_.x()) * inv_res_ - 0.5;
+  const double v = (p.y() - origin_.y()) * inv_res_ - 0.5;
+  if (!std::isfinite(u) || !std::isfinite(v)) return false;
+  // Clamped to the grid: beyond the outer cell centres the field is held constant along that axis.
+  const double uc = std::clamp(u, 0.0, nx - 1.0), vc = std::clamp(v, 0.0, ny - 1.0);
+  const int i0 = std::min(static_cast<int>(uc), std::max(nx - 2, 0)), j0 = std::min(static_cast<int>(vc), std::max(ny - 2, 0));
+  const int i1 = std::min(i0 + 1, nx - 1), j1 = std::min(j0 + 1, ny - 1);
+  const double fx = uc - i0, fy = vc - j0;
+  const auto at = [&](int i, int j) { return static_cast<double>(sdf_[static_cast<std::size_t>(j * nx + i)]); };
+  const double d00 = at(i0, j0), d10 = at(i1, j0), d01 = at(i0, j1), d11 = at(i1, j1);
+  const double d = (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy;
+  if (d > max_range) return false;
+  *distance = d;
+  *gradient = Eigen::Vector2d(u == uc ? ((d10 - d00) * (1 - fy) + (d11 - d01) * fy) * inv_res_ : 0.0,
+                              v == vc ? ((d01 - d00) * (1 - fx) + (d11 - d10) * fx) * inv_res_ : 0.0);
+  return true;
+}
+
 double GridPlanningMap::terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  if (!any_terrain_cost_) {  // flat everywhere: h = 0 with a zero gradient, without the lookups
+    if (gradient) gradient->setZero();
+    return 0.0;
+  }
   const double res = elevation_.resolution();
   const int nx = elevation_.nx(), ny = elevation_.ny();
   const double u = (p.x() - elevation_.origin().x()) / res - 0.5;
@@ -218,11 +269,11 @@ double GridPlanningMap::terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* 
 
 double GridPlanningMap::obstacle_density(const Eigen::Vector2d& p, double d_s) const {
   // The disc of radius d_s is approximated by the square of half-side d_s (summed-area table: O(1)).
-  const int nx = elevation_.nx(), ny = elevation_.ny();
-  const int r = std::max(0, static_cast<int>(std::lround(d_s / elevation_.resolution())));
-  const Eigen::Vector2i c = elevation_.cell_of(p);
-  const int i0 = std::max(0, c.x() - r), j0 = std::max(0, c.y() - r);
-  const int i1 = std::min(nx - 1, c.x() + r), j1 = std::min(ny - 1, c.y() + r);
+  const int nx = nx_, ny = ny_;
+  const int r = std::max(0, static_cast<int>(std::lround(d_s * inv_res_)));
+  const int ci = column(p.x()), cj = row(p.y());
+  const int i0 = std::max(0, ci - r), j0 = std::max(0, cj - r);
+  const int i1 = std::min(nx - 1, ci + r), j1 = std::min(ny - 1, cj + r);
   if (i0 > i1 || j0 > j1) return 1.0;
   auto at = [&](int i, int j) { return sat_[static_cast<std::size_t>(j * (nx + 1) + i)]; };
   const double count = at(i1 + 1, j1 + 1) - at(i0, j1 + 1) - at(i1 + 1, j0) + at(i0, j0);

@@ -16,8 +16,15 @@
 // more than step_critical above their own ground (obstacles) or that are untraversable (terrain
 // steps such as the edges of a plank). Distances come from an exact Euclidean distance transform
 // (Felzenszwalb–Huttenlocher) of O and of its complement; m_o uses a summed-area table.
+// obstacle_distance (the optimiser's J_o, called for every sample of every cost evaluation) reads
+// a signed distance field sampled at the cell centres from those transforms and interpolates it
+// bilinearly (value and exact gradient of the interpolant), the ESDF lookup of Fast-Planner /
+// GCOPTER's trilinear interpolation in 2-D: ~10 ns instead of a 3 x 3 site search. A Euclidean
+// distance is 1-Lipschitz and concave across the ridges between obstacles, so the interpolant errs
+// low there (conservative) and by <= res^2 / (8 d) beside a convex surface at distance d.
 //
 // Const methods are thread-safe (no mutation after build/update).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +53,8 @@ class GridPlanningMap final : public PlanningMap {
   bool in_collision(const Eigen::Vector2d& p) const override;
   double clearance(const Eigen::Vector2d& p) const override;
   bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const override;
+  bool obstacle_distance(const Eigen::Vector2d& p, double max_range, double* distance,
+                         Eigen::Vector2d* gradient) const override;
   double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const override;
   double obstacle_density(const Eigen::Vector2d& p, double d_s) const override;
 
@@ -59,8 +68,15 @@ class GridPlanningMap final : public PlanningMap {
  private:
   void update_collision(const CellBox& region);
   void update_distances();
+  // Cell column / row of a coordinate, as ElevationMap::cell_of but inline (the hot queries).
+  int column(double x) const { return static_cast<int>(std::floor((x - origin_.x()) * inv_res_)); }
+  int row(double y) const { return static_cast<int>(std::floor((y - origin_.y()) * inv_res_)); }
 
   ElevationMap elevation_;
+  Eigen::Vector2d origin_;   // elevation_.origin() [m]
+  Eigen::Vector2d hi_;       // elevation_.max_corner() [m]
+  double inv_res_;           // 1 / resolution [1/m]
+  int nx_, ny_;              // grid size (fixed at construction)
   double inflation_;
   std::vector<Eigen::Vector2i> disc_;           // cell offsets within the inflation radius
   std::vector<std::uint8_t> blocked_;            // robot centre may not be here
@@ -68,6 +84,8 @@ class GridPlanningMap final : public PlanningMap {
   std::vector<int> nearest_obstacle_;            // index of the nearest O cell (-1: none)
   std::vector<int> nearest_free_;                // index of the nearest non-O cell (-1: none)
   std::vector<std::int32_t> sat_;                // summed-area table of O, (nx+1) x (ny+1)
+  std::vector<float> sdf_;                       // signed distance to O at the cell centres [m]
+  bool any_terrain_cost_{false};                 // some cell has terrain cost > 0
 };
 
 }  // namespace ptnav

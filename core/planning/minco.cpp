@@ -26,47 +26,84 @@ int BandMatrix::index(int i, int j) const {
 }
 
 void BandMatrix::factorize_lu() {
-  // Band Gaussian elimination without pivoting; fill-in stays inside the band.
+  // Band Gaussian elimination without pivoting; fill-in stays inside the band. Raw row-wise
+  // storage: entry (i, j) is at i * w + (j - i + lower).
+  const int w = lower_ + upper_ + 1;
+  double* a = data_.data();
   for (int k = 0; k < n_; ++k) {
-    const double pivot = (*this)(k, k);
+    const double* row_k = a + static_cast<std::ptrdiff_t>(k) * w + lower_;  // row_k[j - k] = (k, j)
+    const double inv_pivot = 1.0 / row_k[0];
     const int i_end = std::min(k + lower_, n_ - 1);
-    const int j_end = std::min(k + upper_, n_ - 1);
+    const int j_count = std::min(k + upper_, n_ - 1) - k;
     for (int i = k + 1; i <= i_end; ++i) {
-      double& lik = (*this)(i, k);
+      double* row_i = a + static_cast<std::ptrdiff_t>(i) * w + lower_ - i;  // row_i[j] = (i, j)
+      double& lik = row_i[k];
       if (lik == 0.0) continue;
-      lik /= pivot;
-      for (int j = k + 1; j <= j_end; ++j) (*this)(i, j) -= lik * (*this)(k, j);
+      lik *= inv_pivot;
+      const double l = lik;
+      for (int j = 1; j <= j_count; ++j) row_i[k + j] -= l * row_k[j];
     }
   }
 }
 
 void BandMatrix::solve(Eigen::MatrixX2d* b) const {
-  Eigen::MatrixX2d& x = *b;
+  const int w = lower_ + upper_ + 1;
+  const double* a = data_.data();
+  double* x0 = b->col(0).data();
+  double* x1 = b->col(1).data();
   // L y = b (unit lower).
   for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - lower_);
-    for (int j = j0; j < i; ++j) x.row(i) -= (*this)(i, j) * x.row(j);
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * w + lower_ - i;  // row[j] = (i, j)
+    double s0 = x0[i], s1 = x1[i];
+    for (int j = std::max(0, i - lower_); j < i; ++j) {
+      s0 -= row[j] * x0[j];
+      s1 -= row[j] * x1[j];
+    }
+    x0[i] = s0;
+    x1[i] = s1;
   }
   // U x = y.
   for (int i = n_ - 1; i >= 0; --i) {
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * w + lower_ - i;
+    double s0 = x0[i], s1 = x1[i];
     const int j1 = std::min(i + upper_, n_ - 1);
-    for (int j = i + 1; j <= j1; ++j) x.row(i) -= (*this)(i, j) * x.row(j);
-    x.row(i) /= (*this)(i, i);
+    for (int j = i + 1; j <= j1; ++j) {
+      s0 -= row[j] * x0[j];
+      s1 -= row[j] * x1[j];
+    }
+    const double inv = 1.0 / row[i];
+    x0[i] = s0 * inv;
+    x1[i] = s1 * inv;
   }
 }
 
 void BandMatrix::solve_transposed(Eigen::MatrixX2d* b) const {
-  Eigen::MatrixX2d& x = *b;
-  // U^T z = b (lower).
+  const int w = lower_ + upper_ + 1;
+  const double* a = data_.data();
+  double* x0 = b->col(0).data();
+  double* x1 = b->col(1).data();
+  const auto at = [&](int i, int j) { return a[static_cast<std::ptrdiff_t>(i) * w + (j - i + lower_)]; };
+  // U^T z = b (lower): column-oriented, so each solved z_i updates the rows below it.
   for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - upper_);
-    for (int j = j0; j < i; ++j) x.row(i) -= (*this)(j, i) * x.row(j);
-    x.row(i) /= (*this)(i, i);
+    const double inv = 1.0 / at(i, i);
+    const double z0 = x0[i] * inv, z1 = x1[i] * inv;
+    x0[i] = z0;
+    x1[i] = z1;
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * w + lower_ - i;  // row[j] = U(i, j)
+    const int j1 = std::min(i + upper_, n_ - 1);
+    for (int j = i + 1; j <= j1; ++j) {
+      x0[j] -= row[j] * z0;
+      x1[j] -= row[j] * z1;
+    }
   }
-  // L^T x = z (unit upper).
+  // L^T x = z (unit upper): column-oriented again, from the bottom.
   for (int i = n_ - 1; i >= 0; --i) {
-    const int j1 = std::min(i + lower_, n_ - 1);
-    for (int j = i + 1; j <= j1; ++j) x.row(i) -= (*this)(j, i) * x.row(j);
+    const double xi0 = x0[i], xi1 = x1[i];
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * w + lower_ - i;  // row[j] = L(i, j), j < i
+    for (int j = std::max(0, i - lower_); j < i; ++j) {
+      x0[j] -= row[j] * xi0;
+      x1[j] -= row[j] * xi1;
+    }
   }
 }
 

@@ -73,39 +73,18 @@ bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eige
   return false;
 }
 
-bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack) {
-  if (!map.in_collision(p)) return false;
-  for (const Eigen::Vector2d& d : {Eigen::Vector2d(slack, 0), Eigen::Vector2d(-slack, 0), Eigen::Vector2d(0, slack),
-                                   Eigen::Vector2d(0, -slack)}) {
-    if (!map.in_collision(p + d)) return false;
-  }
-  return true;
-}
-
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt) {
-  const double end = trajectory.duration();
-  const double slack = 0.45 * map.resolution();
-  for (double t = 0.0;; t += dt) {
-    const double tc = std::min(t, end);
-    if (deep_collision(map, trajectory.position(tc), slack)) return tc;
-    if (tc >= end) break;
-  }
-  return -1.0;
+  const double slack = kSampleSlackCells * map.resolution();
+  double hit = -1.0;
+  for_each_sample(trajectory, dt, [&](double t, const PolyPiece& piece, double s) {
+    if (!deep_collision(map, piece.eval(s), slack)) return true;
+    hit = t;
+    return false;
+  });
+  return hit;
 }
 
 namespace {
-
-// Largest sampled speed, acceleration and jerk norms (every dt).
-Eigen::Vector3d peak_derivatives(const Trajectory& traj, double dt) {
-  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
-  const double end = traj.duration();
-  for (double t = 0.0;; t += dt) {
-    const double tc = std::min(t, end);
-    peak = peak.cwiseMax(Eigen::Vector3d(traj.velocity(tc).norm(), traj.acceleration(tc).norm(), traj.jerk(tc).norm()));
-    if (tc >= end) break;
-  }
-  return peak;
-}
 
 // Search → optimisation (Section III-C-2). The optimiser works on the norm limits of
 // params.limits (per_axis_limits = false, like the A*), from the search result with the request's
@@ -121,23 +100,28 @@ void optimise_search_result(const PlanningMap& map, const PlanRequest& request, 
   op.max_acc = params.limits.a_max;
   op.max_jerk = params.limits.j_max;
   op.per_axis_limits = false;
-  OptimizerInput input = make_optimizer_input(guess);
+  // The optimiser's post-check samples every check_dt with the final check's collision test
+  // (first_collision_time), so its TrajectoryCheck decides here without sampling again.
+  op.collision_slack = kSampleSlackCells;
+  op.check_dt = params.check_dt;
+  OptimizerInput input = make_optimizer_input(guess, op.piece_length);
   input.head.col(2) = request.start_acceleration;
   const OptimizeResult opt = optimize_trajectory(op, map, input);
   out->stats.optimisation_time_s = elapsed() - t0;
   out->stats.optimiser_iterations = opt.iterations;
   out->stats.optimiser_detail = std::string(to_string(opt.status)) + ": " + opt.detail;
   if (opt.trajectory.empty()) return;
-  if (first_collision_time(map, opt.trajectory, params.check_dt) >= 0.0) {
+  if (opt.check.collisions > 0) {
     out->stats.optimiser_detail += "; collides on the final check: search trajectory kept";
     return;
   }
   const double tol = 1.0 + op.limit_tolerance;
-  const Eigen::Vector3d peak = peak_derivatives(opt.trajectory, params.check_dt);
+  const TrajectoryCheck& peak = opt.check;
   const double v_lim = std::max(params.limits.v_max * tol, request.start_velocity.norm() + 1e-9);
-  if (peak(0) > v_lim || peak(1) > params.limits.a_max * tol || peak(2) > params.limits.j_max * tol) {
-    out->stats.optimiser_detail += "; exceeds the limits (v " + std::to_string(peak(0)) + ", a " + std::to_string(peak(1)) +
-                                   ", j " + std::to_string(peak(2)) + "): search trajectory kept";
+  if (peak.max_vel > v_lim || peak.max_acc > params.limits.a_max * tol || peak.max_jerk > params.limits.j_max * tol) {
+    out->stats.optimiser_detail += "; exceeds the limits (v " + std::to_string(peak.max_vel) + ", a " +
+                                   std::to_string(peak.max_acc) + ", j " + std::to_string(peak.max_jerk) +
+                                   "): search trajectory kept";
     return;
   }
   out->trajectory = opt.trajectory;
@@ -155,6 +139,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     out.status = s;
     out.detail = std::move(why);
     out.trajectory = Trajectory{};
+    out.search_trajectory = Trajectory{};
     return out;
   };
   const Eigen::Vector2d lo = map.min_corner(), hi = map.max_corner();
@@ -205,6 +190,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
       case AstarStatus::kStartTooFast: return fail(PlanStatus::kStartTooFast, "kinodynamic A*: " + search.detail);
     }
     out.trajectory = search.trajectory;
+    out.search_trajectory = search.trajectory;
     out.detail = "kinodynamic A*: " + search.detail;
     if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, &out);
     else out.stats.optimiser_detail = "optimisation disabled";

@@ -86,6 +86,8 @@ struct [[nodiscard]] PlanResult {
   PlanStatus status{PlanStatus::kNoPath};
   std::string detail;       // why, in words
   Trajectory trajectory;    // empty unless kSuccess
+  Trajectory search_trajectory;  // ptnav: the kinodynamic search's own trajectory (before optimisation), kept
+                                 // for display so callers need not search again; empty for OMPL / failures
   PlanStats stats;
   PlannerKind planner{PlannerKind::kPtnav};
 };
@@ -99,11 +101,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
 bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
 // The final check: the first time (sampled every dt) at which `trajectory` is in collision on
-// `map`, or -1. Planners check motions at <= 0.9 cells, so a sampled point between two of their
-// checks may clip the corner of a blocked cell; such a point is within 0.45 cells of a free one,
-// which the map's inflation covers (grid_planning_map.hpp). A sample therefore counts only when it
-// and its four neighbours 0.45 cells away along x and y are all in collision (deep_collision).
+// `map`, or -1. A sample counts only when it and its four neighbours 0.45 cells away along x and y
+// are all in collision (deep_collision in planning_map.hpp, which says why that is safe).
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt);
-bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack);
 
 }  // namespace ptnav

@@ -32,10 +32,38 @@ class PlanningMap {
   virtual double clearance(const Eigen::Vector2d& p) const = 0;
   // The {s, v} pair for p; false when no obstacle lies within `max_range` of p.
   virtual bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const = 0;
+  // Signed distance d(p) to the nearest obstacle surface (negative inside) and its gradient, for
+  // the optimiser's J_o (evaluated at every sample of every cost evaluation, so it must be cheap).
+  // False when no obstacle lies within `max_range` (then *distance and *gradient are not written).
+  // The default takes the {s, v} pair: d = (p - s)·v, gradient v (exact for a Euclidean field).
+  // Grid maps override it with an interpolated distance field computed once per map update.
+  virtual bool obstacle_distance(const Eigen::Vector2d& p, double max_range, double* distance,
+                                 Eigen::Vector2d* gradient) const {
+    ObstaclePair pair;
+    if (!nearest_obstacle(p, max_range, &pair)) return false;
+    *distance = (p - pair.surface).dot(pair.direction);
+    *gradient = pair.direction;
+    return true;
+  }
   // Terrain cost h(p) in [0, 1] (0 = flat and smooth, 1 = at the limit), and its gradient if asked.
   virtual double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const = 0;
   // Fraction of occupied cells within a disc of radius d_s around p, in [0, 1] (m_o(d_s) of eq. (12)).
   virtual double obstacle_density(const Eigen::Vector2d& p, double d_s) const = 0;
 };
+
+// The sample-tolerant collision test of the planners' final checks: p counts as colliding only
+// when it and its four neighbours `slack` away along x and y are all in collision. Planners check
+// motions at <= 0.9 cells, so a point sampled between two of their checks may clip the corner of
+// a blocked cell; such a point lies within 0.45 cells of a free one, which the grid map's
+// inflation covers (grid_planning_map.hpp): kSampleSlackCells * resolution is the slack to use.
+inline constexpr double kSampleSlackCells = 0.45;
+inline bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack) {
+  if (!map.in_collision(p)) return false;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(slack, 0), Eigen::Vector2d(-slack, 0), Eigen::Vector2d(0, slack),
+                                   Eigen::Vector2d(0, -slack)}) {
+    if (!map.in_collision(p + d)) return false;
+  }
+  return true;
+}
 
 }  // namespace ptnav

@@ -19,13 +19,16 @@ Eigen::Vector2d Trajectory::eval(double t, int order) const {
     ++i;
   }
   const PolyPiece& piece = pieces[i];
-  const double s = std::min(t, piece.duration);
+  return piece.eval(std::min(t, piece.duration), order);
+}
+
+Eigen::Vector2d PolyPiece::eval(double s, int order) const {
   // Horner on the differentiated coefficients.
   Eigen::Vector2d value = Eigen::Vector2d::Zero();
   for (int k = 5; k >= order; --k) {
     double factor = 1.0;
     for (int j = 0; j < order; ++j) factor *= static_cast<double>(k - j);
-    value = value * s + factor * piece.coeffs.col(k);
+    value = value * s + factor * coeffs.col(k);
   }
   return value;
 }

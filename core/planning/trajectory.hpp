@@ -3,6 +3,7 @@
 // high-level planner: the kinodynamic A* path (quadratic pieces), the MINCO result (quintic
 // pieces), the OMPL baselines (time-parameterised), and the local-target rule all use it.
 // Positions are in the world frame W [m], time since the trajectory's start [s].
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,6 +15,8 @@ struct PolyPiece {
   double duration{0.0};                                    // [s], > 0
   Eigen::Matrix<double, 2, 6> coeffs{Eigen::Matrix<double, 2, 6>::Zero()};  // column k = coefficient of s^k
   bool operator==(const PolyPiece&) const = default;
+  // Derivative `order` (0..5) at s in [0, duration] (not clamped).
+  Eigen::Vector2d eval(double s, int order = 0) const;
 };
 
 // A sequence of pieces, continuous where its producer made it so. Empty means "no trajectory".
@@ -36,6 +39,28 @@ struct Trajectory {
   // Arc length by sampling every dt [m].
   double length(double dt = 0.01) const;
 };
+
+// Calls f(t, piece, s) at t = 0, dt, 2·dt, … and once at the end (t = duration()), with the piece
+// that Trajectory::eval(t) would use and s the time within it: the same samples as a loop of
+// eval() calls, in O(samples + pieces) instead of O(samples · pieces). f returns false to stop.
+// Nothing happens for an empty trajectory; dt must be > 0.
+template <class F>
+void for_each_sample(const Trajectory& trajectory, double dt, F&& f) {
+  if (trajectory.empty() || !(dt > 0.0)) return;
+  const double end = trajectory.duration();
+  std::size_t i = 0;
+  double piece_start = 0.0;
+  for (long k = 0;; ++k) {
+    const double t = std::min(static_cast<double>(k) * dt, end);
+    while (i + 1 < trajectory.pieces.size() && t - piece_start > trajectory.pieces[i].duration) {
+      piece_start += trajectory.pieces[i].duration;
+      ++i;
+    }
+    const PolyPiece& piece = trajectory.pieces[i];
+    if (!f(t, piece, std::clamp(t - piece_start, 0.0, piece.duration))) return;
+    if (t >= end) return;
+  }
+}
 
 // A piece of constant acceleration from (p0, v0) over duration tau.
 PolyPiece constant_acceleration_piece(const Eigen::Vector2d& p0, const Eigen::Vector2d& v0,

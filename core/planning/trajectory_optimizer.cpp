@@ -109,8 +109,16 @@ OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length
   const int samples = std::max(100, static_cast<int>(std::ceil(total / 0.01)));
   std::vector<double> arc(static_cast<std::size_t>(samples) + 1, 0.0);
   Eigen::Vector2d prev = guess.eval(0.0);
+  std::size_t piece = 0;  // the piece holding the sample time (times increase)
+  double piece_start = 0.0;
   for (int s = 1; s <= samples; ++s) {
-    const Eigen::Vector2d p = guess.eval(total * s / samples);
+    const double t = total * s / samples;
+    while (piece + 1 < guess.pieces.size() && t - piece_start > guess.pieces[piece].duration) {
+      piece_start += guess.pieces[piece].duration;
+      ++piece;
+    }
+    const PolyPiece& pp = guess.pieces[piece];
+    const Eigen::Vector2d p = pp.eval(std::clamp(t - piece_start, 0.0, pp.duration));
     arc[static_cast<std::size_t>(s)] = arc[static_cast<std::size_t>(s) - 1] + (p - prev).norm();
     prev = p;
   }
@@ -207,40 +215,42 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
   const int nt = p.samples_per_piece;
   const double dc = map_.inflation_radius() + p.clearance_margin;
   // The map's bounds count as obstacles (in_collision is true outside them); they are kept at
-  // one map cell with the same penalty, so a path squeezed toward the edge stays inside.
+  // one map cell with the same penalty shape, its violation scaled by d_c / margin so that it
+  // reaches d_c^3 at the edge, as an obstacle's does at its surface (unscaled, a one-cell margin
+  // gave a force ~500x weaker than J_o's, and J_o pushed paths squeezed along the edge outside).
   const Eigen::Vector2d lo = map_.min_corner(), hi = map_.max_corner();
   const double bound_margin = std::max(map_.resolution(), 1e-3);
+  const double bound_scale = std::max(dc, bound_margin) / bound_margin;
   double j_o = 0.0, j_d = 0.0, j_h = 0.0, weighted = 0.0;
   for (int i = 0; i < n_; ++i) {
     const Eigen::Matrix<double, 6, 2> c = coeffs.block<6, 2>(6 * i, 0);
+    const Eigen::Vector2d c0 = c.row(0).transpose(), c1 = c.row(1).transpose(), c2 = c.row(2).transpose(),
+                          c3 = c.row(3).transpose(), c4 = c.row(4).transpose(), c5 = c.row(5).transpose();
     const double step = durations(i) / nt;
     Eigen::Matrix<double, 6, 2> gc = Eigen::Matrix<double, 6, 2>::Zero();
     double gt = 0.0;
     for (int j = 0; j <= nt; ++j) {
       const double alpha = static_cast<double>(j) / nt;
       const double s1 = alpha * durations(i), s2 = s1 * s1, s3 = s2 * s1, s4 = s3 * s1, s5 = s4 * s1;
-      Eigen::Matrix<double, 6, 1> b0, b1, b2, b3, b4;
-      b0 << 1.0, s1, s2, s3, s4, s5;
-      b1 << 0.0, 1.0, 2.0 * s1, 3.0 * s2, 4.0 * s3, 5.0 * s4;
-      b2 << 0.0, 0.0, 2.0, 6.0 * s1, 12.0 * s2, 20.0 * s3;
-      b3 << 0.0, 0.0, 0.0, 6.0, 24.0 * s1, 60.0 * s2;
-      b4 << 0.0, 0.0, 0.0, 0.0, 24.0, 120.0 * s1;
-      const Eigen::Vector2d pos = c.transpose() * b0, vel = c.transpose() * b1, acc = c.transpose() * b2,
-                            jer = c.transpose() * b3, snp = c.transpose() * b4;
+      const Eigen::Vector2d pos = c0 + s1 * (c1 + s1 * (c2 + s1 * (c3 + s1 * (c4 + s1 * c5))));
+      const Eigen::Vector2d vel = c1 + s1 * (2.0 * c2 + s1 * (3.0 * c3 + s1 * (4.0 * c4 + s1 * 5.0 * c5)));
+      const Eigen::Vector2d acc = 2.0 * c2 + s1 * (6.0 * c3 + s1 * (12.0 * c4 + s1 * 20.0 * c5));
+      const Eigen::Vector2d jer = 6.0 * c3 + s1 * (24.0 * c4 + s1 * 60.0 * c5);
+      const Eigen::Vector2d snp = 24.0 * c4 + s1 * 120.0 * c5;
       Eigen::Vector2d gp = Eigen::Vector2d::Zero(), gv = Eigen::Vector2d::Zero(), ga = Eigen::Vector2d::Zero(),
                       gj = Eigen::Vector2d::Zero();
       double f = 0.0;  // weighted integrand
 
       // J_o: virtual collision force.
-      ObstaclePair pair;
-      if (p.weight_obstacle != 0.0 && map_.nearest_obstacle(pos, dc, &pair)) {
-        const double d = (pos - pair.surface).dot(pair.direction);
+      double dist = 0.0;
+      Eigen::Vector2d dist_grad;
+      if (p.weight_obstacle != 0.0 && map_.obstacle_distance(pos, dc, &dist, &dist_grad)) {
         double dpen = 0.0;
-        const double pen = collision_penalty(dc - d, dc, &dpen);
+        const double pen = collision_penalty(dc - dist, dc, &dpen);
         if (pen > 0.0) {
           j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
           f += p.weight_obstacle * pen;
-          gp -= p.weight_obstacle * dpen * pair.direction;
+          gp -= p.weight_obstacle * dpen * dist_grad;
         }
       }
       if (p.weight_obstacle != 0.0) {
@@ -248,12 +258,13 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
           for (int side = 0; side < 2; ++side) {
             // Distance inside the bound along axis a; its gradient is +-e_a.
             const double d = side == 0 ? pos(a) - lo(a) : hi(a) - pos(a);
+            if (d >= bound_margin) continue;
             double dpen = 0.0;
-            const double pen = collision_penalty(bound_margin - d, bound_margin, &dpen);
+            const double pen = collision_penalty(bound_scale * (bound_margin - d), dc, &dpen);
             if (pen > 0.0) {
               j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
               f += p.weight_obstacle * pen;
-              gp(a) -= p.weight_obstacle * dpen * (side == 0 ? 1.0 : -1.0);
+              gp(a) -= p.weight_obstacle * dpen * bound_scale * (side == 0 ? 1.0 : -1.0);
             }
           }
         }
@@ -290,7 +301,14 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
       // sample time s = alpha*T_i.
       const double w = (j == 0 || j == nt) ? 0.5 : 1.0;
       weighted += w * step * f;
-      gc.noalias() += w * step * (b0 * gp.transpose() + b1 * gv.transpose() + b2 * ga.transpose() + b3 * gj.transpose());
+      // d/dc_k of p, v, a, jerk at s are the k-th entries of (1, s, .., s^5) and its derivatives.
+      const double ws = w * step;
+      gc.row(0) += ws * gp.transpose();
+      gc.row(1) += ws * (s1 * gp + gv).transpose();
+      gc.row(2) += ws * (s2 * gp + 2.0 * s1 * gv + 2.0 * ga).transpose();
+      gc.row(3) += ws * (s3 * gp + 3.0 * s2 * gv + 6.0 * s1 * ga + 6.0 * gj).transpose();
+      gc.row(4) += ws * (s4 * gp + 4.0 * s3 * gv + 12.0 * s2 * ga + 24.0 * s1 * gj).transpose();
+      gc.row(5) += ws * (s5 * gp + 5.0 * s4 * gv + 20.0 * s3 * ga + 60.0 * s2 * gj).transpose();
       gt += w * (f / nt + step * alpha * (gp.dot(vel) + gv.dot(acc) + ga.dot(jer) + gj.dot(snp)));
     }
     grad_c_.block<6, 2>(6 * i, 0) += gc;
@@ -327,18 +345,20 @@ TrajectoryCheck check_trajectory(const TrajectoryOptimizerParams& params, const 
                                  const Trajectory& traj, double dt) {
   TrajectoryCheck check;
   check.min_clearance = std::numeric_limits<double>::infinity();
-  const double total = traj.duration();
-  const int steps = std::max(1, static_cast<int>(std::ceil(total / dt)));
   const auto size = [&](const Eigen::Vector2d& v) { return params.per_axis_limits ? v.lpNorm<Eigen::Infinity>() : v.norm(); };
-  for (int k = 0; k <= steps; ++k) {
-    const double t = std::min(total, k * dt);
-    const Eigen::Vector2d pos = traj.position(t);
-    if (map.in_collision(pos)) ++check.collisions;
-    check.min_clearance = std::min(check.min_clearance, map.clearance(pos));
-    check.max_vel = std::max(check.max_vel, size(traj.velocity(t)));
-    check.max_acc = std::max(check.max_acc, size(traj.acceleration(t)));
-    check.max_jerk = std::max(check.max_jerk, size(traj.jerk(t)));
-  }
+  const double slack = params.collision_slack * map.resolution();
+  for_each_sample(traj, dt, [&](double, const PolyPiece& piece, double s) {
+    const Eigen::Vector2d pos = piece.eval(s);
+    if (params.collision_slack > 0.0 ? deep_collision(map, pos, slack) : map.in_collision(pos)) ++check.collisions;
+    double dist = 0.0;
+    Eigen::Vector2d grad;
+    if (map.obstacle_distance(pos, std::numeric_limits<double>::infinity(), &dist, &grad))
+      check.min_clearance = std::min(check.min_clearance, std::max(0.0, dist));
+    check.max_vel = std::max(check.max_vel, size(piece.eval(s, 1)));
+    check.max_acc = std::max(check.max_acc, size(piece.eval(s, 2)));
+    check.max_jerk = std::max(check.max_jerk, size(piece.eval(s, 3)));
+    return true;
+  });
   return check;
 }
 
@@ -374,10 +394,11 @@ OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, cons
   if (should_stop) progress = [&should_stop](const Eigen::VectorXd&, double, int) { return should_stop(); };
 
   double w_o = params.weight_obstacle, w_d = params.weight_dynamics;
+  Eigen::VectorXd x = x0;
   for (int attempt = 0; attempt <= params.max_restarts; ++attempt) {
     result.restarts = attempt;
     cost.set_weights(w_o, w_d);
-    Eigen::VectorXd x = x0;
+    if (attempt == 0 || !params.warm_restarts) x = x0;
     const LbfgsResult r = lbfgs_minimize(lp, f, &x, progress);
     result.iterations += r.iterations;
     result.evaluations += r.evaluations;

@@ -11,9 +11,12 @@
 //   obstacle surface point s and free-space direction v; with d = (p - s)·v and c = d_c - d,
 //   the penalty is c^3 for 0 < c <= d_c (the paper's cubic) and EGO's C2 continuation
 //   3 d_c c^2 - 3 d_c^2 c + d_c^3 for c > d_c (inside the obstacle), so deep penetrations keep a
-//   bounded (linear) gradient. s and v are held fixed in the gradient (EGO); for a Euclidean
-//   distance field this is the exact gradient, since grad d = v. The map's bounds are obstacles
-//   too (in_collision is true outside them): the same penalty keeps samples one map cell inside.
+//   bounded (linear) gradient. d and its gradient come from PlanningMap::obstacle_distance: by
+//   default d = (p - s)·v with s and v held fixed (EGO; the exact gradient of a Euclidean field,
+//   grad d = v); GridPlanningMap answers from a bilinearly interpolated distance field computed
+//   once per map update (Fast-Planner / GCOPTER ESDF lookup), ~10 ns per sample. The map's bounds
+//   are obstacles too (in_collision is true outside them): the same penalty, scaled to reach
+//   d_c^3 at the edge, keeps samples one map cell inside.
 // - J_d: limits on the norm by default (||v|| <= v_max, likewise a and jerk; GCOPTER), the same
 //   isotropic limits as the kinodynamic A* and the OMPL baselines (planning_limits.hpp), so the
 //   optimiser refines inside the set the search used. `per_axis_limits = true` gives the box of
@@ -31,9 +34,20 @@
 //   slightly inside it (cubic penalty against the time term; 0.03–0.07 m in the tests), so the
 //   margin keeps the result outside the inflated obstacles that in_collision checks.
 // - A start or goal state beyond the limits is rejected (kInvalidInput): it cannot be repaired.
-// After the solve the result is sampled every check_dt: if it collides (map.in_collision) or
-// breaks a limit by more than limit_tolerance, the offending weight is multiplied by
-// weight_growth and the solve restarts from the input guess (EGO: <= 3 restarts, x2).
+// After the solve the result is sampled every check_dt: if it collides (map.in_collision, or
+// deep_collision with collision_slack) or breaks a limit by more than limit_tolerance, the
+// offending weight is multiplied by weight_growth and the solve restarts (EGO: <= 3 restarts, x2),
+// by default from the last result (warm_restarts): it is already close, so a restart takes tens
+// of iterations instead of a full solve from the guess (measured: the worst case on the §9 set
+// went from 4 x 200 iterations to < 300 in all).
+// Speed (issue 5, measured on the §9 disc set and the 200 random maps of planner_test, quiet
+// 2-core EPYC): one cost + gradient evaluation costs ~0.7 µs per piece (§9.3 target: 5 µs); a
+// full solve ~4–5 ms for ~30 pieces. The defaults below that differ from GCOPTER / EGO were
+// chosen on those sets: 1 m pieces and N_t = 8 (versus 0.75 m / 16) gave the same durations
+// (within 0.2 %) and collision results at half the samples, and the stall test (past 10,
+// 3e-4) ends the solve where 10 more iterations buy < 0.03 % of cost: durations within 0.1 % of
+// running to the 200-iteration cap, ~160 iterations median instead of 190–200 (GCOPTER's
+// 1e-5 over 3 iterations almost never fired before the cap).
 #include <functional>
 #include <string>
 
@@ -50,7 +64,8 @@ namespace ptnav {
 // (WeightT 20, ChiVec 1e4, IntegralIntervs 16, SmoothingEps 1e-2, RelCostTol 1e-5, past 3),
 // EGO-Planner advanced_param.xml (dist0 0.5 m, max_iter 200, mem 16, 3 restarts with x2) as
 // recorded in shared/research/planning-anchors.md §2–3, and PlanningLimits (planning_limits.hpp)
-// for v/a/j. The caller should copy its PlanningLimits into max_vel/max_acc/max_jerk.
+// for v/a/j; piece length, N_t and the stall test were measured here (see above). The caller
+// should copy its PlanningLimits into max_vel/max_acc/max_jerk.
 struct TrajectoryOptimizerParams {
   double weight_time{20.0};        // lambda_t, per second of total time (GCOPTER WeightT)
   double weight_obstacle{1e4};     // lambda_o, on int penalty dt [1/(m^3 s)] (GCOPTER ChiVec scale)
@@ -62,14 +77,22 @@ struct TrajectoryOptimizerParams {
   double max_acc{1.0};             // a_max [m/s^2]
   double max_jerk{2.0};            // j_max [m/s^3] (planning_limits.hpp; EGO uses 4 for a quadrotor)
   bool per_axis_limits{false};     // false = limits on the norm (as the A*); true = per-axis box
-  int samples_per_piece{16};       // N_t: trapezoid intervals per piece (GCOPTER IntegralIntervs)
+  double piece_length{1.0};        // arc length per MINCO piece of the guess [m] (make_optimizer_input;
+                                   // §10.15: 0.5–1 m, as GCOPTER / EGO)
+  int samples_per_piece{8};        // N_t: trapezoid intervals per piece (GCOPTER IntegralIntervs 16; 8 measured
+                                   // equal with 1 m pieces: <= 0.125 m apart at 1 m/s)
   int memory_size{16};             // L-BFGS pairs (EGO 16; GCOPTER 256)
   int max_iterations{200};         // L-BFGS iterations per solve (EGO max_iter, §9.3)
-  double rel_cost_tol{1e-5};       // L-BFGS relative decrease test over `past` iterations (GCOPTER)
-  int past{3};                     // L-BFGS past (GCOPTER)
+  double rel_cost_tol{3e-4};       // L-BFGS stall test: stop when `past` iterations decrease the cost by less
+                                   // than this, relatively (GCOPTER 1e-5 over 3; measured, see above)
+  int past{10};                    // L-BFGS past (GCOPTER 3)
   int max_restarts{3};             // re-solves after a failed post-check (EGO)
   double weight_growth{2.0};       // weight multiplier per restart (EGO lambda_collision x2)
+  bool warm_restarts{true};        // restart from the last solve's result (true) or from the guess (EGO)
   double check_dt{0.01};           // post-check sampling step [s] (<= 0.05)
+  double collision_slack{0.0};     // post-check: a sample collides only when it and its 4 neighbours this many
+                                   // cells away do (deep_collision); 0 = plain in_collision. The facade uses
+                                   // kSampleSlackCells, as its own final check, so the two agree
   double limit_tolerance{0.05};    // allowed relative limit excess in the post-check (§9.3: 5 %)
   bool operator==(const TrajectoryOptimizerParams&) const = default;
 };
@@ -84,9 +107,10 @@ struct OptimizerInput {
 
 // Builds the input from a trajectory (e.g. the kinodynamic A* path): head and tail p, v, a from
 // its ends, and its primitives merged/split into max(1, round(length / piece_length)) pieces of
-// equal arc length (§10.15: about one piece per 0.5–1 m), keeping the total duration.
+// equal arc length (§10.15: about one piece per 0.5–1 m), keeping the total duration (the
+// search's time allocation is the initial T, §10.15).
 // Throws std::invalid_argument for an empty trajectory or piece_length <= 0.
-OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length = 0.75);
+OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length = 1.0);
 
 // The terms of (13) at one (q, T). Unweighted values; `total` is the weighted sum.
 struct CostBreakdown {
@@ -142,11 +166,11 @@ const char* to_string(OptimizeStatus status);
 
 // What the post-check measured on the sampled result.
 struct TrajectoryCheck {
-  int collisions{0};          // samples in collision
+  int collisions{0};          // samples in collision (deep_collision with params.collision_slack)
   double max_vel{0.0};        // largest |v| per axis (or norm, as the limits) [m/s]
   double max_acc{0.0};        // [m/s^2]
   double max_jerk{0.0};       // [m/s^3]
-  double min_clearance{0.0};  // smallest map clearance [m]
+  double min_clearance{0.0};  // smallest distance to an obstacle (map.obstacle_distance, >= 0; inf if none) [m]
   bool operator==(const TrajectoryCheck&) const = default;
 };
 
