@@ -147,6 +147,8 @@ std::string validate(const AppConfig& c) {
   if (!(p.ompl.sst_selection_radius > 0.0)) return "planner.ompl.sst_selection_radius: must be positive";
   if (!(p.ompl.sst_pruning_radius > 0.0)) return "planner.ompl.sst_pruning_radius: must be positive";
   if (!(p.ompl.sst_goal_bias >= 0.0 && p.ompl.sst_goal_bias <= 1.0)) return "planner.ompl.sst_goal_bias: must be in [0, 1]";
+  if (p.ompl.seed < 0) return "planner.ompl.seed: must be >= 0 (0 = OMPL's time-based seeds)";
+  if (!(p.ompl.solve_fraction > 0.0 && p.ompl.solve_fraction <= 1.0)) return "planner.ompl.solve_fraction: must be in (0, 1]";
   if (!(p.ompl.goal_radius > 0.0)) return "planner.ompl.goal_radius: must be positive";
   if (!(p.ompl.propagation_step > 0.0)) return "planner.ompl.propagation_step: must be positive";
   if (p.ompl.max_control_steps < 1) return "planner.ompl.max_control_steps: must be >= 1";

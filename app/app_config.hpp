@@ -200,6 +200,8 @@ template <class V> void describe_fields(V& v, OmplParams* p) {
   v.field("goal_radius", &p->goal_radius, "SST goal disc [m]");
   v.field("propagation_step", &p->propagation_step, "SST propagation step [s]");
   v.field("max_control_steps", &p->max_control_steps, "SST steps per control");
+  v.field("seed", &p->seed, "OMPL seed per plan (> 0 repeatable, 0 = OMPL's time-based seeds)");
+  v.field("solve_fraction", &p->solve_fraction, "share of the budget for the OMPL solve (rest: simplification)");
 }
 template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.section("limits", &p->limits);

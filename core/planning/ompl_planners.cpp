@@ -15,6 +15,8 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -49,7 +51,8 @@ class DiscGoal final : public ob::GoalRegion {
 };
 
 OmplResult plan_geometric(OmplPlanner which, const PlanningLimits& limits, const PlanningMap& map,
-                          const Eigen::Vector2d& start, const Eigen::Vector2d& goal, const std::function<bool()>& should_stop) {
+                          const Eigen::Vector2d& start, const Eigen::Vector2d& goal, const std::function<bool()>& should_stop,
+                          const std::function<bool()>& finish_by) {
   OmplResult out;
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -71,15 +74,27 @@ OmplResult plan_geometric(OmplPlanner which, const PlanningLimits& limits, const
   ss.setStartAndGoalStates(a, b, 0.5 * map.resolution());
   ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   if (which == OmplPlanner::kRrtStar) ss.setPlanner(std::make_shared<og::RRTstar>(si));
-  else ss.setPlanner(std::make_shared<og::BITstar>(si));
+  else {
+    auto bit = std::make_shared<og::BITstar>(si);
+    bit->setPruning(false);  // see the header: a prune does not poll the termination condition
+    ss.setPlanner(bit);
+  }
   const ob::PlannerStatus status = ss.solve(ob::PlannerTerminationCondition(should_stop));
   out.detail = std::string(to_string(which)) + ": " + status.asString();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return out;
   og::PathGeometric path = ss.getSolutionPath();
   out.path_length = path.length();
+  // Both simplifications keep the path valid, so either may be skipped when the budget is gone.
   og::PathSimplifier simplifier(si);
-  simplifier.reduceVertices(path);
-  simplifier.shortcutPath(path);
+  bool simplified = false;
+  const auto out_of_time = [&finish_by] { return finish_by && finish_by(); };
+  if (!out_of_time()) {
+    simplifier.reduceVertices(path);
+    if (!out_of_time()) {
+      simplifier.shortcutPath(path);
+      simplified = true;
+    }
+  }
   std::vector<Eigen::Vector2d> points;
   for (std::size_t k = 0; k < path.getStateCount(); ++k) points.push_back(xy(path.getState(k)));
   // End exactly at the goal when that last hop is valid (it is within half a cell).
@@ -89,7 +104,8 @@ OmplResult plan_geometric(OmplPlanner which, const PlanningLimits& limits, const
   out.vertices = static_cast<int>(points.size());
   out.trajectory = time_parameterise_polyline(points, limits);
   out.solved = true;
-  out.detail += ", simplified to " + std::to_string(points.size()) + " vertices, rest-to-rest timing";
+  out.detail += (simplified ? ", simplified to " : ", budget spent: not fully simplified, ") + std::to_string(points.size()) +
+                " vertices, rest-to-rest timing";
   return out;
 }
 
@@ -203,10 +219,19 @@ Trajectory time_parameterise_polyline(const std::vector<Eigen::Vector2d>& points
 
 OmplResult plan_with_ompl(OmplPlanner planner, const OmplParams& params, const PlanningLimits& limits,
                           const PlanningMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& start_velocity,
-                          const Eigen::Vector2d& goal, const std::function<bool()>& should_stop) {
+                          const Eigen::Vector2d& goal, const std::function<bool()>& should_stop,
+                          const std::function<bool()>& finish_by) {
   if (!should_stop) throw std::invalid_argument("plan_with_ompl: should_stop is required (OMPL planners are anytime)");
+  if (params.seed < 0) throw std::invalid_argument("plan_with_ompl: seed must be >= 0, got " + std::to_string(params.seed));
+  if (params.seed > 0) {
+    // See the header: reseeds OMPL's seed generator; silence its "already started" error.
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(params.seed));
+    ompl::msg::setLogLevel(level);
+  }
   if (planner == OmplPlanner::kSst) return plan_sst(params, limits, map, start, start_velocity, goal, should_stop);
-  return plan_geometric(planner, limits, map, start, goal, should_stop);
+  return plan_geometric(planner, limits, map, start, goal, should_stop, finish_by);
 }
 
 }  // namespace ptnav

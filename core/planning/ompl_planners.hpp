@@ -14,8 +14,23 @@
 // All three are anytime: they run until `should_stop` returns true and return their best solution.
 // Gotchas (../shared/DEPENDENCIES.md 1–4): solve() is called through SimpleSetup; none of these
 // planners uses the buggy default 2-D projection; SST leaks states under LSan (suppressed in
-// tests/lsan.supp). OMPL draws from its own global RNG (ompl::RNG::setSeed before first use for
-// repeatable runs); OMPL's console output goes through ompl::msg (set its level in app).
+// tests/lsan.supp). OMPL's console output goes through ompl::msg (set its level in app).
+// Reproducibility: every OMPL RNG instance (planner, state / control samplers, the informed
+// sampler, the path simplifier, GNAT's pivots) takes its seed from one global seed generator when
+// it is constructed, and all of them are constructed afresh for each call here. OMPL 1.5.2 (Debian
+// 12's libompl16) honours RNG::setSeed even after seeds were drawn (it reseeds the generator and
+// only logs "Random number generation already started"), so a call with params.seed != 0 reseeds
+// it first, with that error silenced, and two calls with the same seed and inputs give the same
+// result. Per-instance setLocalSeed would need subclasses of every planner and sampler, and BIT*'s
+// ImplicitGraph RNG is private. Not for concurrent OMPL planning in several threads (the seed
+// generator is shared; OMPL guards it with a mutex, so the runs are then safe but not repeatable).
+// Budget: should_stop ends the anytime solve (OMPL polls it every iteration); finish_by, when
+// given, is the hard end: each path-simplification step runs only while it is false, and the time
+// parameterisation is O(vertices), so a call ends within about one OMPL iteration of finish_by.
+// The facade stops the solve at OmplParams::solve_fraction of the budget so that simplification
+// fits in the rest. BIT*'s graph pruning (on in OMPL) is switched off: on these maps one prune ran
+// 70–220 ms without polling the termination condition (measured, 0.5 s budgets; it made BIT*
+// overrun its budget), while the solution costs without it were the same within 0.1 %.
 #include <functional>
 #include <string>
 
@@ -38,6 +53,8 @@ struct OmplParams {
   double goal_radius{0.3};           // SST goal disc [m] (§7 used 0.5 m)
   double propagation_step{0.05};     // SST propagation step [s] (§7)
   int max_control_steps{10};         // SST control duration 1..max steps (§7)
+  int seed{1};                       // OMPL seed generator seed per call (> 0: repeatable; 0: OMPL's time-based seeds)
+  double solve_fraction{0.9};        // share of the facade's budget for the anytime solve (the rest: simplification)
   bool operator==(const OmplParams&) const = default;
 };
 
@@ -50,10 +67,13 @@ struct [[nodiscard]] OmplResult {
 };
 
 // Plans from `start` (at rest for the geometric planners; with start_velocity for SST) to `goal`
-// until should_stop() (required). Start/goal validity is the caller's business.
+// until should_stop() (required), then simplifies while finish_by() is false (empty: always).
+// Start/goal validity is the caller's business. Throws std::invalid_argument for a missing
+// should_stop or a negative seed.
 OmplResult plan_with_ompl(OmplPlanner planner, const OmplParams& params, const PlanningLimits& limits,
                           const PlanningMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& start_velocity,
-                          const Eigen::Vector2d& goal, const std::function<bool()>& should_stop);
+                          const Eigen::Vector2d& goal, const std::function<bool()>& should_stop,
+                          const std::function<bool()>& finish_by = {});
 
 // Rest-to-rest time parameterisation of a polyline under v_max / a_max (constant-acceleration pieces).
 Trajectory time_parameterise_polyline(const std::vector<Eigen::Vector2d>& points, const PlanningLimits& limits);

@@ -93,7 +93,8 @@ namespace {
 // (1 + limit_tolerance) of v/a/j (the start may keep a start speed above v_max); otherwise the
 // search trajectory stays and the detail says why.
 void optimise_search_result(const PlanningMap& map, const PlanRequest& request, const PlannerParams& params,
-                            const Trajectory& guess, const std::function<double()>& elapsed, PlanResult* out) {
+                            const Trajectory& guess, const std::function<double()>& elapsed,
+                            const std::function<bool()>& expired, PlanResult* out) {
   const double t0 = elapsed();
   TrajectoryOptimizerParams op = params.optimizer;
   op.max_vel = params.limits.v_max;
@@ -106,7 +107,7 @@ void optimise_search_result(const PlanningMap& map, const PlanRequest& request, 
   op.check_dt = params.check_dt;
   OptimizerInput input = make_optimizer_input(guess, op.piece_length);
   input.head.col(2) = request.start_acceleration;
-  const OptimizeResult opt = optimize_trajectory(op, map, input);
+  const OptimizeResult opt = optimize_trajectory(op, map, input, expired);
   out->stats.optimisation_time_s = elapsed() - t0;
   out->stats.optimiser_iterations = opt.iterations;
   out->stats.optimiser_detail = std::string(to_string(opt.status)) + ": " + opt.detail;
@@ -192,17 +193,20 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     out.trajectory = search.trajectory;
     out.search_trajectory = search.trajectory;
     out.detail = "kinodynamic A*: " + search.detail;
-    if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, &out);
+    if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, expired, &out);
     else out.stats.optimiser_detail = "optimisation disabled";
   } else {
     const OmplPlanner which = planner == PlannerKind::kRrtStar ? OmplPlanner::kRrtStar
                               : planner == PlannerKind::kBitStar ? OmplPlanner::kBitStar
                                                                  : OmplPlanner::kSst;
-    // Without a clock, OMPL still needs a bound: give it a fixed iteration count of checks.
+    // The anytime solve gets solve_fraction of the budget, the simplification the rest (up to the
+    // budget). Without a clock, OMPL still needs a bound: a fixed count of termination checks.
     int polls = 0;
-    const std::function<bool()> stop = budget.now ? expired : std::function<bool()>([&polls] { return ++polls > 200000; });
+    const double solve_s = std::clamp(params.ompl.solve_fraction, 0.0, 1.0) * budget.seconds;
+    const std::function<bool()> stop = budget.now ? std::function<bool()>([&] { return elapsed() > solve_s; })
+                                                  : std::function<bool()>([&polls] { return ++polls > 200000; });
     const OmplResult r = plan_with_ompl(which, params.ompl, params.limits, map, request.start, request.start_velocity,
-                                        request.goal, stop);
+                                        request.goal, stop, budget.now ? expired : std::function<bool()>{});
     out.stats.search_time_s = elapsed();
     out.stats.expansions = r.vertices;
     if (!r.solved) return fail(PlanStatus::kBudgetExhausted, "OMPL " + r.detail + " (no solution within the budget)");

@@ -10,8 +10,10 @@
 // centres: an A* path implies such a chain, so "unreachable" is never a false alarm), then the
 // search under the budget. Every returned trajectory is re-checked against the map every
 // check_dt (first_collision_time); one that collides is never returned (status kInternalError).
-// Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. With no
-// clock only the search's node budget limits the run.
+// Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. The
+// search, the optimiser (its current iterate, post-checked, once the budget is gone) and the OMPL
+// planners (ompl_planners.hpp) all stop on it. With no clock only the search's node budget and
+// the optimiser's iteration cap limit the run.
 #include <functional>
 #include <string>
 

@@ -3,9 +3,12 @@
 // the fixed random set of planning-anchors §9 (20 x 20 m, 0.1 m, 60 discs r in [0.3, 1.0] m,
 // start (1, 1), goal (19, 19), seeds 1000…1019). One benchmark per (planner, map set), one
 // iteration that plans every map; the counters are medians over the solved maps:
-//   search_ms, opt_ms, total_ms (wall), duration_s, length_m, clearance_m (min map clearance),
-//   success (fraction of the reachable maps), reachable (maps with a grid path at our inflation).
-// ptnav runs each map 5 times (median time); OMPL planners are anytime and use the whole budget.
+//   search_ms, opt_ms, total_ms (wall, the whole plan() call incl. its input checks) with their
+//   _max over the maps, opt_iters (L-BFGS iterations), duration_s, length_m, clearance_m (min map
+//   clearance), success (fraction of the reachable maps), reachable (maps with a grid path at our
+//   inflation), optimised (fraction of ptnav plans that kept the optimiser's trajectory).
+// ptnav runs each map 5 times (median time); OMPL planners are anytime and use the whole budget
+// (seeded per plan by PlannerParams::ompl.seed, so a run is repeatable up to the wall-clock budget).
 // Run: build/release/tests/planner_bench [--benchmark_filter=...]   (env PTNAV_BENCH_BUDGET_S, default 0.5)
 #include <algorithm>
 #include <chrono>
@@ -15,7 +18,6 @@
 
 #include <benchmark/benchmark.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "app/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
@@ -82,7 +84,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const PlannerParams params;
   using Clock = std::chrono::steady_clock;
-  std::vector<double> search_ms, opt_ms, total_ms, duration, length, clearance;
+  std::vector<double> search_ms, opt_ms, total_ms, duration, length, clearance, iterations;
   int reachable = 0, solved = 0, optimised = 0;
   for (auto _ : state) {
     for (const Query& q : queries(random_set)) {
@@ -108,6 +110,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
       total_ms.push_back(median(tot));
       search_ms.push_back(median(se));
       opt_ms.push_back(median(op));
+      iterations.push_back(r.stats.optimiser_iterations);
       duration.push_back(r.trajectory.duration());
       length.push_back(r.trajectory.length());
       double c = 1e9;
@@ -118,10 +121,14 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
   state.counters["reachable"] = reachable;
   state.counters["success"] = reachable ? static_cast<double>(solved) / reachable : 0.0;
   state.counters["optimised"] = solved ? static_cast<double>(optimised) / solved : 0.0;
+  const auto max_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
   state.counters["search_ms"] = median(search_ms);
+  state.counters["search_ms_max"] = max_of(search_ms);
   state.counters["opt_ms"] = median(opt_ms);
+  state.counters["opt_ms_max"] = max_of(opt_ms);
+  state.counters["opt_iters"] = median(iterations);
   state.counters["total_ms"] = median(total_ms);
-  state.counters["total_ms_max"] = total_ms.empty() ? 0.0 : *std::max_element(total_ms.begin(), total_ms.end());
+  state.counters["total_ms_max"] = max_of(total_ms);
   state.counters["duration_s"] = median(duration);
   state.counters["length_m"] = median(length);
   state.counters["clearance_m"] = median(clearance);
@@ -173,7 +180,6 @@ BENCHMARK(BM_AstarLambda)->Arg(1)->Arg(2)->Arg(3)->Arg(5)->Iterations(1)->Unit(b
 }  // namespace ptnav
 
 int main(int argc, char** argv) {
-  ompl::RNG::setSeed(42);  // repeatable OMPL runs (before any OMPL RNG exists)
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
@@ -173,6 +174,61 @@ TEST(Planner, OmplBaselinesSucceedOnARandomMapWithinTheLimits) {
     const double end_error = (res.trajectory.position(T) - s.goals[0].position).norm();
     EXPECT_LE(end_error, kind == PlannerKind::kSst ? pp.ompl.goal_radius : 1e-6) << to_string(kind);
   }
+}
+
+// This thread's CPU time [s]: a budget clock that other processes' load cannot advance, so the
+// budget tests below check the planners' own polling, not the machine's scheduling.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+TEST(Planner, OmplRunsAreRepeatableFromTheSeed) {
+  // A clock advanced per read makes the number of OMPL iterations a pure function of the inputs;
+  // the seed then fixes every random draw.
+  const Scenario s = testing::random_scenario(3);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  for (const PlannerKind kind : {PlannerKind::kRrtStar, PlannerKind::kBitStar, PlannerKind::kSst}) {
+    auto run = [&](int seed) {
+      PlannerParams pp;
+      pp.ompl.seed = seed;
+      // ~1000 (RRT*), 5000 (BIT*), 20000 (SST) termination checks: each finds a solution.
+      const double seconds = kind == PlannerKind::kRrtStar ? 0.1 : kind == PlannerKind::kBitStar ? 0.5 : 2.0;
+      return plan(map, request(s), kind, pp, fake_budget(seconds, 1e-4));
+    };
+    const PlanResult a = run(7), b = run(7), c = run(8);
+    ASSERT_EQ(a.status, PlanStatus::kSuccess) << to_string(kind) << ": " << a.detail;
+    ASSERT_EQ(b.status, PlanStatus::kSuccess) << to_string(kind) << ": " << b.detail;
+    EXPECT_EQ(a.trajectory, b.trajectory) << to_string(kind);
+    EXPECT_EQ(a.detail, b.detail) << to_string(kind);
+    if (c.status == PlanStatus::kSuccess) {
+      EXPECT_NE(a.trajectory, c.trajectory) << to_string(kind) << ": another seed, another sample sequence";
+    }
+  }
+}
+
+TEST(Planner, OmplPlannersEndWithinTheBudget) {
+  // The planner's own elapsed time (PlanStats::search_time_s: solve, simplification and time
+  // parameterisation) on this thread's CPU clock stays within 1.2 budget + 50 ms.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const PlannerParams pp;
+  double worst = 0.0;
+  for (const std::uint64_t seed : {3u, 11u}) {
+    const Scenario s = testing::random_scenario(seed);
+    const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+    for (const PlannerKind kind : {PlannerKind::kRrtStar, PlannerKind::kBitStar, PlannerKind::kSst}) {
+      for (const double budget : {0.02, 0.15}) {
+        const PlanResult r = plan(map, request(s), kind, pp, PlanBudget{budget, thread_cpu_seconds});
+        EXPECT_LE(r.stats.search_time_s, 1.2 * budget + 0.05) << to_string(kind) << " seed " << seed << ": " << r.detail;
+        EXPECT_TRUE(r.status == PlanStatus::kSuccess || r.status == PlanStatus::kBudgetExhausted)
+            << to_string(kind) << ": " << to_string(r.status) << " " << r.detail;
+        worst = std::max(worst, r.stats.search_time_s - budget);
+      }
+    }
+  }
+  std::printf("OMPL budget: worst overrun %.1f ms (CPU time)\n", 1e3 * worst);
 }
 
 TEST(Planner, PtnavOnRandomClutteredMapsSucceedsCollisionFreeWithinLimits) {
