@@ -100,6 +100,7 @@ std::string validate(const AppConfig& c) {
   if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
   if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
   if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
+  if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
   if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";
@@ -146,6 +147,8 @@ std::string validate(const AppConfig& c) {
   if (!(p.ompl.sst_selection_radius > 0.0)) return "planner.ompl.sst_selection_radius: must be positive";
   if (!(p.ompl.sst_pruning_radius > 0.0)) return "planner.ompl.sst_pruning_radius: must be positive";
   if (!(p.ompl.sst_goal_bias >= 0.0 && p.ompl.sst_goal_bias <= 1.0)) return "planner.ompl.sst_goal_bias: must be in [0, 1]";
+  if (p.ompl.seed < 0) return "planner.ompl.seed: must be >= 0 (0 = OMPL's time-based seeds)";
+  if (!(p.ompl.solve_fraction > 0.0 && p.ompl.solve_fraction <= 1.0)) return "planner.ompl.solve_fraction: must be in (0, 1]";
   if (!(p.ompl.goal_radius > 0.0)) return "planner.ompl.goal_radius: must be positive";
   if (!(p.ompl.propagation_step > 0.0)) return "planner.ompl.propagation_step: must be positive";
   if (p.ompl.max_control_steps < 1) return "planner.ompl.max_control_steps: must be >= 1";
