@@ -56,6 +56,10 @@ struct NavTarget {
   double T{0.0};                   // planned time to reach it, counted from t0 [s]
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
+  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
+  // drives r; the law's own omega is replaced (see app/control_adapter.cpp).
+  bool has_heading{false};
+  double heading{0.0};             // [rad]
   bool operator==(const NavTarget&) const = default;
 };
 

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
@@ -19,6 +24,17 @@
 namespace ptnav::app {
 
 namespace {
+
+// Tracking on narrow terrain (temporary constants).
+struct NarrowTerrainParams {
+  bool enabled{true};
+  double width{0.6};
+  double search_half_width{0.5};
+  double look_ahead{0.35};
+  double speed{0.25};
+  double retarget_period_s{0.2};
+  double shadow_radius{1.2};
+};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -45,6 +61,39 @@ std::vector<TriangleMesh> load_meshes_W(const Scenario& sc, const std::string& s
   }
   return out;
 }
+
+// The sensed map as the planner sees it near the robot: within `radius` of the robot (inside the
+// LiDAR's nearest ring, where every visible cell has been hit) unknown cells beside a raised known
+// cell are possible drops (GridPlanningMap::shadow_edge) and count as collisions; everything else
+// is the map's own answer.
+class NearRobotMap final : public PlanningMap {
+ public:
+  NearRobotMap(const GridPlanningMap& map, const Eigen::Vector2d& robot, double radius)
+      : map_(map), robot_(robot), radius_(radius) {}
+  Eigen::Vector2d min_corner() const override { return map_.min_corner(); }
+  Eigen::Vector2d max_corner() const override { return map_.max_corner(); }
+  double resolution() const override { return map_.resolution(); }
+  double inflation_radius() const override { return map_.inflation_radius(); }
+  bool in_collision(const Eigen::Vector2d& p) const override {
+    if (map_.in_collision(p)) return true;
+    if (radius_ <= 0.0 || (p - robot_).norm() > radius_) return false;
+    const Eigen::Vector2i c = map_.elevation().cell_of(p);
+    return map_.shadow_edge(c.x(), c.y());
+  }
+  double clearance(const Eigen::Vector2d& p) const override { return map_.clearance(p); }
+  bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const override {
+    return map_.nearest_obstacle(p, max_range, pair);
+  }
+  double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const override {
+    return map_.terrain_cost(p, gradient);
+  }
+  double obstacle_density(const Eigen::Vector2d& p, double d_s) const override { return map_.obstacle_density(p, d_s); }
+
+ private:
+  const GridPlanningMap& map_;
+  Eigen::Vector2d robot_;
+  double radius_;
+};
 
 class PtnavHighLevel final : public HighLevelPlanner {
  public:
@@ -90,12 +139,17 @@ class PtnavHighLevel final : public HighLevelPlanner {
       return r;
     }
 
+    // The map the planner queries this cycle (exact maps: no unknown cells, so the same answers).
+    const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
+    if (!job.current.empty()) annotate_corridor(view, job.current);
+    if (std::getenv("PTNAV_DUMP_MAP")) debug_dump(job, view);
+
     // 3. the replanning policy
     std::string why;
     if (job.current.empty()) {
       why = job.goal_changed ? "new goal" : "no plan";
     } else {
-      const ReplanReason rr = should_replan(local_, *map_, job.current, job.t - job.current.start_time, job.p_W,
+      const ReplanReason rr = should_replan(local_, view, job.current, job.t - job.current.start_time, job.p_W,
                                             job.goal_W);
       if (rr == ReplanReason::kNone) return r;
       why = to_string(rr);
@@ -106,11 +160,11 @@ class PtnavHighLevel final : public HighLevelPlanner {
     Eigen::Vector2d v0 = job.v_W;
     if (v0.norm() > limits_.v_max) v0 *= limits_.v_max / v0.norm();
     Eigen::Vector2d p0 = job.p_W + L * v0;
-    if (map_->in_collision(p0)) p0 = job.p_W;
-    if (map_->in_collision(p0)) {
+    if (view.in_collision(p0)) p0 = job.p_W;
+    if (view.in_collision(p0)) {
       // pushed into the inflated zone (a kick, a new obstacle): start from the nearest free point
       // within 0.6 m; the PT law walks the robot back out along the plan's first metres
-      if (!nearest_free(p0, 0.6, &p0)) {
+      if (!nearest_free(view, p0, 0.6, &p0)) {
         r.event = PlanEvent::kFailed;
         r.reason = fmt::format("the robot at ({:.2f}, {:.2f}) is inside an obstacle's safety zone with no free "
                                "point within 0.6 m", job.p_W.x(), job.p_W.y());
@@ -130,7 +184,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     PlanBudget budget;
     budget.seconds = params_.budget_s;
     budget.now = [t_plan] { return since(t_plan); };
-    PlanResult a = plan(*map_, q, PlannerKind::kPtnav, params_, budget);
+    PlanResult a = plan(view, q, PlannerKind::kPtnav, params_, budget);
     r.search_s = a.stats.search_time_s;
     r.optimise_s = a.stats.optimisation_time_s;
     if (a.status != PlanStatus::kSuccess) {
@@ -152,7 +206,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       aq.goal = q.goal;
       aq.previous = q.previous;
       aq.previous_time = q.previous_time;
-      const AstarResult k = kinodynamic_astar(params_.astar, params_.limits, *map_, aq);
+      const AstarResult k = kinodynamic_astar(params_.astar, params_.limits, view, aq);
       for (double t = 0; t <= k.trajectory.duration() + 1e-9; t += 0.1) r.kino_path.push_back(k.trajectory.position(t));
     }
     Trajectory traj = std::move(a.trajectory);
@@ -162,8 +216,8 @@ class PtnavHighLevel final : public HighLevelPlanner {
       // the facade's search result and keeps it only when it passes the same final check.
       const auto t_opt = Clock::now();
       try {
-        OptimizeResult o = optimize_trajectory(params_.optimizer, *map_, make_optimizer_input(traj));
-        if (o.status == OptimizeStatus::kSuccess && first_collision_time(*map_, o.trajectory, params_.check_dt) < 0) {
+        OptimizeResult o = optimize_trajectory(params_.optimizer, view, make_optimizer_input(traj));
+        if (o.status == OptimizeStatus::kSuccess && first_collision_time(view, o.trajectory, params_.check_dt) < 0) {
           traj = std::move(o.trajectory);
           opt_note = "optimised";
         } else {
@@ -175,6 +229,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       r.optimise_s = since(t_opt);
     }
     traj.start_time = job.plan_start_t;
+    annotate_corridor(view, traj);
     r.event = PlanEvent::kNewPlan;
     r.reason = fmt::format("{}; {}", why, opt_note);
     r.trajectory = std::move(traj);
@@ -187,6 +242,17 @@ class PtnavHighLevel final : public HighLevelPlanner {
                          bool new_plan) const override {
     const Eigen::Vector2d p = pose.head<2>();
     const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= local_.reach_radius);
+    // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line,
+    // renewed every narrow_.retarget_period_s, at a walking speed of narrow_.speed.
+    NavTarget narrow;
+    const bool is_narrow = narrow_target(tr, t, p, &narrow);
+    if (is_narrow) {
+      const bool stale = !cur.valid || new_plan || reached || t >= cur.t0 + narrow_.retarget_period_s;
+      if (stale && std::getenv("PTNAV_DUMP_MAP"))
+        std::fprintf(stderr, "NARROW t=%.2f p=(%.3f,%.3f) yaw=%.2f tgt=(%.3f,%.3f) T=%.2f\n", t, p.x(), p.y(), pose.z(),
+                     narrow.target_W.x(), narrow.target_W.y(), narrow.T);
+      return stale ? narrow : cur;
+    }
     if (cur.valid && !new_plan && !reached) return cur;
     if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
     const LocalTarget lt = choose_local_target(local_, law_limits_, k_r_, m_, tr, t - tr.start_time, p);
@@ -206,19 +272,133 @@ class PtnavHighLevel final : public HighLevelPlanner {
   void read_params(const AppConfig& config);
   PlannerParams params_;
 
-  bool nearest_free(const Eigen::Vector2d& p, double max_r, Eigen::Vector2d* out) const {
-    const double res = map_->resolution();
+  // The trajectory sampled every kCorridorDt with, per sample, the centre of the free interval
+  // across it (along the normal, within ±narrow_.search_half_width) and whether that interval is
+  // narrower than narrow_.width. Computed on the worker thread when the plan is made (the map is
+  // not read from the control thread); looked up by the trajectory's start time.
+  struct CorridorSample {
+    double t{0.0};
+    Eigen::Vector2d centre{0, 0};
+    bool narrow{false};
+  };
+  static constexpr double kCorridorDt = 0.05;  // [s]
+
+  void annotate_corridor(const PlanningMap& map, const Trajectory& tr) {
+    std::vector<CorridorSample> out;
+    const double end = tr.duration(), ds = 0.1 * map.resolution();  // 1 cm steps at 0.1 m cells
+    for (double t = 0.0;; t += kCorridorDt) {
+      const double tc = std::min(t, end);
+      CorridorSample c;
+      c.t = tc;
+      const Eigen::Vector2d q = tr.position(tc);
+      c.centre = q;
+      Eigen::Vector2d v = tr.velocity(tc);
+      if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
+      if (v.norm() > 1e-6 && !map.in_collision(q)) {
+        const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
+        auto free_to = [&](double sign) {
+          double d = 0.0;
+          while (d + ds <= narrow_.search_half_width && !map.in_collision(q + sign * (d + ds) * n)) d += ds;
+          return d;
+        };
+        const double a = free_to(1.0), b = free_to(-1.0);
+        c.narrow = a + b < narrow_.width;
+        if (c.narrow) c.centre = q + 0.5 * (a - b) * n;
+      }
+      out.push_back(c);
+      if (tc >= end) break;
+    }
+    std::lock_guard<std::mutex> lock(corridor_mutex_);
+    corridors_[tr.start_time] = std::move(out);
+    while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
+  }
+
+  // The narrow-terrain target: from the sample nearest the robot (within ±5 s of the trajectory's
+  // clock), the centre-line point narrow_.look_ahead further on. False when the terrain there is
+  // not narrow (or the trajectory has no corridor record).
+  bool narrow_target(const Trajectory& tr, double t, const Eigen::Vector2d& p, NavTarget* out) const {
+    if (!narrow_.enabled) return false;
+    std::lock_guard<std::mutex> lock(corridor_mutex_);
+    const auto it = corridors_.find(tr.start_time);
+    if (it == corridors_.end() || it->second.empty()) return false;
+    const std::vector<CorridorSample>& c = it->second;
+    const double clock = t - tr.start_time;
+    std::size_t k0 = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (std::abs(c[k].t - clock) > 5.0) continue;
+      const double d = (c[k].centre - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        k0 = k;
+      }
+    }
+    if (!std::isfinite(best)) return false;
+    bool any = false;
+    std::size_t k = k0;
+    double along = 0.0;
+    for (; k + 1 < c.size() && along < narrow_.look_ahead; ++k) {
+      any = any || c[k].narrow;
+      along += (c[k + 1].centre - c[k].centre).norm();
+    }
+    any = any || c[k].narrow;
+    if (!any) return false;
+    const double r0 = (c[k].centre - p).norm();
+    const double T_rule = feasible_prescribed_time(r0, law_limits_.v_max, k_r_, m_, std::max(local_.min_time, c[k].t - c[k0].t));
+    if (T_rule < 0.0) return false;
+    out->valid = true;
+    out->target_W = c[k].centre;
+    // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it narrow_.speed.
+    out->T = std::max(T_rule, (1.0 + m_) * r0 / narrow_.speed);
+    out->t0 = t;
+    out->final = k + 1 == c.size();
+    Eigen::Vector2d dir = c[k].centre - c[k0].centre;
+    if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
+    if (dir.norm() > 1e-6) {
+      out->has_heading = true;
+      out->heading = std::atan2(dir.y(), dir.x());
+    }
+    return true;
+  }
+
+  static bool nearest_free(const PlanningMap& map, const Eigen::Vector2d& p, double max_r, Eigen::Vector2d* out) {
+    const double res = map.resolution();
     for (double rad = res; rad <= max_r + 1e-9; rad += res) {
       const int n = std::max(8, static_cast<int>(2 * M_PI * rad / res));
       for (int k = 0; k < n; ++k) {
         const Eigen::Vector2d c = p + rad * Eigen::Vector2d(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n));
-        if (!map_->in_collision(c)) {
+        if (!map.in_collision(c)) {
           *out = c;
           return true;
         }
       }
     }
     return false;
+  }
+
+  void debug_dump(const HighLevelJob& job, const PlanningMap& view) const {
+    static int n = 0;
+    if (n++ % 5 && job.t < 40) return;
+    FILE* f = std::fopen(fmt::format("/tmp/dump_{:05.1f}.txt", job.t).c_str(), "w");
+    const ElevationMap& e = map_->elevation();
+    std::fprintf(f, "t=%.2f robot %.2f %.2f\n", job.t, job.p_W.x(), job.p_W.y());
+    for (double y = 1.0; y >= -1.0 - 1e-9; y -= 0.1) {
+      std::fprintf(f, "%5.2f ", y);
+      for (double x = 0.5; x <= 3.5; x += 0.1) {
+        const Eigen::Vector2i c = e.cell_of({x + 0.05, y + 0.05});
+        const int i = c.x(), j = c.y();
+        char ch = (!map_->blocked(i, j) && view.in_collision(e.center(i, j))) ? 's' : map_->blocked(i, j) ? (e.traversable(i, j) ? 'o' : (map_->obstacle(i,j) ? '#' : 'x')) : '.';
+        std::fprintf(f, "%c", ch);
+      }
+      std::fprintf(f, "   ");
+      for (double x = 0.5; x <= 3.5; x += 0.1) {
+        const Eigen::Vector2i c = e.cell_of({x + 0.05, y + 0.05});
+        const double g = e.ground(c.x(), c.y());
+        std::fprintf(f, "%c", !e.known(c.x(), c.y()) ? '?' : static_cast<char>('0' + std::clamp(static_cast<int>(std::lround(g * 10)), 0, 9)));
+      }
+      std::fprintf(f, "\n");
+    }
+    std::fclose(f);
   }
 
   void fill_visuals(HighLevelResult* r) const {
@@ -243,6 +423,9 @@ class PtnavHighLevel final : public HighLevelPlanner {
   LocalTargetParams local_;
   std::unique_ptr<GridPlanningMap> map_;
   std::unique_ptr<OccupancyMap> octo_;
+  NarrowTerrainParams narrow_;
+  mutable std::mutex corridor_mutex_;
+  std::map<double, std::vector<CorridorSample>> corridors_;
   std::int64_t cycles_{0};
   std::int64_t scans_{0};
 };

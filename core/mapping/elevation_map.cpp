@@ -57,7 +57,11 @@ ElevationMap::ElevationMap(const Eigen::Vector2d& min_corner, const Eigen::Vecto
   trav_.assign(n, 1.0);
   cost_.assign(n, 0.0);
   mask_.assign(n, 1);
+  known_.assign(n, 0);
+  span_.assign(n, 0.0);
 }
+
+
 
 Eigen::Vector2i ElevationMap::cell_of(const Eigen::Vector2d& p) const {
   return {static_cast<int>(std::floor((p.x() - origin_.x()) / res_)),
@@ -75,6 +79,7 @@ void ElevationMap::fill_from_scenario(const Scenario& scenario, const std::vecto
       surface_[k] = ground_[k];
     }
   }
+  std::fill(known_.begin(), known_.end(), std::uint8_t{1});
   // Obstacles raise the surface of every cell their footprint overlaps (conservative raster),
   // unless they float higher than body_height above the ground there (overhangs).
   auto raise = [&](int i, int j, double bottom, double top) {
@@ -136,8 +141,12 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
   }
   for (const auto& [k, v] : hits) {
-    surface_[static_cast<std::size_t>(k)] = v.second;
-    ground_[static_cast<std::size_t>(k)] = v.second;
+    const auto u = static_cast<std::size_t>(k);
+    const double z = known_[u] ? std::max(ground_[u], v.second) : v.second;
+    surface_[u] = z;
+    ground_[u] = z;
+    known_[u] = 1;
+    span_[u] = std::max(span_[u], v.second - v.first);
   }
   if (box.empty()) return box;
   return update_layers(box);
@@ -149,40 +158,75 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
     return CellBox{std::max(0, b.i0 - grow), std::max(0, b.j0 - grow), std::min(nx_ - 1, b.i1 + grow),
                    std::min(ny_ - 1, b.j1 + grow)};
   };
-  // Slope, step and roughness from a least-squares plane over the 3 x 3 window of the ground.
-  const CellBox r1 = clip(region, 1);
+  // Slope and roughness from a least-squares plane over the known cells of the 3 x 3 window,
+  // step from the 8-neighbour differences (see the header).
+  // Gaps of one cell (a cell lower by more than step_critical than both cells opposite it across
+  // it, in any of the four directions) are bridged: their height for the step test is the lower
+  // of those two. A foot steps over 0.1 m; ANYbotics' step filter likewise passes gaps narrower
+  // than max_gap_width (0.3 m, planning-anchors §6). It also absorbs a cell that straddles a
+  // plank's or ramp's side edge and was hit only on its floor part.
+  const double crit = params_.step_critical;
+  auto bridged = [&](int i, int j) {
+    const double z = ground(i, j);
+    double fill = z;
+    static constexpr int kDir[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+    for (const auto& d : kDir) {
+      const int ia = i + d[0], ja = j + d[1], ib = i - d[0], jb = j - d[1];
+      if (!contains(ia, ja) || !contains(ib, jb) || !known(ia, ja) || !known(ib, jb)) continue;
+      const double lo = std::min(ground(ia, ja), ground(ib, jb));
+      if (lo > z + crit) fill = std::max(fill, lo);
+    }
+    return fill;
+  };
+  const CellBox r1 = clip(region, 2);
   for (int j = r1.j0; j <= r1.j1; ++j) {
     for (int i = r1.i0; i <= r1.i1; ++i) {
+      const auto k = static_cast<std::size_t>(index(i, j));
+      if (!known_[k]) {
+        slope_[k] = step_[k] = rough_[k] = 0.0;
+        trav_[k] = 1.0;
+        mask_[k] = 1;
+        continue;
+      }
+      const double zc = bridged(i, j);
       Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
       Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-      double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+      double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin, step = 0.0;
       int n = 0;
       double pts[9][3];
       for (int dj = -1; dj <= 1; ++dj) {
         for (int di = -1; di <= 1; ++di) {
-          if (!contains(i + di, j + dj)) continue;
+          if (!contains(i + di, j + dj) || !known(i + di, j + dj)) continue;
           const double z = ground(i + di, j + dj);
           const Eigen::Vector3d row(1.0, di * res_, dj * res_);
           ata += row * row.transpose();
           atb += row * z;
           zmin = std::min(zmin, z);
           zmax = std::max(zmax, z);
+          step = std::max(step, std::abs(bridged(i + di, j + dj) - zc));
           pts[n][0] = di * res_;
           pts[n][1] = dj * res_;
           pts[n][2] = z;
           ++n;
         }
       }
-      // A flat window needs no fit (the common case: most of a map is level floor).
-      const Eigen::Vector3d coef = (zmax - zmin < 1e-12) ? Eigen::Vector3d(zmin, 0.0, 0.0) : Eigen::Vector3d(ata.ldlt().solve(atb));
+      // A flat window needs no fit (the common case: most of a map is level floor); fewer than
+      // three known cells, or all in a line, define no plane (slope and roughness 0 then).
+      Eigen::Vector3d coef(zc, 0.0, 0.0);
+      if (zmax - zmin >= 1e-12 && n >= 3) {
+        Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
+        const Eigen::Vector3d c = ldlt.solve(atb);
+        if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 1e-9 * n * res_ * res_ &&
+            c.allFinite())
+          coef = c;
+      }
       double ss = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double r = pts[k][2] - (coef(0) + coef(1) * pts[k][0] + coef(2) * pts[k][1]);
+      for (int q = 0; q < n; ++q) {
+        const double r = pts[q][2] - (coef(0) + coef(1) * pts[q][0] + coef(2) * pts[q][1]);
         ss += r * r;
       }
-      const auto k = static_cast<std::size_t>(index(i, j));
       slope_[k] = std::atan(std::hypot(coef(1), coef(2)));
-      step_[k] = zmax - zmin;
+      step_[k] = std::max(step, span_[k]);
       rough_[k] = std::sqrt(ss / n);
       const double s_slope = std::clamp(1.0 - slope_[k] / params_.slope_critical, 0.0, 1.0);
       const double s_step = std::clamp(1.0 - step_[k] / params_.step_critical, 0.0, 1.0);

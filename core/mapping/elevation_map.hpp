@@ -7,13 +7,29 @@
 //    top from a platform; flat tops then count as ground and their edges as steps).
 //  - surface s: max(ground, top of every obstacle over the cell whose bottom is below
 //    g + body_height). Higher obstacles are overhangs and ignored (the body passes under them).
-// Terrain layers, computed from the ground over the 3 × 3 window around each cell:
-//  - slope  = atan of the least-squares plane's gradient [rad]; score 1 − slope/slope_critical;
-//  - step   = max − min ground height in the window [m];    score 1 − step/step_critical;
-//  - roughness = std of the plane-fit residuals [m];        score 1 − rough/roughness_critical;
+// Known cells: an exact map knows every cell; a live map only the cells a LiDAR point has fallen
+// in. Unknown cells keep the optimistic prior (flat free ground at height 0: traversable, no cost)
+// and are left out of every window below, as grid_map / elevation_mapping filters skip NaN cells
+// (Fankhauser et al., "Probabilistic Terrain Mapping for Mobile Robots with Uncertain Localization",
+// RA-L 2018): an unseen cell next to a seen plank top is not a 0.3 m "step" (16 beams leave most
+// cells between the rings unseen). Live fusion keeps, per cell, the highest return (of one scan,
+// as elevation_mapping does for several heights in one cell, and across scans: the world is static
+// here, so a later scan that only grazes a box's side face cannot lower its top).
+// Terrain layers, computed from the known ground around each known cell:
+//  - slope  = atan of the least-squares plane's gradient over the 3 × 3 window [rad];
+//             score 1 − slope/slope_critical;
+//  - step   = the largest height difference to an 8-neighbour, or the cell's own vertical span
+//             (highest − lowest return in it, live maps: a wall's or a plank's side face seen edge-on
+//             even when no neighbour is known yet) if larger [m]; score 1 − step/step_critical.
+//             A cell-to-neighbour difference, not max − min over the window: a ramp of slope θ
+//             then shows a step of only res·√2·tanθ (0.024 m for the bridge's 9.5° ramp) instead of
+//             twice that, while a box edge still shows its full height. ANYbotics' step filter
+//             likewise takes max − min over a disc of one cell or so (first_window_radius 0.04 m at
+//             their resolution, planning-anchors §6), so slopes hardly count as steps there either;
+//  - roughness = std of the plane-fit residuals over the window [m]; score 1 − rough/roughness_critical;
 //  scores clamped to [0, 1]; traversability t = mean of the three (0 = untraversable);
 //  traversable mask = slope < slope_critical and step < step_critical (roughness only costs,
-//  as ANYbotics' verify_roughness_footprint = false).
+//  as ANYbotics' verify_roughness_footprint = false). Unknown cells: t = 1, traversable.
 //  - terrain cost h(x) = 1 − (mean of t over the footprint disc around x), in [0, 1]: the
 //    footprint average is ANYbotics' check_footprint_path value, so a narrow plank with steep
 //    edges costs even though its top is flat (planning-anchors §10.16).
@@ -43,7 +59,8 @@ class ElevationMap final {
   // Exact fill from the scenario geometry and already-loaded meshes; recomputes every layer.
   void fill_from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes);
   // Live update from one scan (points in W [m]): each cell hit by points takes the highest point not
-  // more than body_height above the lowest point of that cell in this scan (ground = surface).
+  // more than body_height above the lowest point of that cell in this scan (ground = surface), or
+  // keeps its earlier height when that was higher; hit cells become known.
   // Recomputes the layers around the hit cells and returns the cells whose layers changed.
   CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points);
   // Recomputes slope/step/roughness/traversability in `region` (dilated by one cell) and h in
@@ -72,6 +89,10 @@ class ElevationMap final {
   double traversability(int i, int j) const { return trav_[static_cast<std::size_t>(index(i, j))]; }
   double terrain_cost(int i, int j) const { return cost_[static_cast<std::size_t>(index(i, j))]; }
   bool traversable(int i, int j) const { return mask_[static_cast<std::size_t>(index(i, j))] != 0; }
+  // Some measurement (or the exact geometry) set this cell's heights.
+  bool known(int i, int j) const { return known_[static_cast<std::size_t>(index(i, j))] != 0; }
+  // Largest vertical extent of the returns inside the cell in one scan (0 for exact maps) [m].
+  double span(int i, int j) const { return span_[static_cast<std::size_t>(index(i, j))]; }
 
  private:
   MappingParams params_;
@@ -80,6 +101,8 @@ class ElevationMap final {
   int nx_, ny_;
   std::vector<double> ground_, surface_, slope_, step_, rough_, trav_, cost_;
   std::vector<std::uint8_t> mask_;
+  std::vector<std::uint8_t> known_;
+  std::vector<double> span_;
 };
 
 }  // namespace ptnav

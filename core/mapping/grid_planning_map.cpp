@@ -120,12 +120,24 @@ void GridPlanningMap::update_collision(const CellBox& region) {
   for (int j = region.j0; j <= region.j1; ++j) {
     for (int i = region.i0; i <= region.i1; ++i) {
       const auto k = static_cast<std::size_t>(elevation_.index(i, j));
-      const double g = elevation_.ground(i, j);
-      obstacle_[k] = (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
+      // The ground the robot centre would stand on here. Unknown cells (live maps): the highest
+      // known walkable cell within the inflation radius, else the prior 0 (see the header).
+      double g = elevation_.ground(i, j);
+      if (!elevation_.known(i, j)) {
+        g = 0.0;
+        bool any = false;
+        for (const Eigen::Vector2i& d : disc_) {
+          const int ii = i + d.x(), jj = j + d.y();
+          if (!elevation_.contains(ii, jj) || !elevation_.known(ii, jj) || !elevation_.traversable(ii, jj)) continue;
+          g = any ? std::max(g, elevation_.ground(ii, jj)) : elevation_.ground(ii, jj);
+          any = true;
+        }
+      }
+      obstacle_[k] = elevation_.known(i, j) && (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
       bool b = !elevation_.traversable(i, j);
       for (std::size_t q = 0; !b && q < disc_.size(); ++q) {
         const int ii = i + disc_[q].x(), jj = j + disc_[q].y();
-        if (elevation_.contains(ii, jj) && elevation_.surface(ii, jj) > g + step) b = true;
+        if (elevation_.contains(ii, jj) && elevation_.known(ii, jj) && elevation_.surface(ii, jj) > g + step) b = true;
       }
       blocked_[k] = b ? 1 : 0;
     }
@@ -149,6 +161,24 @@ void GridPlanningMap::update_distances() {
 bool GridPlanningMap::inside(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d lo = min_corner(), hi = max_corner();
   return p.allFinite() && p.x() >= lo.x() && p.y() >= lo.y() && p.x() < hi.x() && p.y() < hi.y();
+}
+
+bool GridPlanningMap::shadow_edge(int i, int j) const {
+  const ElevationMap& e = elevation_;
+  if (!e.contains(i, j) || e.known(i, j)) return false;
+  double top = -std::numeric_limits<double>::infinity();
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      if (e.contains(i + di, j + dj) && e.known(i + di, j + dj)) top = std::max(top, e.ground(i + di, j + dj));
+    }
+  }
+  if (!std::isfinite(top)) return false;
+  const double step = e.params().step_critical;
+  for (const Eigen::Vector2i& d : disc_) {
+    const int ii = i + d.x(), jj = j + d.y();
+    if (e.contains(ii, jj) && e.known(ii, jj) && e.ground(ii, jj) < top - step) return true;
+  }
+  return false;
 }
 
 bool GridPlanningMap::in_collision(const Eigen::Vector2d& p) const {

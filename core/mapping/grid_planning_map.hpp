@@ -55,6 +55,13 @@ class GridPlanningMap final : public PlanningMap {
   bool blocked(int i, int j) const { return blocked_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
   bool obstacle(int i, int j) const { return obstacle_[static_cast<std::size_t>(elevation_.index(i, j))] != 0; }
   bool inside(const Eigen::Vector2d& p) const;
+  // A possible drop hidden from the sensor (live maps): cell (i, j) is unknown, an 8-neighbour is
+  // known and stands more than step_critical above the lowest known ground within the inflation
+  // radius. A LiDAR above a raised strip (a plank, a ramp) cannot see the floor right beside it:
+  // the strip's own edge shadows it (occlusion labelling of potential negative obstacles, Heckman
+  // et al., IROS 2007). Only meaningful near the sensor, where visible cells have all been hit;
+  // the caller decides where to apply it (far away, unknown cells between the beams' rings are normal).
+  bool shadow_edge(int i, int j) const;
 
  private:
   void update_collision(const CellBox& region);
