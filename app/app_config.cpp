@@ -159,6 +159,13 @@ std::string validate(const AppConfig& c) {
   if (!(l.check_dt > 0.0)) return "local_target.check_dt: must be positive";
   if (!(l.max_deviation > 0.0)) return "local_target.max_deviation: must be positive";
   if (!(l.goal_tolerance >= 0.0)) return "local_target.goal_tolerance: must be >= 0";
+  const NarrowTerrainParams& w = c.narrow_terrain;
+  if (!(w.width > 0.0)) return "narrow_terrain.width: must be positive";
+  if (!(w.search_half_width > 0.0)) return "narrow_terrain.search_half_width: must be positive";
+  if (!(w.look_ahead > 0.0)) return "narrow_terrain.look_ahead: must be positive";
+  if (!(w.speed > 0.0)) return "narrow_terrain.speed: must be positive";
+  if (!(w.retarget_period_s > 0.0)) return "narrow_terrain.retarget_period_s: must be positive";
+  if (!(w.shadow_radius >= 0.0)) return "narrow_terrain.shadow_radius: must be >= 0";
   const NavigatorParams& n = c.nav;
   if (!(n.planning_rate_hz > 0.0)) return "nav.planning_rate_hz: must be positive";
   if (!(n.planner_latency_s >= 0.0)) return "nav.planner_latency_s: must be >= 0";

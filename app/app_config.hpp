@@ -23,6 +23,7 @@ struct AppConfig {
   MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
   PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
   LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
+  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav_ports.hpp)
   physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   NavigatorParams nav;      // the navigator loop (app/navigator.hpp)
   KinematicBackendParams kinematic;  // the ideal-robot backend (app/kinematic_backend.hpp)
@@ -217,11 +218,21 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
 }
+template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
+  v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
+  v.field("width", &p->width, "free interval across the path below which it is narrow [m]");
+  v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
+  v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
+  v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "new narrow-terrain target this often [s]");
+  v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
   v.section("mapping", &c->mapping);
   v.section("planner", &c->planner);
   v.section("local_target", &c->local_target);
+  v.section("narrow_terrain", &c->narrow_terrain);
   v.section("sim", &c->sim);
   v.section("nav", &c->nav);
   v.section("kinematic", &c->kinematic);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -24,17 +22,6 @@
 namespace ptnav::app {
 
 namespace {
-
-// Tracking on narrow terrain (temporary constants).
-struct NarrowTerrainParams {
-  bool enabled{true};
-  double width{0.6};
-  double search_half_width{0.5};
-  double look_ahead{0.35};
-  double speed{0.25};
-  double retarget_period_s{0.2};
-  double shadow_radius{1.2};
-};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -142,7 +129,6 @@ class PtnavHighLevel final : public HighLevelPlanner {
     // The map the planner queries this cycle (exact maps: no unknown cells, so the same answers).
     const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
     if (!job.current.empty()) annotate_corridor(view, job.current);
-    if (std::getenv("PTNAV_DUMP_MAP")) debug_dump(job, view);
 
     // 3. the replanning policy
     std::string why;
@@ -248,9 +234,6 @@ class PtnavHighLevel final : public HighLevelPlanner {
     const bool is_narrow = narrow_target(tr, t, p, &narrow);
     if (is_narrow) {
       const bool stale = !cur.valid || new_plan || reached || t >= cur.t0 + narrow_.retarget_period_s;
-      if (stale && std::getenv("PTNAV_DUMP_MAP"))
-        std::fprintf(stderr, "NARROW t=%.2f p=(%.3f,%.3f) yaw=%.2f tgt=(%.3f,%.3f) T=%.2f\n", t, p.x(), p.y(), pose.z(),
-                     narrow.target_W.x(), narrow.target_W.y(), narrow.T);
       return stale ? narrow : cur;
     }
     if (cur.valid && !new_plan && !reached) return cur;
@@ -376,31 +359,6 @@ class PtnavHighLevel final : public HighLevelPlanner {
     return false;
   }
 
-  void debug_dump(const HighLevelJob& job, const PlanningMap& view) const {
-    static int n = 0;
-    if (n++ % 5 && job.t < 40) return;
-    FILE* f = std::fopen(fmt::format("/tmp/dump_{:05.1f}.txt", job.t).c_str(), "w");
-    const ElevationMap& e = map_->elevation();
-    std::fprintf(f, "t=%.2f robot %.2f %.2f\n", job.t, job.p_W.x(), job.p_W.y());
-    for (double y = 1.0; y >= -1.0 - 1e-9; y -= 0.1) {
-      std::fprintf(f, "%5.2f ", y);
-      for (double x = 0.5; x <= 3.5; x += 0.1) {
-        const Eigen::Vector2i c = e.cell_of({x + 0.05, y + 0.05});
-        const int i = c.x(), j = c.y();
-        char ch = (!map_->blocked(i, j) && view.in_collision(e.center(i, j))) ? 's' : map_->blocked(i, j) ? (e.traversable(i, j) ? 'o' : (map_->obstacle(i,j) ? '#' : 'x')) : '.';
-        std::fprintf(f, "%c", ch);
-      }
-      std::fprintf(f, "   ");
-      for (double x = 0.5; x <= 3.5; x += 0.1) {
-        const Eigen::Vector2i c = e.cell_of({x + 0.05, y + 0.05});
-        const double g = e.ground(c.x(), c.y());
-        std::fprintf(f, "%c", !e.known(c.x(), c.y()) ? '?' : static_cast<char>('0' + std::clamp(static_cast<int>(std::lround(g * 10)), 0, 9)));
-      }
-      std::fprintf(f, "\n");
-    }
-    std::fclose(f);
-  }
-
   void fill_visuals(HighLevelResult* r) const {
     r->voxel_size = static_cast<float>(octo_->resolution());
     const octomap::OcTree& tree = octo_->tree();
@@ -434,6 +392,7 @@ void PtnavHighLevel::read_params(const AppConfig& config) {
   params_ = config.planner;
   mapping_ = config.mapping;
   local_ = config.local_target;
+  narrow_ = config.narrow_terrain;
   limits_ = params_.limits;
   // The local-target rule bounds the PT law's initial command by the law's own limit (the
   // reactive planner's v_x limit), not by the planner's: the law peaks at (1 + m)·r0/T, twice
