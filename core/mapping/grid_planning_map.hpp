@@ -2,8 +2,13 @@
 // The PlanningMap the planners use, built over an ElevationMap (2-D grid at the map resolution).
 //
 // Height-aware collision ("obstacles count only inside the body's height band"): the robot centre
-// may stand on cell c when c is traversable (slope and step pass) and no cell c' within the
-// inflation radius R of c has a surface higher than ground(c) + step_critical. So 0.15 m rubble
+// may stand on cell c when c is traversable (slope and step pass) and no known cell c' within the
+// inflation radius R of c has a surface higher than ground(c) + step_critical. On a plank this
+// means: the centre cell's 8-neighbours must all be on the plank top (within step_critical), so a
+// plank must be >= 3 cells (0.3 m at 0.1 m) wide in the map and the centre is then kept to its
+// middle cells (|y| <= 0.1 m on the 0.35 m plank: 4 cells, the two outer ones edges); R does not
+// apply to the drops at its sides (nothing there rises above the robot). The A1's feet (±0.13 m)
+// need |y| <= 0.045 m, finer than the grid: app/planner_adapter.cpp centres the local target. So 0.15 m rubble
 // blocks a robot on the floor beside it (0.15 > 0 + 0.12) but not one on a 0.3 m plank above it,
 // and things above body_height were dropped as overhangs when the surface was built.
 // R = robot_radius + safety_margin + res·√2 + 0.45·res: obstacles are rasterised conservatively
@@ -11,6 +16,11 @@
 // guarantees a true clearance >= robot_radius + safety_margin for every point reported free; the
 // 0.45·res more covers the points between two free checks spaced <= 0.9·res (how every planner
 // here checks motions), so whole checked motions keep that clearance.
+//
+// Unknown cells (live maps, see elevation_map.hpp): their ground is taken as the highest known
+// walkable (traversable) cell within R, or the prior 0 when there is none, so an unseen cell
+// between two LiDAR rings on a plank is not "below" the plank top beside it; only known cells can
+// block (their surface is compared), and unknown cells are never in O.
 //
 // Obstacle cells O (for m_o(d_s), clearance and the {s, v} pairs of J_o): cells whose surface rises
 // more than step_critical above their own ground (obstacles) or that are untraversable (terrain

@@ -82,11 +82,10 @@ bool on_plank(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && std::a
 // Through the detour: in the wall's x range, south of its opening's edge (y < -3.8).
 bool on_detour(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && p.y() < -3.8; }
 
-// DISABLED (measured 2026-12-13, reported to the lead): on the sensed map the planner finds no
-// corridor over the plank ("unreachable" at t = 1.1 s: the LiDAR-built elevation makes the ramp and
-// plank edges steps); on the exact map the plan crosses the plank but the simulated A1 falls off
-// the 0.35 m ramp at x = -2.2 m (also with v_y <= 0.1 m/s or a 0.3 m/s plan). Enable once fixed.
-TEST(NavSession, DISABLED_BridgeCrossesThePlank) {
+// Sensed map: every feasible path crosses the 0.35 m plank. Needs the live traversability rules of
+// core/mapping (unseen cells make no steps, neighbour-difference steps, shadow edges near the robot)
+// and the narrow-terrain target rule with heading hold (app/planner_adapter.cpp).
+TEST(NavSession, BridgeCrossesThePlank) {
   testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge");
   expect_success(out);

@@ -132,5 +132,35 @@ TEST(GridPlanningMap, LiveScanAddsAnObstacle) {
   EXPECT_LE(map.clearance({6.0, 5.0}), 0.8);
 }
 
+TEST(GridPlanningMap, ShadowEdgeBesideARaisedStrip) {
+  // Live map: a 0.3 m strip along x at |y| < 0.2 and the floor at |y| >= 0.5 seen; the cells
+  // between (right beside the strip, hidden by its edge from a sensor above it) unseen.
+  const MappingParams p;
+  GridPlanningMap grid(ElevationMap({-2, -2}, {2, 2}, p));
+  std::vector<Eigen::Vector3d> pts;
+  for (double x = -1.95; x < 2.0; x += 0.05) {
+    for (double y = -1.95; y < 2.0; y += 0.05) {
+      if (std::abs(y) < 0.2) pts.emplace_back(x, y, 0.3);
+      else if (std::abs(y) >= 0.5) pts.emplace_back(x, y, 0.0);
+    }
+  }
+  grid.insert_point_cloud(pts);
+  const ElevationMap& e = grid.elevation();
+  const Eigen::Vector2i beside = e.cell_of({0.0, 0.25}), by_floor = e.cell_of({0.0, 0.45});
+  EXPECT_FALSE(e.known(beside.x(), beside.y()));
+  EXPECT_TRUE(grid.shadow_edge(beside.x(), beside.y()));         // next to the strip: a possible drop
+  EXPECT_FALSE(grid.shadow_edge(by_floor.x(), by_floor.y()));    // next to the floor only: level with it
+  EXPECT_FALSE(grid.in_collision({0.0, 0.25}));  // the map itself stays optimistic (the caller applies it near the robot)
+  // Unseen floor next to seen floor, far from any raised cell: no drop.
+  GridPlanningMap flat(ElevationMap({-2, -2}, {2, 2}, p));
+  std::vector<Eigen::Vector3d> f;
+  for (double x = -1.95; x < 2.0; x += 0.05) f.emplace_back(x, 0.02, 0.0);
+  flat.insert_point_cloud(f);
+  const Eigen::Vector2i n = flat.elevation().cell_of({0.0, 0.15});
+  EXPECT_FALSE(flat.elevation().known(n.x(), n.y()));
+  EXPECT_FALSE(flat.shadow_edge(n.x(), n.y()));
+  EXPECT_FALSE(flat.in_collision({0.0, 0.15}));
+}
+
 }  // namespace
 }  // namespace ptnav
