@@ -128,7 +128,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
     // The map the planner queries this cycle (exact maps: no unknown cells, so the same answers).
     const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
-    if (!job.current.empty()) annotate_corridor(view, job.current);
+    if (!job.current.empty()) annotate_corridor(view, job.current, job.t, job.p_W);
 
     // 3. the replanning policy
     std::string why;
@@ -215,7 +215,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       r.optimise_s = since(t_opt);
     }
     traj.start_time = job.plan_start_t;
-    annotate_corridor(view, traj);
+    annotate_corridor(view, traj, traj.start_time, q.start);
     r.event = PlanEvent::kNewPlan;
     r.reason = fmt::format("{}; {}", why, opt_note);
     r.trajectory = std::move(traj);
@@ -266,18 +266,33 @@ class PtnavHighLevel final : public HighLevelPlanner {
   };
   static constexpr double kCorridorDt = 0.05;  // [s]
 
-  void annotate_corridor(const PlanningMap& map, const Trajectory& tr) {
+  // The interval is searched only from kCorridorBehind before the trajectory point nearest the
+  // robot to kCorridorAhead after it (the local target looks no further); it is refreshed every
+  // planning cycle as the map fills in.
+  static constexpr double kCorridorBehind = 1.0, kCorridorAhead = 4.0;  // [s]
+
+  void annotate_corridor(const PlanningMap& map, const Trajectory& tr, double t, const Eigen::Vector2d& robot) {
     std::vector<CorridorSample> out;
     const double end = tr.duration(), ds = 0.1 * map.resolution();  // 1 cm steps at 0.1 m cells
-    for (double t = 0.0;; t += kCorridorDt) {
-      const double tc = std::min(t, end);
+    const double clock = t - tr.start_time;
+    double t_robot = std::clamp(clock, 0.0, end), best = std::numeric_limits<double>::infinity();
+    for (double u = std::max(0.0, clock - 5.0); u <= std::min(end, clock + 5.0); u += kCorridorDt) {
+      const double d = (tr.position(u) - robot).squaredNorm();
+      if (d < best) {
+        best = d;
+        t_robot = u;
+      }
+    }
+    for (double u = 0.0;; u += kCorridorDt) {
+      const double tc = std::min(u, end);
       CorridorSample c;
       c.t = tc;
       const Eigen::Vector2d q = tr.position(tc);
       c.centre = q;
       Eigen::Vector2d v = tr.velocity(tc);
       if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
-      if (v.norm() > 1e-6 && !map.in_collision(q)) {
+      const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + kCorridorAhead;
+      if (in_window && v.norm() > 1e-6 && !map.in_collision(q)) {
         const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
         auto free_to = [&](double sign) {
           double d = 0.0;
