@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/rerun/entities.hpp"
+#include "app/terrain_layer.hpp"
 
 namespace ptnav::app {
 
@@ -205,7 +206,10 @@ void RerunNavViewer::begin(const Scenario& sc) {
                                                 "The robot (blue) follows the optimised trajectory (coloured by "
                                                 "speed, blue slow → red fast) through local targets (magenta, "
                                                 "labelled with their prescribed time T). Teal arrows: the PT "
-                                                "vector field around the robot. Yellow: the kinodynamic A* path.",
+                                                "vector field around the robot. Yellow: the kinodynamic A* path. Grey: occupied voxels of the "
+                                                "map. The terrain cost layer (world/map/terrain_cost) shades the "
+                                                "ground that costs: pale yellow (cheap) to deep orange (h = 1), "
+                                                "crimson where the robot may not stand (slope or step too large).",
                                                 sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
   log_scenario_world(rec_, sc);
   // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) unless its links are drawn,
@@ -223,7 +227,7 @@ void RerunNavViewer::begin(const Scenario& sc) {
   rec_->log_static(ent::kPlotCmdVx, rr::SeriesLines().with_colors({col::kCmdVx}).with_names({"cmd v_x [m/s]"}));
   rec_->log_static(ent::kPlotCmdVy, rr::SeriesLines().with_colors({col::kCmdVy}).with_names({"cmd v_y [m/s]"}));
   rec_->log_static(ent::kPlotCmdWz, rr::SeriesLines().with_colors({col::kCmdWz}).with_names({"cmd omega [rad/s]"}));
-  rec_->log_static(ent::child(ent::kPlots, "speed"),
+  rec_->log_static(ent::kPlotSpeed,
                    rr::SeriesLines().with_colors({{80, 80, 80, 255}}).with_names({"speed [m/s]"}));
 }
 
@@ -266,7 +270,7 @@ void RerunNavViewer::frame(const NavFrame& f) {
   rec_->log(ent::kPlotCmdVx, rr::Scalars(f.command.v_x));
   rec_->log(ent::kPlotCmdVy, rr::Scalars(f.command.v_y));
   rec_->log(ent::kPlotCmdWz, rr::Scalars(f.command.omega));
-  rec_->log(ent::child(ent::kPlots, "speed"), rr::Scalars(s.v_WB_W.head<2>().norm()));
+  rec_->log(ent::kPlotSpeed, rr::Scalars(s.v_WB_W.head<2>().norm()));
 }
 
 void log_kinodynamic_path(rr::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path) {
@@ -327,7 +331,13 @@ void RerunNavViewer::map(double t, const HighLevelResult& r) {
   std::vector<rr::Vec3f> pts;
   pts.reserve(r.occupied.size());
   for (const Eigen::Vector3f& p : r.occupied) pts.push_back({p.x(), p.y(), p.z()});
-  rec_->log(ent::kMapOccupied, rr::Points3D(std::move(pts)).with_radii({0.5f * r.voxel_size}).with_colors({col::kMapOccupied}));
+  if (!pts.empty())
+    rec_->log(ent::kMapOccupied, rr::Points3D(std::move(pts)).with_radii({0.5f * r.voxel_size}).with_colors({col::kMapOccupied}));
+  // the terrain cost layer, at most once per second of sim time, only its changed tiles
+  if (r.terrain && t - last_terrain_t_ >= kTerrainPeriod) {
+    terrain_.log(rec_, *r.terrain);
+    last_terrain_t_ = t;
+  }
 }
 
 void RerunNavViewer::event(double t, const std::string& level, const std::string& text) {
@@ -336,6 +346,11 @@ void RerunNavViewer::event(double t, const std::string& level, const std::string
   rec_->log(ent::kLog, rr::TextLog(fmt::format("[t={:.2f} s] {}", t, text), lvl));
 }
 
-void RerunNavViewer::finish() { rec_->flush(); }
+void RerunNavViewer::finish() {
+  const TerrainCostLayer::Stats& s = terrain_.stats();
+  spdlog::debug("viewer: terrain cost layer: {} snapshots, {} tiles, {} cells, {:.1f} kB", s.snapshots, s.tiles,
+                s.cells, s.bytes / 1e3);
+  rec_->flush();
+}
 
 }  // namespace ptnav::app
