@@ -100,6 +100,7 @@ std::string validate(const AppConfig& c) {
   if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
   if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
   if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
+  if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
   if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";
@@ -146,6 +147,8 @@ std::string validate(const AppConfig& c) {
   if (!(p.ompl.sst_selection_radius > 0.0)) return "planner.ompl.sst_selection_radius: must be positive";
   if (!(p.ompl.sst_pruning_radius > 0.0)) return "planner.ompl.sst_pruning_radius: must be positive";
   if (!(p.ompl.sst_goal_bias >= 0.0 && p.ompl.sst_goal_bias <= 1.0)) return "planner.ompl.sst_goal_bias: must be in [0, 1]";
+  if (p.ompl.seed < 0) return "planner.ompl.seed: must be >= 0 (0 = OMPL's time-based seeds)";
+  if (!(p.ompl.solve_fraction > 0.0 && p.ompl.solve_fraction <= 1.0)) return "planner.ompl.solve_fraction: must be in (0, 1]";
   if (!(p.ompl.goal_radius > 0.0)) return "planner.ompl.goal_radius: must be positive";
   if (!(p.ompl.propagation_step > 0.0)) return "planner.ompl.propagation_step: must be positive";
   if (p.ompl.max_control_steps < 1) return "planner.ompl.max_control_steps: must be >= 1";
@@ -159,6 +162,13 @@ std::string validate(const AppConfig& c) {
   if (!(l.check_dt > 0.0)) return "local_target.check_dt: must be positive";
   if (!(l.max_deviation > 0.0)) return "local_target.max_deviation: must be positive";
   if (!(l.goal_tolerance >= 0.0)) return "local_target.goal_tolerance: must be >= 0";
+  const NarrowTerrainParams& w = c.narrow_terrain;
+  if (!(w.width > 0.0)) return "narrow_terrain.width: must be positive";
+  if (!(w.search_half_width > 0.0)) return "narrow_terrain.search_half_width: must be positive";
+  if (!(w.look_ahead > 0.0)) return "narrow_terrain.look_ahead: must be positive";
+  if (!(w.speed > 0.0)) return "narrow_terrain.speed: must be positive";
+  if (!(w.retarget_period_s > 0.0)) return "narrow_terrain.retarget_period_s: must be positive";
+  if (!(w.shadow_radius >= 0.0)) return "narrow_terrain.shadow_radius: must be >= 0";
   const NavigatorParams& n = c.nav;
   if (!(n.planning_rate_hz > 0.0)) return "nav.planning_rate_hz: must be positive";
   if (!(n.planner_latency_s >= 0.0)) return "nav.planner_latency_s: must be >= 0";

@@ -23,6 +23,7 @@ struct AppConfig {
   MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
   PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
   LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
+  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav_ports.hpp)
   physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   NavigatorParams nav;      // the navigator loop (app/navigator.hpp)
   KinematicBackendParams kinematic;  // the ideal-robot backend (app/kinematic_backend.hpp)
@@ -87,6 +88,7 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
   v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
   v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
+  v.field("piece_length", &p->piece_length, "arc length per MINCO piece of the search guess [m]");
   v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");
   v.field("memory_size", &p->memory_size, "L-BFGS correction pairs");
   v.field("max_iterations", &p->max_iterations, "L-BFGS iterations per solve");
@@ -94,6 +96,7 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("past", &p->past, "L-BFGS iterations spanned by the decrease test");
   v.field("max_restarts", &p->max_restarts, "re-solves with raised weights after a failed post-check");
   v.field("weight_growth", &p->weight_growth, "weight factor per re-solve");
+  v.field("warm_restarts", &p->warm_restarts, "re-solve from the last result (true) or from the guess");
   v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
   v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
 }
@@ -198,6 +201,8 @@ template <class V> void describe_fields(V& v, OmplParams* p) {
   v.field("goal_radius", &p->goal_radius, "SST goal disc [m]");
   v.field("propagation_step", &p->propagation_step, "SST propagation step [s]");
   v.field("max_control_steps", &p->max_control_steps, "SST steps per control");
+  v.field("seed", &p->seed, "OMPL seed per plan (> 0 repeatable, 0 = OMPL's time-based seeds)");
+  v.field("solve_fraction", &p->solve_fraction, "share of the budget for the OMPL solve (rest: simplification)");
 }
 template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.section("limits", &p->limits);
@@ -217,11 +222,21 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
 }
+template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
+  v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
+  v.field("width", &p->width, "free interval across the path below which it is narrow [m]");
+  v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
+  v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
+  v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "new narrow-terrain target this often [s]");
+  v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
+}
 template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("reactive", &c->reactive);
   v.section("mapping", &c->mapping);
   v.section("planner", &c->planner);
   v.section("local_target", &c->local_target);
+  v.section("narrow_terrain", &c->narrow_terrain);
   v.section("sim", &c->sim);
   v.section("nav", &c->nav);
   v.section("kinematic", &c->kinematic);

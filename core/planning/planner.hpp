@@ -10,8 +10,10 @@
 // centres: an A* path implies such a chain, so "unreachable" is never a false alarm), then the
 // search under the budget. Every returned trajectory is re-checked against the map every
 // check_dt (first_collision_time); one that collides is never returned (status kInternalError).
-// Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. With no
-// clock only the search's node budget limits the run.
+// Time: core reads no clock; PlanBudget::now (from app) measures the budget and the stats. The
+// search, the optimiser (its current iterate, post-checked, once the budget is gone) and the OMPL
+// planners (ompl_planners.hpp) all stop on it. With no clock only the search's node budget and
+// the optimiser's iteration cap limit the run.
 #include <functional>
 #include <string>
 
@@ -86,6 +88,8 @@ struct [[nodiscard]] PlanResult {
   PlanStatus status{PlanStatus::kNoPath};
   std::string detail;       // why, in words
   Trajectory trajectory;    // empty unless kSuccess
+  Trajectory search_trajectory;  // ptnav: the kinodynamic search's own trajectory (before optimisation), kept
+                                 // for display so callers need not search again; empty for OMPL / failures
   PlanStats stats;
   PlannerKind planner{PlannerKind::kPtnav};
 };
@@ -99,11 +103,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
 bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
 // The final check: the first time (sampled every dt) at which `trajectory` is in collision on
-// `map`, or -1. Planners check motions at <= 0.9 cells, so a sampled point between two of their
-// checks may clip the corner of a blocked cell; such a point is within 0.45 cells of a free one,
-// which the map's inflation covers (grid_planning_map.hpp). A sample therefore counts only when it
-// and its four neighbours 0.45 cells away along x and y are all in collision (deep_collision).
+// `map`, or -1. A sample counts only when it and its four neighbours 0.45 cells away along x and y
+// are all in collision (deep_collision in planning_map.hpp, which says why that is safe).
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt);
-bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, double slack);
 
 }  // namespace ptnav
