@@ -46,7 +46,6 @@ void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, cons
                                    "coloured by speed (blue slow, red at v_max = {} m/s).",
                                    scenario.name, to_string(kind), params.limits.v_max)));
   log_scenario_world(rec, scenario);
-  TerrainCostLayer().log(rec, snapshot_terrain(map.elevation()), /*is_static=*/true);
   rec->set_time_sequence(rerun::timelines::kStep, 0);
   rec->set_time_duration_secs(rerun::timelines::kSimTime, 0.0);
   const auto marker = [&](const Eigen::Vector2d& p) {
@@ -188,6 +187,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
                              j["max_speed"].get<double>());
     }
     log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, summary);
+    TerrainCostLayer().log(&session->rec(), snapshot_terrain(map.elevation()), /*is_static=*/true);  // the map's terrain cost
     session->finish();
   }
   if (!o.json_file.empty()) {
