@@ -49,7 +49,6 @@ int TerrainCostLayer::log(rr::RecordingStream* rec, const TerrainSnapshot& s, bo
   const int dx = (s.nx + k - 1) / k, dy = (s.ny + k - 1) / k;
   const int tx = (dx + kTileCells - 1) / kTileCells, ty = (dy + kTileCells - 1) / kTileCells;
   const double edge = k * s.resolution;
-  std::vector<std::uint8_t> dirty(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
   // A new layout (first snapshot, another map): start from nothing drawn; tiles drawn in the old
   // layout are emptied.
   if (k != k_ || dx != dx_ || dy != dy_ || s.origin_W != origin_ || s.resolution != resolution_) {
@@ -60,7 +59,8 @@ int TerrainCostLayer::log(rr::RecordingStream* rec, const TerrainSnapshot& s, bo
     for (const auto& [ti, tj] : old) log_tile(rec, ti, tj, {}, {}, 0.0, is_static);
     k_ = k, dx_ = dx, dy_ = dy, tx_ = tx, ty_ = ty, origin_ = s.origin_W, resolution_ = s.resolution;
     cells_.assign(static_cast<std::size_t>(dx) * static_cast<std::size_t>(dy), Cell{});
-    tile_drawn_.assign(dirty.size(), 0);
+    tile_drawn_.assign(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
+    pending_.assign(tile_drawn_.size(), Pending{});
   }
   // 1. the new state of every drawn cell, kept unless it changed visibly (hysteresis against the
   //    sensor noise of an already-seen region)
@@ -90,14 +90,20 @@ int TerrainCostLayer::log(rr::RecordingStream* rec, const TerrainSnapshot& s, bo
       }
       if (!change) continue;
       was = now;
-      dirty[static_cast<std::size_t>((b / kTileCells) * tx + a / kTileCells)] = 1;
+      Pending& p = pending_[static_cast<std::size_t>((b / kTileCells) * tx + a / kTileCells)];
+      if (p.cells == 0) p.since = stats_.snapshots;
+      ++p.cells;
+      p.urgent = p.urgent || !drawn_was;  // newly seen cost (e.g. an obstacle's edge) goes out at once
     }
   }
-  // 2. the changed tiles
+  // 2. the tiles due: something new in them, many changed cells, or changes pending for long
   int logged = 0;
   for (int tj = 0; tj < ty; ++tj) {
     for (int ti = 0; ti < tx; ++ti) {
-      if (!dirty[static_cast<std::size_t>(tj * tx + ti)]) continue;
+      Pending& p = pending_[static_cast<std::size_t>(tj * tx + ti)];
+      if (p.cells == 0) continue;
+      if (!is_static && !p.urgent && p.cells < kMinChangedCells && stats_.snapshots - p.since < kMaxPendingSnapshots) continue;
+      p = Pending{};
       std::vector<rr::Vec3f> centers;
       std::vector<rr::Color> colors;
       for (int b = tj * kTileCells; b < std::min(dy, (tj + 1) * kTileCells); ++b) {

@@ -53,7 +53,8 @@ rerun::Color terrain_cost_color(double h, bool traversable);
 // Draws snapshots at world/map/terrain_cost, re-logging only the tiles that changed visibly: a
 // drawn cell is redrawn when it appears, disappears, becomes (non-)traversable, or its cost level
 // moves by kLevelHysteresis or its height by more than kHeightHysteresis; smaller changes (LiDAR
-// noise over already-seen ground) keep what is drawn. Maps larger than kMaxDrawnCells are drawn
+// noise over already-seen ground) keep what is drawn. A tile with only such redraws pending waits
+// a little (kMinChangedCells, kMaxPendingSnapshots) so that edge flicker does not re-log it every time. Maps larger than kMaxDrawnCells are drawn
 // on coarser cells (each the worst of a k × k block). Not thread-safe.
 class TerrainCostLayer final {
  public:
@@ -61,6 +62,11 @@ class TerrainCostLayer final {
   static constexpr long kMaxDrawnCells = 250000; // drawn cells at most (500 × 500)
   static constexpr int kLevelHysteresis = 2;     // cost levels (of kCostLevels) a drawn cell must move
   static constexpr double kHeightHysteresis = 0.1;  // height change a drawn cell must exceed [m]
+  // A tile whose changes are all of already-drawn cells (a cost level, a mask flip at an edge) waits
+  // until this many of its cells changed or kMaxPendingSnapshots snapshots passed; newly costly
+  // cells go out at once. Static logging (one snapshot) never waits.
+  static constexpr int kMinChangedCells = 16;
+  static constexpr std::int64_t kMaxPendingSnapshots = 5;
 
   // Logs the changed tiles of `snapshot` at the stream's current time (static: as static data).
   // Returns the number of tiles logged.
@@ -90,6 +96,12 @@ class TerrainCostLayer final {
   double resolution_{0.0};
   std::vector<Cell> cells_;              // what is drawn, dx × dy
   std::vector<std::uint8_t> tile_drawn_; // tile holds at least one drawn cell, tx × ty
+  struct Pending {
+    int cells{0};             // cells changed since the tile was last logged
+    std::int64_t since{0};    // snapshot of the first of them
+    bool urgent{false};       // one of them is newly drawn
+  };
+  std::vector<Pending> pending_;          // per tile, tx × ty
   Stats stats_;
 };
 

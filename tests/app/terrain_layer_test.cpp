@@ -1,6 +1,7 @@
 // Tests app/terrain_layer.hpp: the snapshot copies the elevation map's layers; the layer draws
 // only cells that cost, crimson where not traversable; a second identical snapshot logs nothing,
-// a local change re-logs only its tile, an emptied tile is logged empty; large maps are drawn
+// a local change re-logs only its tile, an emptied tile is logged empty (after the flicker
+// delay); large maps are drawn
 // coarser; and the recording decodes (independent decoder) with the cells where they belong.
 #include "app/terrain_layer.hpp"
 
@@ -98,8 +99,11 @@ TEST(TerrainLayer, LogsOnlyCostlyCellsAndOnlyChangedTiles) {
   const std::int64_t cells_before = layer.stats().cells;
   EXPECT_EQ(layer.log(rec.get(), changed), 1);
   EXPECT_EQ(layer.stats().cells - cells_before, 1);  // that tile held nothing else
-  // Back to free ground: the tile is logged once more (empty), then never again.
-  EXPECT_EQ(layer.log(rec.get(), s), 1);
+  // Back to free ground: a lone redraw of an already-drawn cell waits (edge flicker) for
+  // kMaxPendingSnapshots snapshots, then the tile is logged once more (empty), then never again.
+  int waited = 0;
+  while (layer.log(rec.get(), s) == 0 && waited < 100) ++waited;
+  EXPECT_EQ(waited, TerrainCostLayer::kMaxPendingSnapshots);  // logged kMaxPendingSnapshots snapshots after the change
   EXPECT_EQ(layer.stats().cells - cells_before, 1);
   EXPECT_EQ(layer.log(rec.get(), s), 0);
 }
