@@ -3,6 +3,11 @@
 // viewer) in Debian's chromium (playwright-core, WebGL through SwiftShader, the recipe of
 // viewer_test.cjs and RRD-FORMAT.md §12), saved as a PNG.
 //   node tests/web/nav_screenshot.cjs --rrd run.rrd --out assets/readme/indoor-run.png [--wait 25]
+//        [--panels expanded|collapsed] [--width 1280] [--height 720] [--zoom 0]
+// It waits until the viewer has ingested the whole recording (the sim_time range stops growing),
+// pauses at its end, then waits --wait seconds more. --panels collapsed (the default) folds the
+// blueprint, selection and time panels (the time controls stay) so that the 3D view gets the room,
+// and the 3D camera is reset to the whole scene.
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
@@ -16,6 +21,9 @@ const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav
 const rrd = path.resolve(arg('rrd', 'run.rrd'));
 const out = path.resolve(arg('out', 'screenshot.png'));
 const waitS = Number(arg('wait', '25'));
+const panels = arg('panels', 'collapsed');
+const width = Number(arg('width', '1280')), height = Number(arg('height', '720'));  // viewport [px]
+const zoom = Number(arg('zoom', '0'));  // mouse-wheel zoom into the 3D view [wheel pixels]
 
 (async () => {
   const child = spawn(ptnav, ['view', rrd, '--port', '0'], { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
@@ -26,7 +34,7 @@ const waitS = Number(arg('wait', '25'));
   });
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-shot-'));
   const context = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium', headless: true, viewport: { width: 1600, height: 900 },
+    executablePath: '/usr/bin/chromium', headless: true, viewport: { width, height },
     args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
            '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
@@ -38,7 +46,41 @@ const waitS = Number(arg('wait', '25'));
     if (opened) break;
     await new Promise((r) => setTimeout(r, 500));
   }
-  await new Promise((r) => setTimeout(r, waitS * 1000));
+  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+  const range = async () => page.evaluate(() => {
+    const v = window.ptnavViewer, rec = v.get_active_recording_id();
+    return rec ? JSON.stringify(v.get_time_range(rec, 'sim_time')) : null;
+  });
+  let last = null, stable = 0;
+  for (let i = 0; i < 600 && stable < 10; i++) {  // 5 s without growth (the viewer ingests in bursts)
+    await sleep(500);
+    const now = await range();
+    stable = now && now === last ? stable + 1 : 0;
+    last = now;
+  }
+  console.log(`sim_time range ${last}`);
+  await page.evaluate((collapse) => {
+    const v = window.ptnavViewer, rec = v.get_active_recording_id();
+    const r = v.get_time_range(rec, 'sim_time');
+    v.set_playing(rec, false);
+    v.set_current_time(rec, 'sim_time', r.max);
+    if (collapse) {
+      v.override_panel_state('blueprint', 'collapsed');
+      v.override_panel_state('selection', 'collapsed');
+      v.override_panel_state('time', 'collapsed');
+    }
+  }, panels === 'collapsed');
+  // Reset the 3D camera to the whole scene in the view's new size (double-click on empty sky).
+  await sleep(2000);
+  await page.mouse.dblclick(30, 70);
+  await sleep(2000);
+  if (zoom > 0) {  // zoom towards the view's centre (mouse wheel), for a closer look at the scene
+    await page.mouse.move(Math.round(0.31 * width), Math.round(0.55 * height));
+    await page.mouse.wheel(0, -zoom);
+    await sleep(1000);
+  }
+  await page.mouse.move(Math.round(0.45 * width), 12);  // park the pointer on the empty top bar
+  await sleep(waitS * 1000);
   fs.mkdirSync(path.dirname(out), { recursive: true });
   await page.screenshot({ path: out });
   console.log(`saved ${out}`);
