@@ -44,6 +44,7 @@ add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
 add_ptnav_test(scenario_io_test app/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/app_config_test.cpp)
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
+add_ptnav_test(trajectory_test core/planning/trajectory_test.cpp LIBS ptnav_core)
 add_ptnav_test(lbfgs_test core/planning/lbfgs_test.cpp LIBS ptnav_core)
 add_ptnav_test(trajectory_optimizer_test core/planning/trajectory_optimizer_test.cpp LIBS ptnav_core)
 add_ptnav_test(trajectory_optimizer_integration_test core/planning/trajectory_optimizer_integration_test.cpp
@@ -110,6 +111,7 @@ set(PTNAV_ASAN_TESTS
   reactive_controller_test
   closed_loop_sim_test
   minco_test
+  trajectory_test
   lbfgs_test
   trajectory_optimizer_test
   ptc_study_test

@@ -3,6 +3,7 @@
 // rubble), and the live update.
 #include "core/mapping/grid_planning_map.hpp"
 
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -100,6 +101,63 @@ TEST(GridPlanningMap, HeightBandRubbleBlocksTheFloorNotThePlank) {
     EXPECT_NEAR(g.x(), gx, 1e-6);
     EXPECT_NEAR(g.y(), gy, 1e-6);
   }
+}
+
+TEST(GridPlanningMap, ObstacleDistanceInterpolatesTheDistanceFieldWithItsExactGradient) {
+  // The optimiser's J_o lookup: close to the exact distance (raster, cell-centre sampling and
+  // bilinear interpolation), never much above it, with the interpolant's own gradient.
+  const Scenario s = testing::random_scenario(4);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  const double res = map.resolution();
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> pos(0.5, 19.5);
+  int checked = 0;
+  double worst_low = 0.0, worst_high = 0.0;
+  int away = 0, aligned = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector2d p(pos(rng), pos(rng));
+    const double exact = min_footprint_distance(s, p);
+    double d = 0.0;
+    Eigen::Vector2d g;
+    if (!map.obstacle_distance(p, 10.0, &d, &g)) {
+      EXPECT_GT(exact, 10.0 - res * std::sqrt(2.0)) << p.transpose();
+      continue;
+    }
+    ++checked;
+    // The raster is conservative (every cell a footprint overlaps): at most a cell diagonal low;
+    // sampling at cell centres and interpolating adds at most half a diagonal either way.
+    ASSERT_LE(d, std::max(exact, 0.0) + 0.5 * res * std::sqrt(2.0)) << p.transpose();
+    if (exact > 0.0) {
+      ASSERT_GE(d, exact - 1.5 * res * std::sqrt(2.0)) << p.transpose();
+    }
+    if (exact > 0.0) worst_low = std::max(worst_low, exact - d);
+    worst_high = std::max(worst_high, d - std::max(exact, 0.0));
+    EXPECT_LE(g.norm(), std::sqrt(2.0) + 1e-9);  // each component is a difference quotient of a 1-Lipschitz field
+    const double e = 1e-7;
+    double dp = 0.0, dm = 0.0;
+    Eigen::Vector2d unused;
+    for (int a = 0; a < 2; ++a) {
+      const Eigen::Vector2d step = e * Eigen::Vector2d::Unit(a);
+      ASSERT_TRUE(map.obstacle_distance(p + step, 100.0, &dp, &unused));
+      ASSERT_TRUE(map.obstacle_distance(p - step, 100.0, &dm, &unused));
+      EXPECT_NEAR((dp - dm) / (2 * e), g(a), 1e-5) << p.transpose();
+    }
+    // Away from the obstacles it mostly points like the {s, v} pair; not everywhere: on the
+    // ridges between two obstacles the interpolant blends both directions (as it should).
+    ObstaclePair pair;
+    if (exact > 3 * res && map.nearest_obstacle(p, 10.0, &pair)) {
+      ++away;
+      aligned += g.dot(pair.direction) > 0.9 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(checked, 15000);
+  std::printf("obstacle_distance vs exact: at most %.3f m low, %.3f m high; gradient within 26 deg of the pair "
+              "direction at %d of %d points\n", worst_low, worst_high, aligned, away);
+  EXPECT_GT(aligned, 0.9 * away);
+  // Beyond max_range: no answer.
+  double d = 0.0;
+  Eigen::Vector2d g;
+  EXPECT_FALSE(map.obstacle_distance({1.0, 1.0}, 0.01, &d, &g));
 }
 
 TEST(GridPlanningMap, LiveScanAddsAnObstacle) {

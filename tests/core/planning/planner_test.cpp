@@ -39,6 +39,12 @@ TEST(Planner, C4ClimbsTheBridgeWhenItIsTheWayAndBypassesItWhenADetourIsCheaper) 
 
   const PlanResult climb = plan(bridge_map, request(bridge), PlannerKind::kPtnav, pp, PlanBudget{});
   ASSERT_EQ(climb.status, PlanStatus::kSuccess) << climb.detail;
+  // The search's own trajectory comes back too (for display), from the start to the goal.
+  ASSERT_FALSE(climb.search_trajectory.empty());
+  EXPECT_LT((climb.search_trajectory.position(0.0) - request(bridge).start).norm(), 1e-9);
+  EXPECT_LT((climb.search_trajectory.position(climb.search_trajectory.duration()) - request(bridge).goal).norm(), 1e-6);
+  EXPECT_TRUE(climb.stats.optimised);
+  EXPECT_NE(climb.search_trajectory, climb.trajectory);
   // It crosses the wall's line on the plank (ground 0.3 m), up and down the ramps.
   bool on_plank = false;
   for (double t = 0.0; t < climb.trajectory.duration(); t += 0.05) {
@@ -161,6 +167,7 @@ TEST(Planner, OmplBaselinesSucceedOnARandomMapWithinTheLimits) {
     const PlanBudget budget{kind == PlannerKind::kSst ? 2.0 : 0.3, [t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }};
     const PlanResult res = plan(map, request(s), kind, pp, budget);
     ASSERT_EQ(res.status, PlanStatus::kSuccess) << to_string(kind) << ": " << res.detail;
+    EXPECT_TRUE(res.search_trajectory.empty());  // ptnav only
     const double T = res.trajectory.duration();
     double vmax = 0, amax = 0, clear = 1e9;
     for (double t = 0.0; t <= T; t += 0.01) {
@@ -194,8 +201,8 @@ TEST(Planner, OmplRunsAreRepeatableFromTheSeed) {
     auto run = [&](int seed) {
       PlannerParams pp;
       pp.ompl.seed = seed;
-      // ~1000 (RRT*), 5000 (BIT*), 20000 (SST) termination checks: each finds a solution.
-      const double seconds = kind == PlannerKind::kRrtStar ? 0.1 : kind == PlannerKind::kBitStar ? 0.5 : 2.0;
+      // ~1000 (RRT*), 5000 (BIT*), 50000 (SST) termination checks: each finds a solution.
+      const double seconds = kind == PlannerKind::kRrtStar ? 0.1 : kind == PlannerKind::kBitStar ? 0.5 : 5.0;
       return plan(map, request(s), kind, pp, fake_budget(seconds, 1e-4));
     };
     const PlanResult a = run(7), b = run(7), c = run(8);

@@ -242,6 +242,20 @@ TEST(OptimizeTrajectory, StaysInsideTheMapBoundsInANarrowPassageAtTheEdge) {
   EXPECT_EQ(r.check.collisions, 0) << r.detail;
 }
 
+TEST(CheckTrajectory, CollisionSlackCountsOnlySamplesDeepInsideTheInflation) {
+  // A straight pass 0.02 m inside the inflated disc: in_collision flags it, the deep test with a
+  // slack of 0.45 cells (0.045 m) does not, and 0.1 cells (0.01 m) does again.
+  DiscMap map;
+  map.discs = {{{5.0, 0.0}, 0.5}};
+  const Trajectory pass = polyline({{0, 0.78}, {10, 0.78}}, 1.0);  // clearance 0.28 < inflation 0.3
+  TrajectoryOptimizerParams p;
+  EXPECT_GT(check_trajectory(p, map, pass, 0.01).collisions, 0);
+  p.collision_slack = 0.45;
+  EXPECT_EQ(check_trajectory(p, map, pass, 0.01).collisions, 0);
+  p.collision_slack = 0.1;
+  EXPECT_GT(check_trajectory(p, map, pass, 0.01).collisions, 0);
+}
+
 TEST(OptimizeTrajectory, StopCallbackEndsTheSolveEarlyWithAPostCheckedResult) {
   const DiscMap map = two_disc_map();
   const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {3, -1.2}, {7, 1.0}, {10, 0}}, 0.5));
