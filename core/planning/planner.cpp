@@ -89,7 +89,8 @@ namespace {
 // Search → optimisation (Section III-C-2). The optimiser works on the norm limits of
 // params.limits (per_axis_limits = false, like the A*), from the search result with the request's
 // start acceleration as head boundary and rest at the goal. Its result replaces the search's only
-// when it passes the facade's own checks: collision-free (first_collision_time) and within
+// when it passes the facade's checks, read from the optimiser's own post-check (sampled every check_dt with
+// first_collision_time's deep-collision test): collision-free and within
 // (1 + limit_tolerance) of v/a/j (the start may keep a start speed above v_max); otherwise the
 // search trajectory stays and the detail says why.
 void optimise_search_result(const PlanningMap& map, const PlanRequest& request, const PlannerParams& params,

@@ -4,7 +4,8 @@
 // start (1, 1), goal (19, 19), seeds 1000…1019). One benchmark per (planner, map set), one
 // iteration that plans every map; the counters are medians over the solved maps:
 //   search_ms, opt_ms, total_ms (wall, the whole plan() call incl. its input checks) with their
-//   _max over the maps, opt_iters (L-BFGS iterations), duration_s, length_m, clearance_m (min map
+//   _max over the maps, total_cpu_ms(_max) (the same on this thread's CPU clock: unaffected by
+//   other processes, so comparable on a busy machine), opt_iters (L-BFGS iterations), duration_s, length_m, clearance_m (min map
 //   clearance), success (fraction of the reachable maps), reachable (maps with a grid path at our
 //   inflation), optimised (fraction of ptnav plans that kept the optimiser's trajectory).
 // ptnav runs each map 5 times (median time); OMPL planners are anytime and use the whole budget
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -75,6 +77,13 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// This thread's CPU time [s]: total_cpu_ms is what the plan cost, whatever else the machine runs.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double budget_s() {
   const char* e = std::getenv("PTNAV_BENCH_BUDGET_S");
   return e ? std::atof(e) : 0.5;
@@ -84,23 +93,25 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const PlannerParams params;
   using Clock = std::chrono::steady_clock;
-  std::vector<double> search_ms, opt_ms, total_ms, duration, length, clearance, iterations;
+  std::vector<double> search_ms, opt_ms, total_ms, cpu_ms, duration, length, clearance, iterations;
   int reachable = 0, solved = 0, optimised = 0;
   for (auto _ : state) {
     for (const Query& q : queries(random_set)) {
       if (!grid_reachable(q.map, q.start, q.goal)) continue;
       ++reachable;
       const int repeats = kind == PlannerKind::kPtnav ? 5 : 1;
-      std::vector<double> tot, se, op;
+      std::vector<double> tot, se, op, cpu;
       PlanResult r;
       for (int k = 0; k < repeats; ++k) {
         PlanRequest req;
         req.start = q.start;
         req.goal = q.goal;
         const auto t0 = Clock::now();
+        const double c0 = thread_cpu_s();
         PlanBudget budget{budget_s(), [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }};
         r = plan(q.map, req, kind, params, budget);
         tot.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+        cpu.push_back(1e3 * (thread_cpu_s() - c0));
         se.push_back(1e3 * r.stats.search_time_s);
         op.push_back(1e3 * r.stats.optimisation_time_s);
       }
@@ -108,6 +119,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
       ++solved;
       optimised += r.stats.optimised ? 1 : 0;
       total_ms.push_back(median(tot));
+      cpu_ms.push_back(median(cpu));
       search_ms.push_back(median(se));
       opt_ms.push_back(median(op));
       iterations.push_back(r.stats.optimiser_iterations);
@@ -129,6 +141,8 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
   state.counters["opt_iters"] = median(iterations);
   state.counters["total_ms"] = median(total_ms);
   state.counters["total_ms_max"] = max_of(total_ms);
+  state.counters["total_cpu_ms"] = median(cpu_ms);
+  state.counters["total_cpu_ms_max"] = max_of(cpu_ms);
   state.counters["duration_s"] = median(duration);
   state.counters["length_m"] = median(length);
   state.counters["clearance_m"] = median(clearance);
