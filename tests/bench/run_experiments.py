@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""The five experiments of Section IV-B, measured: runs `ptnav run SCENARIO --headless --fast`
+for every built-in experiment with the PT law and with the CLF baseline (same planner, same
+local-target rule), and prints the README's two tables (markdown) from the run reports.
+
+Usage: python3 tests/bench/run_experiments.py [--ptnav build/release/app/ptnav] [--out DIR]
+                                              [--map sensed|exact] [--seed N] [--only NAME ...]
+Progress goes to stderr, the tables to stdout; the reports stay in DIR (default out/experiments).
+A failed run is a row that says how it ended; the script then exits 1.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+SCENARIOS = ["indoor", "disturbances", "bridge", "bridge-detour", "grassland"]
+
+
+def run(ptnav, scenario, controller, mapping, seed, out_dir):
+    report = os.path.join(out_dir, f"{scenario}-{controller}.json")
+    cmd = [ptnav, "run", scenario, "--headless", "--fast", "--map", mapping, "--seed", str(seed),
+           "--controller", controller, "--report", report]
+    t0 = time.monotonic()
+    proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    wall = time.monotonic() - t0
+    if not os.path.exists(report):
+        raise SystemExit(f"{' '.join(cmd)}: exit {proc.returncode}, no report:\n{proc.stderr[-2000:]}")
+    with open(report) as f:
+        r = json.load(f)
+    r["_exit"] = proc.returncode
+    r["_wall"] = wall
+    return r
+
+
+def fmt(x, spec=".1f", none="–"):
+    return none if x is None else format(x, spec)
+
+
+def arrival(r):
+    a = r.get("arrival_time_error", {})
+    if not a.get("arrived"):
+        return "none arrived"
+    return f"{a['mean']:+.2f} ({a['max_abs']:.2f})"
+
+
+def r_at_t(r):
+    rt = r.get("arrival_time_error", {}).get("r_at_T", {})
+    return fmt(rt.get("mean") if rt.get("count") else None, ".2f")
+
+
+def time_to_goals(r):
+    goals = r.get("goals", [])
+    return fmt(r["sim_time"] if goals and all(g.get("reached") for g in goals) else None)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ptnav", default="build/release/app/ptnav")
+    ap.add_argument("--out", default="out/experiments")
+    ap.add_argument("--map", default="sensed", choices=["sensed", "exact"])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--only", nargs="*", default=SCENARIOS)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    results = {}
+    failed = False
+    for s in a.only:
+        for c in ("ptc", "clf"):
+            print(f"[{len(results) + 1}/{2 * len(a.only)}] {s} {c} ...", file=sys.stderr, flush=True)
+            r = run(a.ptnav, s, c, a.map, a.seed, a.out)
+            results[(s, c)] = r
+            failed |= c == "ptc" and r["_exit"] != 0
+            print(f"    {r['outcome']} (exit {r['_exit']}) in {r['_wall']:.1f} s wall", file=sys.stderr, flush=True)
+
+    print("| experiment | goals reached | time to goals [s] | collisions | falls | replans "
+          "| arrival-time error at 5 cm, mean (max abs) [s] | r(T) mean [m] | wall [s] | outcome |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for s in a.only:
+        r = results[(s, "ptc")]
+        g = r.get("goals", [])
+        print(f"| {s} | {sum(1 for x in g if x.get('reached'))}/{len(g)} | {time_to_goals(r)} | {r['collisions']} "
+              f"| {r['falls']} | {r['replans']} | {arrival(r)} | {r_at_t(r)} | {r['_wall']:.1f} | {r['outcome']} |")
+    print()
+    print("| scenario | controller | time to goals [s] | local targets arrived within 5 cm "
+          "| arrival-time error mean (max abs) [s] | r(T) mean [m] | replans |")
+    print("|---|---|---|---|---|---|---|")
+    for s in a.only:
+        for c in ("ptc", "clf"):
+            r = results[(s, c)]
+            at = r.get("arrival_time_error", {})
+            n = at.get("arrived", 0) + at.get("r_at_T", {}).get("count", 0) + at.get("superseded", 0)
+            print(f"| {s} | {c} | {time_to_goals(r)} | {at.get('arrived', 0)} of {n} | {arrival(r)} "
+                  f"| {r_at_t(r)} | {r['replans']} |")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
