@@ -37,7 +37,7 @@ struct PlanOptions {
 // Logs the plan for the viewer: start and goal markers, the kinodynamic path (ptnav planner: the
 // facade's PlanResult::search_trajectory), the trajectory coloured by speed, a status line.
 void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
-                     const std::string& summary) {
+                     const GridPlanningMap& map, const std::string& summary) {
   namespace ent = rerun::entities;
   namespace col = rerun::colors;
   rec->log_static(ent::kAbout, rerun::TextDocument(fmt::format(
@@ -46,6 +46,7 @@ void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, cons
                                    "coloured by speed (blue slow, red at v_max = {} m/s).",
                                    scenario.name, to_string(kind), params.limits.v_max)));
   log_scenario_world(rec, scenario);
+  TerrainCostLayer().log(rec, snapshot_terrain(map.elevation()), /*is_static=*/true);
   rec->set_time_sequence(rerun::timelines::kStep, 0);
   rec->set_time_duration_secs(rerun::timelines::kSimTime, 0.0);
   const auto marker = [&](const Eigen::Vector2d& p) {
@@ -186,8 +187,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
                              j["duration"].get<double>(), j["length"].get<double>(), j["min_clearance"].get<double>(),
                              j["max_speed"].get<double>());
     }
-    log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, summary);
-    TerrainCostLayer().log(&session->rec(), snapshot_terrain(map.elevation()), /*is_static=*/true);  // the map's terrain cost
+    log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, map, summary);
     session->finish();
   }
   if (!o.json_file.empty()) {
