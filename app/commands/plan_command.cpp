@@ -36,7 +36,7 @@ struct PlanOptions {
 
 // Logs the plan for the viewer: start and goal markers, the kinodynamic path (ptnav planner: the
 // facade's PlanResult::search_trajectory), the trajectory coloured by speed, a status line.
-void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
+void log_plan_result(rerun::RecordingStream* rec, const Scenario& scenario, const GridPlanningMap& map, const PlanRequest& request, PlannerKind kind, const PlannerParams& params, const PlanResult& result,
                      const std::string& summary) {
   namespace ent = rerun::entities;
   namespace col = rerun::colors;
@@ -187,7 +187,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
                              j["duration"].get<double>(), j["length"].get<double>(), j["min_clearance"].get<double>(),
                              j["max_speed"].get<double>());
     }
-    log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, summary);
+    log_plan_result(&session->rec(), scenario, map, request, kind, config.planner, result, summary);
     session->finish();
   }
   if (!o.json_file.empty()) {
