@@ -38,11 +38,11 @@
 // deep_collision with collision_slack) or breaks a limit by more than limit_tolerance, the
 // offending weight is multiplied by weight_growth and the solve restarts (EGO: <= 3 restarts, x2),
 // by default from the last result (warm_restarts): it is already close, so a restart takes tens
-// of iterations instead of a full solve from the guess (measured: the worst case on the §9 set
-// went from 4 x 200 iterations to < 300 in all).
-// Speed (issue 5, measured on the §9 disc set and the 200 random maps of planner_test, quiet
-// 2-core EPYC): one cost + gradient evaluation costs ~0.7 µs per piece (§9.3 target: 5 µs); a
-// full solve ~4–5 ms for ~30 pieces. The defaults below that differ from GCOPTER / EGO were
+// of iterations instead of a full solve from the guess (measured on the §9 set: the maps that
+// needed all 3 restarts took 240–300 iterations in all instead of 4 x 200).
+// Speed (issue 5, measured on the §9 disc set and the 200 random maps of planner_test, thread CPU
+// time on the shared 2-core EPYC): one cost + gradient evaluation costs ~0.7 µs per piece (§9.3
+// target: 5 µs); a full solve ~4–5 ms for ~30 pieces. The defaults below that differ from GCOPTER / EGO were
 // chosen on those sets: 1 m pieces and N_t = 8 (versus 0.75 m / 16) gave the same durations
 // (within 0.2 %) and collision results at half the samples, and the stall test (past 10,
 // 3e-4) ends the solve where 10 more iterations buy < 0.03 % of cost: durations within 0.1 % of
