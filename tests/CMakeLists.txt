@@ -97,9 +97,21 @@ foreach(mode file live)
   set_tests_properties(rrd_viewer_${mode}_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# The recording of a short `ptnav run indoor` in the real viewer: entities, no console error, the
+# 3D view against tests/golden/run_indoor_viewer.png (regenerate: UPDATE_GOLDEN=1 ctest -R run_viewer_browser).
+# About 70-80 s on the 2-core machine (serial: SwiftShader needs both cores).
+add_test(NAME run_viewer_browser
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/run_viewer_test.cjs --ptnav $<TARGET_FILE:ptnav>
+                 --out ${PROJECT_BINARY_DIR}/browser-test-output)
+set_tests_properties(run_viewer_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+
+# Navigation metrics (issue 6), pure core.
+add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
+add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
 set(PTNAV_ASAN_TESTS
@@ -120,6 +132,8 @@ set(PTNAV_ASAN_TESTS
   grid_planning_map_test
   obvp_test
   local_target_test
+  run_metrics_test
+  clearance_test
 )
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
@@ -128,8 +142,6 @@ endforeach()
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 
 # Navigation (issue 6): metrics, clearance, the handoff, the navigator loop, `ptnav run`, end to end.
-add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
-add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 add_ptnav_test(latest_worker_test app/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/navigator_test.cpp)
 add_ptnav_test(run_command_test app/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
