@@ -220,6 +220,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     double t{0.0};
     Eigen::Vector2d centre{0, 0};
     bool narrow{false};
+    bool blocked{false};  // the trajectory point itself is in collision on the current map
   };
   static constexpr double kCorridorDt = 0.05;  // [s]
 
@@ -249,7 +250,8 @@ class PtnavHighLevel final : public HighLevelPlanner {
       Eigen::Vector2d v = tr.velocity(tc);
       if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
       const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + kCorridorAhead;
-      if (in_window && v.norm() > 1e-6 && !map.in_collision(q)) {
+      c.blocked = in_window && map.in_collision(q);
+      if (in_window && v.norm() > 1e-6 && !c.blocked) {
         const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
         auto free_to = [&](double sign) {
           double d = 0.0;
@@ -292,8 +294,11 @@ class PtnavHighLevel final : public HighLevelPlanner {
     bool any = false;
     std::size_t k = k0;
     double along = 0.0;
+    // Walk on along the centre line; on narrow terrain never past a point that the map now shows
+    // in collision (the plan leaving a ramp over a drop just seen): wait short of it for the replan.
     for (; k + 1 < c.size() && along < narrow_.look_ahead; ++k) {
       any = any || c[k].narrow;
+      if (any && c[k + 1].blocked) break;
       along += (c[k + 1].centre - c[k].centre).norm();
     }
     any = any || c[k].narrow;
