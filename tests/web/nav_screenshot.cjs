@@ -9,14 +9,9 @@
 // blueprint, selection and time panels (the time controls stay) so that the 3D view gets the room,
 // and the 3D camera is reset to the whole scene.
 'use strict';
-const { spawn } = require('child_process');
 const fs = require('fs');
-const os = require('os');
 const path = require('path');
-const { createRequire } = require('module');
-const root = path.resolve(__dirname, '..', '..');
-const { chromium } = createRequire(path.join(root, 'assets', 'web', 'package.json'))('playwright-core');
-const arg = (n, d) => { const i = process.argv.indexOf(`--${n}`); return i > 0 ? process.argv[i + 1] : d; };
+const { root, arg, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
 const rrd = path.resolve(arg('rrd', 'run.rrd'));
 const out = path.resolve(arg('out', 'screenshot.png'));
@@ -26,27 +21,16 @@ const width = Number(arg('width', '1280')), height = Number(arg('height', '720')
 const zoom = Number(arg('zoom', '0'));  // mouse-wheel zoom into the 3D view [wheel pixels]
 
 (async () => {
-  const child = spawn(ptnav, ['view', rrd, '--port', '0'], { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
-  const url = await new Promise((resolve, reject) => {
-    let err = '';
-    child.stderr.on('data', (d) => { err += d; const m = err.match(/viewer page: (http:\/\/[0-9.]+:[0-9]+\/)/); if (m) resolve(m[1]); });
-    child.on('exit', (c) => reject(new Error(`ptnav view exited ${c}: ${err}`)));
-  });
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-shot-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium', headless: true, viewport: { width, height },
-    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
-  await context.addInitScript(() => { console.debug = () => {}; });
-  const page = context.pages()[0] || (await context.newPage());
+  const procs = new Ptnav(ptnav);
+  const { url } = await procs.serve(['view', rrd, '--port', '0']);
+  const browser = await launchChromium({ width, height }, 'ptnav-shot-');
+  const { page } = browser;
   await page.goto(`${url}?backend=webgl`, { waitUntil: 'load' });
   for (let i = 0; i < 240; i++) {
     const opened = await page.evaluate(() => !!(window.ptnavEvents && window.ptnavEvents.some((e) => e.name === 'recording_open')));
     if (opened) break;
     await new Promise((r) => setTimeout(r, 500));
   }
-  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
   const range = async () => page.evaluate(() => {
     const v = window.ptnavViewer, rec = v.get_active_recording_id();
     return rec ? JSON.stringify(v.get_time_range(rec, 'sim_time')) : null;
@@ -84,7 +68,7 @@ const zoom = Number(arg('zoom', '0'));  // mouse-wheel zoom into the 3D view [wh
   fs.mkdirSync(path.dirname(out), { recursive: true });
   await page.screenshot({ path: out });
   console.log(`saved ${out}`);
-  await context.close();
-  child.kill('SIGINT');
+  await browser.close();
+  procs.killAll('SIGINT');
   process.exit(0);
 })().catch((e) => { console.error(e); process.exit(1); });

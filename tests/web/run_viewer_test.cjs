@@ -20,28 +20,17 @@
 //   UPDATE_GOLDEN=1 ctest --preset release -R run_viewer_browser
 // (or UPDATE_GOLDEN=1 node tests/web/run_viewer_test.cjs …), then commit it with the reason.
 'use strict';
-const { spawn } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { createRequire } = require('module');
-const root = path.resolve(__dirname, '..', '..');
-const requireWeb = createRequire(path.join(root, 'assets', 'web', 'package.json'));
-const { chromium } = requireWeb('playwright-core');
+const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
 const { PNG } = requireWeb('pngjs');
 
-function arg(name, def) {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && i + 1 < process.argv.length ? process.argv[i + 1] : def;
-}
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
 const outDir = path.resolve(arg('out', path.join(root, 'build', 'browser-test-output')));
 const golden = path.resolve(arg('golden', path.join(root, 'tests', 'golden', 'run_indoor_viewer.png')));
 const updateGolden = process.env.UPDATE_GOLDEN === '1';
 const runSeconds = 10;  // --timeout of the run: the recording ends at this sim time
-const t0 = Date.now();
-const log = (...a) => console.log(`[${((Date.now() - t0) / 1000).toFixed(1)}s]`, ...a);
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // Viewport and the 3D view's region in it with the default blueprint (app/rerun/blueprint.cpp).
 const viewport = { width: 1280, height: 800 };
@@ -50,33 +39,7 @@ const view3d = { x0: 202, y0: 54, x1: 680, y1: 598 };
 // row under it once expanded, and the row pitch [px]; and the Log view's maximise button.
 const tree = { maximiseLogX: 964, maximiseLogY: 441, viewRowY: 248, viewArrowX: 18, worldArrowX: 37, worldRowY: 272, labelX: 110, pitch: 24, lastY: 590 };
 
-const children = [];
-function spawnPtnav(args) {
-  const child = spawn(ptnav, args, { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
-  children.push(child);
-  child.exited = false;
-  child.err = '';
-  child.stderr.on('data', (d) => { child.err += d.toString(); });
-  child.on('exit', (code) => { child.exited = true; child.code = code; });
-  return child;
-}
-function runPtnav(args, okCodes) {
-  return new Promise((resolve, reject) => {
-    const child = spawnPtnav(args);
-    child.on('exit', (code) => (okCodes.includes(code) ? resolve(child.err)
-                                                      : reject(new Error(`ptnav ${args.join(' ')} -> ${code}\n${child.err}`))));
-  });
-}
-function serve(args) {  // resolves with the page URL once ptnav prints "viewer page: URL"
-  return new Promise((resolve, reject) => {
-    const child = spawnPtnav(args);
-    const poll = setInterval(() => {
-      const m = child.err.match(/viewer page: (http:\/\/[0-9.]+:[0-9]+\/)/);
-      if (m) { clearInterval(poll); child.url = m[1]; resolve(child); }
-      if (child.exited) { clearInterval(poll); reject(new Error(`ptnav ${args.join(' ')} exited with ${child.code}:\n${child.err}`)); }
-    }, 50);
-  });
-}
+const ptnavProcs = new Ptnav(ptnav);
 
 // Pixels of `png` inside region r.
 function crop(png, r) {
@@ -113,19 +76,13 @@ async function main() {
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-run-viewer-'));
   const file = path.join(tmp, 'run.rrd');
   // The run ends by its timeout (exit 6) before the first goal; that is the point: a short run.
-  await runPtnav(['run', 'indoor', '--headless', '--fast', '--timeout', String(runSeconds), '--rrd', file], [0, 6]);
+  await ptnavProcs.run(['run', 'indoor', '--headless', '--fast', '--timeout', String(runSeconds), '--rrd', file], [0, 6]);
   log(`recorded ${file} (${fs.statSync(file).size} bytes)`);
-  const server = await serve(['view', file, '--port', '0']);
+  const server = await ptnavProcs.serve(['view', file, '--port', '0']);
   log(`page at ${server.url}`);
 
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium', headless: true, viewport,
-    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
-  await context.addInitScript(() => { console.debug = () => {}; });
-  const page = context.pages()[0] || (await context.newPage());
+  const browser = await launchChromium(viewport);
+  const { page } = browser;
   const consoleErrors = [];
   const consoleLog = [];
   page.on('console', (msg) => {
@@ -231,11 +188,10 @@ async function main() {
     fs.writeFileSync(path.join(outDir, 'run-indoor-ptnav.log'), server.err);
     log(`FAILED (${failures.length}); output in ${outDir}`);
   }
-  await context.close();
-  fs.rmSync(profile, { recursive: true, force: true });
-  for (const c of children) if (!c.exited) c.kill('SIGTERM');
+  await browser.close();
+  ptnavProcs.killAll();
   fs.rmSync(tmp, { recursive: true, force: true });
   log(failures.length ? 'FAIL' : 'PASS');
   process.exit(failures.length ? 1 : 0);
 }
-main().catch((e) => { console.error(e); for (const c of children) if (!c.exited) c.kill('SIGKILL'); process.exit(1); });
+main().catch((e) => { console.error(e); ptnavProcs.killAll('SIGKILL'); process.exit(1); });

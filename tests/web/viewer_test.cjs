@@ -13,20 +13,12 @@
 // mode live: `ptnav PRODUCER --serve 0 --realtime`; the page connects while the run is being
 //            written, and the test checks that the producer was still running and data kept coming.
 'use strict';
-const { spawn } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { createRequire } = require('module');
-const root = path.resolve(__dirname, '..', '..');
-const requireWeb = createRequire(path.join(root, 'assets', 'web', 'package.json'));
-const { chromium } = requireWeb('playwright-core');
+const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
 const { PNG } = requireWeb('pngjs');
 
-function arg(name, def) {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && i + 1 < process.argv.length ? process.argv[i + 1] : def;
-}
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
 const mode = arg('mode', 'file');
 const producerArg = arg('producer', mode === 'live' ? 'rrd-demo --duration 150' : 'rrd-demo --duration 10');
@@ -34,37 +26,7 @@ const seek = arg('seek', 'max');  // pause at the first (min) or last (max) sim_
 const entity = arg('entity', '/world/obstacles');
 const rgb = arg('rgb', '214,96,42').split(',').map(Number);
 const outDir = path.resolve(arg('out', path.join(root, 'build', 'browser-test-output')));
-const t0 = Date.now();
-const log = (...a) => console.log(`[${((Date.now() - t0) / 1000).toFixed(1)}s]`, ...a);
-
-const children = [];
-function start(args) {  // spawns ptnav; resolves with the page URL once it prints "viewer page: URL"
-  return new Promise((resolve, reject) => {
-    const child = spawn(ptnav, args, { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
-    children.push(child);
-    child.exited = false;
-    let err = '';
-    child.stderr.on('data', (d) => {
-      err += d.toString();
-      const m = err.match(/viewer page: (http:\/\/[0-9.]+:[0-9]+\/)/);
-      if (m && !child.url) { child.url = m[1]; resolve(child); }
-    });
-    child.on('exit', (code) => {
-      child.exited = true; child.code = code;
-      if (!child.url) reject(new Error(`ptnav ${args.join(' ')} exited with ${code} before serving:\n${err}`));
-    });
-    child.stderrText = () => err;
-  });
-}
-function run(args) {
-  return new Promise((resolve, reject) => {
-    const child = spawn(ptnav, args, { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
-    let err = '';
-    child.stderr.on('data', (d) => { err += d.toString(); });
-    child.on('exit', (code) => (code === 0 ? resolve(err) : reject(new Error(`ptnav ${args.join(' ')} -> ${code}\n${err}`))));
-  });
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const ptnavProcs = new Ptnav(ptnav);
 
 // Finds the largest blob of pixels whose colour is near `rgb` (same hue, shading allowed) and
 // returns its most interior pixel, or null.
@@ -118,24 +80,17 @@ async function main() {
   let server;
   if (mode === 'file') {
     const file = path.join(tmp, 'recording.rrd');
-    await run([...producer, '--rrd', file]);
+    await ptnavProcs.run([...producer, '--rrd', file]);
     log(`recorded ${file} (${fs.statSync(file).size} bytes)`);
-    server = await start(['view', file, '--port', '0']);
+    server = await ptnavProcs.serve(['view', file, '--port', '0']);
   } else {
     const pace = producer.includes('--realtime') ? [] : ['--realtime', '1'];
-    server = await start([...producer, '--serve', '0', ...pace, '--serve-linger', '0']);
+    server = await ptnavProcs.serve([...producer, '--serve', '0', ...pace, '--serve-linger', '0']);
   }
   log(`page at ${server.url}`);
 
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium', headless: true, viewport: { width: 1280, height: 800 },
-    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
-  // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time (§12).
-  await context.addInitScript(() => { console.debug = () => {}; });
-  const page = context.pages()[0] || (await context.newPage());
+  const browser = await launchChromium({ width: 1280, height: 800 });
+  const { page } = browser;
   const consoleErrors = [];
   const consoleLog = [];
   page.on('console', (msg) => {
@@ -239,14 +194,13 @@ async function main() {
     const shotPath = path.join(outDir, `${mode}-failure.png`);
     try { fs.writeFileSync(shotPath, await page.screenshot()); } catch (e) { /* page gone */ }
     fs.writeFileSync(path.join(outDir, `${mode}-console.log`), consoleLog.join('\n'));
-    fs.writeFileSync(path.join(outDir, `${mode}-ptnav.log`), server.stderrText());
+    fs.writeFileSync(path.join(outDir, `${mode}-ptnav.log`), server.err);
     log(`FAILED (${failures.length}); screenshot ${shotPath}`);
   }
-  await context.close();
-  fs.rmSync(profile, { recursive: true, force: true });
-  for (const c of children) if (!c.exited) c.kill('SIGTERM');
+  await browser.close();
+  ptnavProcs.killAll();
   fs.rmSync(tmp, { recursive: true, force: true });
   log(failures.length ? 'FAIL' : 'PASS');
   process.exit(failures.length ? 1 : 0);
 }
-main().catch((e) => { console.error(e); for (const c of children) if (!c.exited) c.kill('SIGKILL'); process.exit(1); });
+main().catch((e) => { console.error(e); ptnavProcs.killAll('SIGKILL'); process.exit(1); });

@@ -1,0 +1,80 @@
+// What the real-viewer scripts share (viewer_test.cjs, run_viewer_test.cjs, nav_screenshot.cjs):
+// the repository root and its npm packages (assets/web), command-line options, a timed log, the
+// ptnav child processes (spawned, awaited, or serving a viewer page), and Debian's chromium with
+// the SwiftShader WebGL recipe of ../shared/rerun/RRD-FORMAT.md §12.
+'use strict';
+const { spawn } = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { createRequire } = require('module');
+
+const root = path.resolve(__dirname, '..', '..');
+const requireWeb = createRequire(path.join(root, 'assets', 'web', 'package.json'));
+
+// The value after --name on the command line, or def.
+function arg(name, def) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 && i + 1 < process.argv.length ? process.argv[i + 1] : def;
+}
+const t0 = Date.now();
+const log = (...a) => console.log(`[${((Date.now() - t0) / 1000).toFixed(1)}s]`, ...a);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// The ptnav processes a script starts; killAll() ends those still running.
+class Ptnav {
+  constructor(binary) { this.binary = binary; this.children = []; }
+  // Starts ptnav; child.err collects its stderr, child.exited / child.code tell how it ended.
+  spawn(args) {
+    const child = spawn(this.binary, args, { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
+    this.children.push(child);
+    child.exited = false;
+    child.err = '';
+    child.stderr.on('data', (d) => { child.err += d.toString(); });
+    child.on('exit', (code) => { child.exited = true; child.code = code; });
+    return child;
+  }
+  // Runs ptnav to its end; resolves with its stderr when the exit code is one of okCodes.
+  run(args, okCodes = [0]) {
+    return new Promise((resolve, reject) => {
+      const child = this.spawn(args);
+      child.on('exit', (code) => (okCodes.includes(code) ? resolve(child.err)
+                                                        : reject(new Error(`ptnav ${args.join(' ')} -> ${code}\n${child.err}`))));
+    });
+  }
+  // Starts ptnav serving a viewer page; resolves with the child (child.url) once it prints
+  // "viewer page: URL", rejects if it exits first.
+  serve(args) {
+    return new Promise((resolve, reject) => {
+      const child = this.spawn(args);
+      const poll = setInterval(() => {
+        const m = child.err.match(/viewer page: (http:\/\/[0-9.]+:[0-9]+\/)/);
+        if (m) { clearInterval(poll); child.url = m[1]; resolve(child); }
+        if (child.exited) { clearInterval(poll); reject(new Error(`ptnav ${args.join(' ')} exited with ${child.code}:\n${child.err}`)); }
+      }, 50);
+    });
+  }
+  killAll(signal = 'SIGTERM') { for (const c of this.children) if (!c.exited) c.kill(signal); }
+}
+
+// Debian's chromium, headless, WebGL through SwiftShader, in a fresh profile. Returns
+// { context, page, close() }; close() also removes the profile.
+async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
+  const { chromium } = requireWeb('playwright-core');
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), profilePrefix));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium', headless: true, viewport,
+    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time (§12).
+  await context.addInitScript(() => { console.debug = () => {}; });
+  const page = context.pages()[0] || (await context.newPage());
+  const close = async () => {
+    await context.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+  };
+  return { context, page, close };
+}
+
+module.exports = { root, requireWeb, arg, log, sleep, Ptnav, launchChromium };
