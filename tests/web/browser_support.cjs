@@ -58,7 +58,7 @@ class Ptnav {
 }
 
 // Debian's chromium, headless, WebGL through SwiftShader, in a fresh profile. Returns
-// { context, page, close() }; close() also removes the profile.
+// { context, page, consoleLog, consoleErrors, close() }; close() also removes the profile.
 async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
   const { chromium } = requireWeb('playwright-core');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), profilePrefix));
@@ -70,11 +70,34 @@ async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
   // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time (§12).
   await context.addInitScript(() => { console.debug = () => {}; });
   const page = context.pages()[0] || (await context.newPage());
+  // Everything the page prints (consoleLog) and its errors (consoleErrors), from the start.
+  const consoleLog = [], consoleErrors = [];
+  page.on('console', (msg) => {
+    consoleLog.push(`${msg.type()}: ${msg.text()}`);
+    if (msg.type() === 'error') consoleErrors.push(msg.text());
+  });
+  page.on('pageerror', (e) => consoleErrors.push(`pageerror: ${e.message}`));
   const close = async () => {
     await context.close();
     fs.rmSync(profile, { recursive: true, force: true });
   };
-  return { context, page, close };
+  return { context, page, consoleLog, consoleErrors, close };
 }
 
-module.exports = { root, requireWeb, arg, log, sleep, Ptnav, launchChromium };
+// Opens our viewer page at url (WebGL backend) and waits for the viewer's recording_open event
+// (our page records the viewer's events in window.ptnavEvents); gives up early on a console
+// error, or after 90 s. Returns that event.
+async function openRecording(browser, url) {
+  const { page, consoleErrors } = browser;
+  await page.goto(`${url}?backend=webgl`, { waitUntil: 'load' });
+  for (let i = 0; ; i++) {
+    const opened = await page.evaluate(() => !!(window.ptnavEvents && window.ptnavEvents.some((e) => e.name === 'recording_open')));
+    if (opened) break;
+    if (consoleErrors.length) throw new Error(`viewer error before recording_open: ${consoleErrors[0]}`);
+    if (i > 180) throw new Error('no recording_open within 90 s');
+    await sleep(500);
+  }
+  return page.evaluate(() => window.ptnavEvents.find((e) => e.name === 'recording_open').event);
+}
+
+module.exports = { root, requireWeb, arg, log, sleep, Ptnav, launchChromium, openRecording };

@@ -11,7 +11,7 @@
 'use strict';
 const fs = require('fs');
 const path = require('path');
-const { root, arg, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
+const { root, arg, sleep, Ptnav, launchChromium, openRecording } = require('./browser_support.cjs');
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
 const rrd = path.resolve(arg('rrd', 'run.rrd'));
 const out = path.resolve(arg('out', 'screenshot.png'));
@@ -25,12 +25,7 @@ const zoom = Number(arg('zoom', '0'));  // mouse-wheel zoom into the 3D view [wh
   const { url } = await procs.serve(['view', rrd, '--port', '0']);
   const browser = await launchChromium({ width, height }, 'ptnav-shot-');
   const { page } = browser;
-  await page.goto(`${url}?backend=webgl`, { waitUntil: 'load' });
-  for (let i = 0; i < 240; i++) {
-    const opened = await page.evaluate(() => !!(window.ptnavEvents && window.ptnavEvents.some((e) => e.name === 'recording_open')));
-    if (opened) break;
-    await new Promise((r) => setTimeout(r, 500));
-  }
+  await openRecording(browser, url);
   const range = async () => page.evaluate(() => {
     const v = window.ptnavViewer, rec = v.get_active_recording_id();
     return rec ? JSON.stringify(v.get_time_range(rec, 'sim_time')) : null;

@@ -23,7 +23,7 @@
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
+const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium, openRecording } = require('./browser_support.cjs');
 const { PNG } = requireWeb('pngjs');
 
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
@@ -82,26 +82,11 @@ async function main() {
   log(`page at ${server.url}`);
 
   const browser = await launchChromium(viewport);
-  const { page } = browser;
-  const consoleErrors = [];
-  const consoleLog = [];
-  page.on('console', (msg) => {
-    consoleLog.push(`${msg.type()}: ${msg.text()}`);
-    if (msg.type() === 'error') consoleErrors.push(msg.text());
-  });
-  page.on('pageerror', (e) => consoleErrors.push(`pageerror: ${e.message}`));
+  const { page, consoleLog, consoleErrors } = browser;
   const failures = [];
   const check = (ok, what) => { if (!ok) failures.push(what); log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); };
   try {
-    await page.goto(`${server.url}?backend=webgl`, { waitUntil: 'load' });
-    for (let i = 0; ; i++) {
-      const opened = await page.evaluate(() => !!(window.ptnavEvents && window.ptnavEvents.some((e) => e.name === 'recording_open')));
-      if (opened) break;
-      if (consoleErrors.length) throw new Error(`viewer error before recording_open: ${consoleErrors[0]}`);
-      if (i > 180) throw new Error('no recording_open within 90 s');
-      await sleep(500);
-    }
-    const open = await page.evaluate(() => window.ptnavEvents.find((e) => e.name === 'recording_open').event);
+    const open = await openRecording(browser, server.url);
     check(open && open.version === '0.33.0' && open.application_id === 'ptnav',
           `recording_open: version 0.33.0, application ptnav (got ${JSON.stringify(open)})`);
 

@@ -16,7 +16,7 @@
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium } = require('./browser_support.cjs');
+const { root, requireWeb, arg, log, sleep, Ptnav, launchChromium, openRecording } = require('./browser_support.cjs');
 const { PNG } = requireWeb('pngjs');
 
 const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
@@ -90,28 +90,11 @@ async function main() {
   log(`page at ${server.url}`);
 
   const browser = await launchChromium({ width: 1280, height: 800 });
-  const { page } = browser;
-  const consoleErrors = [];
-  const consoleLog = [];
-  page.on('console', (msg) => {
-    const text = msg.text();
-    consoleLog.push(`${msg.type()}: ${text}`);
-    if (msg.type() === 'error') consoleErrors.push(text);
-  });
-  page.on('pageerror', (e) => consoleErrors.push(`pageerror: ${e.message}`));
+  const { page, consoleLog, consoleErrors } = browser;
   const failures = [];
   const check = (ok, what) => { if (!ok) failures.push(what); log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); };
   try {
-    await page.goto(`${server.url}?backend=webgl`, { waitUntil: 'load' });
-    // Wait for recording_open; give up early if the viewer reports an error.
-    for (let i = 0; ; i++) {
-      const opened = await page.evaluate(() => !!(window.ptnavEvents && window.ptnavEvents.some((e) => e.name === 'recording_open')));
-      if (opened) break;
-      if (consoleErrors.length) throw new Error(`viewer error before recording_open: ${consoleErrors[0]}`);
-      if (i > 180) throw new Error('no recording_open within 90 s');
-      await sleep(500);
-    }
-    const open = await page.evaluate(() => window.ptnavEvents.find((e) => e.name === 'recording_open').event);
+    const open = await openRecording(browser, server.url);
     log('recording_open', JSON.stringify(open));
     check(open && open.version === '0.33.0', `recording_open reports version 0.33.0 (got ${open && open.version})`);
     check(open && typeof open.application_id === 'string' && open.application_id === 'ptnav',
