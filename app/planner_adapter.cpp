@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -53,6 +55,12 @@ class NearRobotMap final : public PlanningMap {
     return map_.terrain_cost(p, gradient);
   }
   double obstacle_density(const Eigen::Vector2d& p, double d_s) const override { return map_.obstacle_density(p, d_s); }
+  void dump_row(const Eigen::Vector2d& q) const {  // DEBUG-REMOVE
+    const Eigen::Vector2i c = map_.elevation().cell_of(q);
+    for (int dj = -4; dj <= 4; ++dj) std::fprintf(stderr, " [%d g=%.2f k=%d col=%d]", dj, map_.elevation().ground(c.x(), c.y() + dj),
+        map_.elevation().known(c.x(), c.y() + dj) ? 1 : 0, map_.in_collision(q + Eigen::Vector2d(0, 0.1 * dj)) ? 1 : 0);
+    std::fprintf(stderr, "  cell=(%d,%d)\n", c.x(), c.y());
+  }
 
  private:
   const GridPlanningMap& map_;
@@ -260,7 +268,22 @@ class PtnavHighLevel final : public HighLevelPlanner {
         };
         const double a = free_to(1.0), b = free_to(-1.0);
         c.narrow = a + b < narrow_.width;
-        if (c.narrow) c.centre = q + 0.5 * (a - b) * n;
+        if (std::getenv("PTNAV_NAVDBG") && std::abs(tc - t_robot) < 0.06) {  // DEBUG-REMOVE
+          std::fprintf(stderr, "COR q=(%.3f,%.3f) n=(%.2f,%.2f) a=%.3f b=%.3f centre_off=%.3f\n", q.x(), q.y(), n.x(), n.y(), a, b, 0.5*(a-b));
+          if (const auto* g = dynamic_cast<const NearRobotMap*>(&map)) g->dump_row(q);
+        }
+        if (c.narrow) {
+          c.centre = q + 0.5 * (a - b) * n;
+          // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
+          // the other a seen step (blocked by the inflation disc): by up to a cell, more than a
+          // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
+          // by steps or unseen cells on both sides and narrow, is the better centre line.
+          Eigen::Vector2d s;
+          const bool sok = surface_centre(q, n, &s);
+          if (sok && !map.in_collision(s)) c.centre = s;
+          if (std::getenv("PTNAV_NAVDBG") && tc > t_robot && tc < t_robot + 2.0)  // DEBUG-REMOVE
+            std::fprintf(stderr, "SC t=%.2f q=(%.3f,%.3f) n=(%.2f,%.2f) free=(%.2f,%.2f) sok=%d s=(%.3f,%.3f) col=%d\n", tc, q.x(), q.y(), n.x(), n.y(), a, b, sok, s.x(), s.y(), sok ? map.in_collision(s) : -1);
+        }
       }
       out.push_back(c);
       if (tc >= end) break;
@@ -268,6 +291,45 @@ class PtnavHighLevel final : public HighLevelPlanner {
     std::lock_guard<std::mutex> lock(corridor_mutex_);
     corridors_[tr.start_time] = std::move(out);
     while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
+  }
+
+  // The middle of the walkable surface under q across the direction n: from q's cell along ±n (1 cm
+  // steps) while the cells are known and level with their neighbour (ground difference below the
+  // map's step_critical). False when q's cell is unknown, a side is not bounded within
+  // narrow_.search_half_width, or the surface is not narrower than narrow_.width.
+  bool surface_centre(const Eigen::Vector2d& q, const Eigen::Vector2d& n, Eigen::Vector2d* out) const {
+    const ElevationMap& e = map_->elevation();
+    const double step = e.params().step_critical, ds = 0.1 * e.resolution();
+    const Eigen::Vector2i c0 = e.cell_of(q);
+    if (!e.contains(c0.x(), c0.y()) || !e.known(c0.x(), c0.y())) return false;
+    // Unknown cells (a gap in the sweeps on the plank top, or the unseen side of a drop) neither
+    // extend nor end the surface: it ends at the last level known cell before a step, or before
+    // unknown cells that run to the end of the search.
+    auto walk = [&](double sign, double* d) {
+      Eigen::Vector2i last = c0;  // the last known level cell
+      double d_last = 0.0, u = 0.0;
+      for (; u + ds <= narrow_.search_half_width; u += ds) {
+        const Eigen::Vector2i c2 = e.cell_of(q + sign * (u + ds) * n);
+        if (!e.contains(c2.x(), c2.y())) break;
+        if (c2 == last) {
+          d_last = u + ds;
+          continue;
+        }
+        if (!e.known(c2.x(), c2.y())) continue;
+        if (std::abs(e.ground(c2.x(), c2.y()) - e.ground(last.x(), last.y())) >= step) {
+          *d = d_last;
+          return true;
+        }
+        last = c2;
+        d_last = u + ds;
+      }
+      *d = d_last;
+      return d_last + e.resolution() < u;  // ended in unknown cells: bounded at the last known one
+    };
+    double a = 0.0, b = 0.0;
+    if (!walk(1.0, &a) || !walk(-1.0, &b) || a + b >= narrow_.width) return false;
+    *out = q + 0.5 * (a - b) * n;
+    return true;
   }
 
   // The narrow-terrain target: from the sample nearest the robot (within ±5 s of the trajectory's
