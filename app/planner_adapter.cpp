@@ -280,7 +280,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
           // by steps or unseen cells on both sides and narrow, is the better centre line.
           Eigen::Vector2d s;
           const bool sok = surface_centre(q, n, &s);
-          if (sok && !map.in_collision(s)) c.centre = s;
+          if (sok) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps inside the surface
           if (std::getenv("PTNAV_NAVDBG") && tc > t_robot && tc < t_robot + 2.0)  // DEBUG-REMOVE
             std::fprintf(stderr, "SC t=%.2f q=(%.3f,%.3f) n=(%.2f,%.2f) free=(%.2f,%.2f) sok=%d s=(%.3f,%.3f) col=%d\n", tc, q.x(), q.y(), n.x(), n.y(), a, b, sok, s.x(), s.y(), sok ? map.in_collision(s) : -1);
         }
