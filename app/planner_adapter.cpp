@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
 #include <spdlog/spdlog.h>
@@ -231,6 +232,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     bool blocked{false};  // the trajectory point itself is in collision on the current map
   };
   static constexpr double kCorridorDt = 0.05;  // [s]
+  static constexpr double kFitMargin = 0.5;    // centre-line fit: this far behind the robot and past the target [m]
 
   // The interval is searched only from kCorridorBehind before the trajectory point nearest the
   // robot to kCorridorAhead after it (the local target looks no further); it is refreshed every
@@ -365,16 +367,53 @@ class PtnavHighLevel final : public HighLevelPlanner {
     }
     any = any || c[k].narrow;
     if (!any) return false;
-    const double r0 = (c[k].centre - p).norm();
+    // The centre line near the robot as a straight line fitted (principal axis) to the narrow
+    // samples from kFitMargin behind the robot to kFitMargin past the target: one sample's centre
+    // is off by a cell where the sweeps left a gap, and a heading taken between two samples
+    // 0.35 m apart turns the robot by 0.3 rad for it, enough to put a foot off a plank.
+    Eigen::Vector2d target = c[k].centre, axis = c[k].centre - c[k0].centre;
+    {
+      std::vector<Eigen::Vector2d> pts;
+      double back = 0.0;
+      std::size_t j0 = k0;
+      while (j0 > 0 && back < kFitMargin) {
+        back += (c[j0].centre - c[j0 - 1].centre).norm();
+        --j0;
+      }
+      double fwd = 0.0;
+      for (std::size_t j = j0; j < c.size(); ++j) {
+        if (j > k) {
+          fwd += (c[j].centre - c[j - 1].centre).norm();
+          if (fwd > kFitMargin) break;
+        }
+        if (c[j].narrow) pts.push_back(c[j].centre);
+      }
+      if (pts.size() >= 5) {
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        for (const auto& q : pts) mean += q;
+        mean /= static_cast<double>(pts.size());
+        Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+        for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+        const Eigen::Vector2d d = eig.eigenvectors().col(1);  // the largest eigenvalue's
+        if (eig.eigenvalues()(1) > 1e-9 && std::sqrt(eig.eigenvalues()(1) / static_cast<double>(pts.size())) > 0.05) {
+          Eigen::Vector2d ref = c[k].centre - c[k0].centre;
+          if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
+          axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
+          target = mean + axis * axis.dot(c[k].centre - mean);
+        }
+      }
+    }
+    const double r0 = (target - p).norm();
     const double T_rule = feasible_prescribed_time(r0, law_limits_.v_max, k_r_, m_, std::max(local_.min_time, c[k].t - c[k0].t));
     if (T_rule < 0.0) return false;
     out->valid = true;
-    out->target_W = c[k].centre;
+    out->target_W = target;
     // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it narrow_.speed.
     out->T = std::max(T_rule, (1.0 + m_) * r0 / narrow_.speed);
     out->t0 = t;
     out->final = k + 1 == c.size();
-    Eigen::Vector2d dir = c[k].centre - c[k0].centre;
+    Eigen::Vector2d dir = axis;
     if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
     if (dir.norm() > 1e-6) {
       out->has_heading = true;
