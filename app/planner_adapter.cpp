@@ -46,7 +46,19 @@ class NearRobotMap final : public PlanningMap {
     if (map_.in_collision(p)) return true;
     if (radius_ <= 0.0 || (p - robot_).norm() > radius_) return false;
     const Eigen::Vector2i c = map_.elevation().cell_of(p);
-    return map_.shadow_edge(c.x(), c.y());
+    return map_.shadow_edge(c.x(), c.y()) && !gap_in_surface(c.x(), c.y());
+  }
+  // An unknown cell between two known cells of one level on opposite sides (a gap the sweeps left
+  // on a plank's top) is no drop.
+  bool gap_in_surface(int i, int j) const {
+    const ElevationMap& e = map_.elevation();
+    const double step = e.params().step_critical;
+    auto level = [&](int di, int dj) {
+      const int i1 = i + di, j1 = j + dj, i2 = i - di, j2 = j - dj;
+      return e.contains(i1, j1) && e.contains(i2, j2) && e.known(i1, j1) && e.known(i2, j2) &&
+             std::abs(e.ground(i1, j1) - e.ground(i2, j2)) < step;
+    };
+    return level(1, 0) || level(0, 1) || level(1, 1) || level(1, -1);
   }
   double clearance(const Eigen::Vector2d& p) const override { return map_.clearance(p); }
   bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const override {
@@ -232,6 +244,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     bool blocked{false};  // the trajectory point itself is in collision on the current map
   };
   static constexpr double kCorridorDt = 0.05;  // [s]
+  static constexpr double kApproach = 1.0;     // line up with narrow terrain this far past the target [m]
   static constexpr double kFitMargin = 0.5;    // centre-line fit: this far behind the robot and past the target [m]
 
   // The interval is searched only from kCorridorBehind before the trajectory point nearest the
@@ -366,12 +379,28 @@ class PtnavHighLevel final : public HighLevelPlanner {
       along += (c[k + 1].centre - c[k].centre).norm();
     }
     any = any || c[k].narrow;
-    if (!any) return false;
+    // Approach: narrow terrain within kApproach past the target. The robot lines up with the
+    // corridor's centre line and heading before it gets there (entering a ramp diagonally near its
+    // low end, where its sides are no steps yet, leaves it off-centre and turning on the slope).
+    bool approach = false;
+    if (!any) {
+      double ahead = 0.0;
+      for (std::size_t j = k + 1; j < c.size() && ahead < kApproach; ++j) {
+        ahead += (c[j].centre - c[j - 1].centre).norm();
+        if (c[j].blocked) break;
+        if (c[j].narrow) {
+          approach = true;
+          break;
+        }
+      }
+      if (!approach) return false;
+    }
     // The centre line near the robot as a straight line fitted (principal axis) to the narrow
     // samples from kFitMargin behind the robot to kFitMargin past the target: one sample's centre
     // is off by a cell where the sweeps left a gap, and a heading taken between two samples
     // 0.35 m apart turns the robot by 0.3 rad for it, enough to put a foot off a plank.
     Eigen::Vector2d target = c[k].centre, axis = c[k].centre - c[k0].centre;
+    bool fitted = false;
     {
       std::vector<Eigen::Vector2d> pts;
       double back = 0.0;
@@ -384,7 +413,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
       for (std::size_t j = j0; j < c.size(); ++j) {
         if (j > k) {
           fwd += (c[j].centre - c[j - 1].centre).norm();
-          if (fwd > kFitMargin) break;
+          if (fwd > (approach ? kApproach + kFitMargin : kFitMargin)) break;
         }
         if (c[j].narrow) pts.push_back(c[j].centre);
       }
@@ -401,9 +430,11 @@ class PtnavHighLevel final : public HighLevelPlanner {
           if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
           axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
           target = mean + axis * axis.dot(c[k].centre - mean);
+          fitted = true;
         }
       }
     }
+    if (approach && !fitted) return false;
     const double r0 = (target - p).norm();
     const double T_rule = feasible_prescribed_time(r0, law_limits_.v_max, k_r_, m_, std::max(local_.min_time, c[k].t - c[k0].t));
     if (T_rule < 0.0) return false;
