@@ -1,10 +1,7 @@
 #include "app/navigator.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <thread>
 
@@ -368,11 +365,6 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
                         cmd.omega));
       break;
     }
-    static const bool kDbg = std::getenv("PTNAV_NAVDBG") != nullptr;  // DEBUG-REMOVE
-    if (kDbg && tick % 10 == 0)
-      std::fprintf(stderr, "DBG t=%.2f x=%.3f y=%.3f z=%.3f yaw=%.3f tilt=%.3f tgt=(%.2f,%.2f) T=%.2f hh=%d hd=%.3f cmd=(%.2f,%.2f,%.2f)\n",
-                   t, p.x(), p.y(), s.p_WB.z(), s.yaw(), std::acos(std::clamp((s.R_WB * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)), m.target.target_W.x(), m.target.target_W.y(), m.target.T,
-                   m.target.has_heading ? 1 : 0, m.target.heading, cmd.v_x, cmd.v_y, cmd.omega);
     m.backend->send(cmd);
 
     // 7. viewer

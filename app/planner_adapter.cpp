@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -68,12 +66,6 @@ class NearRobotMap final : public PlanningMap {
     return map_.terrain_cost(p, gradient);
   }
   double obstacle_density(const Eigen::Vector2d& p, double d_s) const override { return map_.obstacle_density(p, d_s); }
-  void dump_row(const Eigen::Vector2d& q) const {  // DEBUG-REMOVE
-    const Eigen::Vector2i c = map_.elevation().cell_of(q);
-    for (int dj = -4; dj <= 4; ++dj) std::fprintf(stderr, " [%d g=%.2f k=%d col=%d]", dj, map_.elevation().ground(c.x(), c.y() + dj),
-        map_.elevation().known(c.x(), c.y() + dj) ? 1 : 0, map_.in_collision(q + Eigen::Vector2d(0, 0.1 * dj)) ? 1 : 0);
-    std::fprintf(stderr, "  cell=(%d,%d)\n", c.x(), c.y());
-  }
 
  private:
   const GridPlanningMap& map_;
@@ -283,10 +275,6 @@ class PtnavHighLevel final : public HighLevelPlanner {
         };
         const double a = free_to(1.0), b = free_to(-1.0);
         c.narrow = a + b < narrow_.width;
-        if (std::getenv("PTNAV_NAVDBG") && std::abs(tc - t_robot) < 0.06) {  // DEBUG-REMOVE
-          std::fprintf(stderr, "COR q=(%.3f,%.3f) n=(%.2f,%.2f) a=%.3f b=%.3f centre_off=%.3f\n", q.x(), q.y(), n.x(), n.y(), a, b, 0.5*(a-b));
-          if (const auto* g = dynamic_cast<const NearRobotMap*>(&map)) g->dump_row(q);
-        }
         if (c.narrow) {
           c.centre = q + 0.5 * (a - b) * n;
           // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
@@ -294,10 +282,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
           // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
           // by steps or unseen cells on both sides and narrow, is the better centre line.
           Eigen::Vector2d s;
-          const bool sok = surface_centre(q, n, &s);
-          if (sok) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps inside the surface
-          if (std::getenv("PTNAV_NAVDBG") && tc > t_robot && tc < t_robot + 2.0)  // DEBUG-REMOVE
-            std::fprintf(stderr, "SC t=%.2f q=(%.3f,%.3f) n=(%.2f,%.2f) free=(%.2f,%.2f) sok=%d s=(%.3f,%.3f) col=%d\n", tc, q.x(), q.y(), n.x(), n.y(), a, b, sok, s.x(), s.y(), sok ? map.in_collision(s) : -1);
+          if (surface_centre(q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
         }
       }
       out.push_back(c);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +94,25 @@ TEST(NavSession, BridgeCrossesThePlank) {
   int on = 0;
   for (const auto& p : out.result.trajectory) on += on_plank(p) ? 1 : 0;
   EXPECT_GT(on, 10) << "the robot never walked along the plank";
+}
+
+// The crossing must not depend on how the robot meets the ramp: start poses that reach it straight,
+// diagonally near its low end, and from either side of the hall (the last three used to fall at the
+// ramp top or the plank end).
+TEST(NavSession, BridgeCrossesFromSeveralStarts) {
+  testing::AllowLogWarnings allow;
+  const std::vector<Eigen::Vector3d> starts = {
+      {-7.0, 0.0, 0.3}, {-5.0, -4.0, 0.3}, {-6.0, -2.0, 0.3}, {-6.0, 2.0, 0.3}, {-6.5, 3.5, 0.3}};
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Eigen::Vector3d st = starts[i];
+    SCOPED_TRACE("start (" + std::to_string(st.x()) + ", " + std::to_string(st.y()) + ", " + std::to_string(st.z()) + ")");
+    const std::string path = variant("bridge", [&](Scenario* s) { s->robot.start = st; }, "bridge-start-" + std::to_string(i));
+    const RunOutput out = run(path);
+    expect_success(out);
+    int on = 0;
+    for (const auto& p : out.result.trajectory) on += on_plank(p) ? 1 : 0;
+    EXPECT_GT(on, 10) << "the robot never walked along the plank";
+  }
 }
 
 TEST(NavSession, BridgeDetourGoesAround) {
