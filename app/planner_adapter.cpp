@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
 #include <spdlog/spdlog.h>
@@ -43,7 +44,19 @@ class NearRobotMap final : public PlanningMap {
     if (map_.in_collision(p)) return true;
     if (radius_ <= 0.0 || (p - robot_).norm() > radius_) return false;
     const Eigen::Vector2i c = map_.elevation().cell_of(p);
-    return map_.shadow_edge(c.x(), c.y());
+    return map_.shadow_edge(c.x(), c.y()) && !gap_in_surface(c.x(), c.y());
+  }
+  // An unknown cell between two known cells of one level on opposite sides (a gap the sweeps left
+  // on a plank's top) is no drop.
+  bool gap_in_surface(int i, int j) const {
+    const ElevationMap& e = map_.elevation();
+    const double step = e.params().step_critical;
+    auto level = [&](int di, int dj) {
+      const int i1 = i + di, j1 = j + dj, i2 = i - di, j2 = j - dj;
+      return e.contains(i1, j1) && e.contains(i2, j2) && e.known(i1, j1) && e.known(i2, j2) &&
+             std::abs(e.ground(i1, j1) - e.ground(i2, j2)) < step;
+    };
+    return level(1, 0) || level(0, 1) || level(1, 1) || level(1, -1);
   }
   double clearance(const Eigen::Vector2d& p) const override { return map_.clearance(p); }
   bool nearest_obstacle(const Eigen::Vector2d& p, double max_range, ObstaclePair* pair) const override {
@@ -223,6 +236,8 @@ class PtnavHighLevel final : public HighLevelPlanner {
     bool blocked{false};  // the trajectory point itself is in collision on the current map
   };
   static constexpr double kCorridorDt = 0.05;  // [s]
+  static constexpr double kApproach = 1.0;     // line up with narrow terrain this far past the target [m]
+  static constexpr double kFitMargin = 0.5;    // centre-line fit: this far behind the robot and past the target [m]
 
   // The interval is searched only from kCorridorBehind before the trajectory point nearest the
   // robot to kCorridorAhead after it (the local target looks no further); it is refreshed every
@@ -260,7 +275,15 @@ class PtnavHighLevel final : public HighLevelPlanner {
         };
         const double a = free_to(1.0), b = free_to(-1.0);
         c.narrow = a + b < narrow_.width;
-        if (c.narrow) c.centre = q + 0.5 * (a - b) * n;
+        if (c.narrow) {
+          c.centre = q + 0.5 * (a - b) * n;
+          // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
+          // the other a seen step (blocked by the inflation disc): by up to a cell, more than a
+          // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
+          // by steps or unseen cells on both sides and narrow, is the better centre line.
+          Eigen::Vector2d s;
+          if (surface_centre(q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
+        }
       }
       out.push_back(c);
       if (tc >= end) break;
@@ -268,6 +291,45 @@ class PtnavHighLevel final : public HighLevelPlanner {
     std::lock_guard<std::mutex> lock(corridor_mutex_);
     corridors_[tr.start_time] = std::move(out);
     while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
+  }
+
+  // The middle of the walkable surface under q across the direction n: from q's cell along ±n (1 cm
+  // steps) while the cells are known and level with their neighbour (ground difference below the
+  // map's step_critical). False when q's cell is unknown, a side is not bounded within
+  // narrow_.search_half_width, or the surface is not narrower than narrow_.width.
+  bool surface_centre(const Eigen::Vector2d& q, const Eigen::Vector2d& n, Eigen::Vector2d* out) const {
+    const ElevationMap& e = map_->elevation();
+    const double step = e.params().step_critical, ds = 0.1 * e.resolution();
+    const Eigen::Vector2i c0 = e.cell_of(q);
+    if (!e.contains(c0.x(), c0.y()) || !e.known(c0.x(), c0.y())) return false;
+    // Unknown cells (a gap in the sweeps on the plank top, or the unseen side of a drop) neither
+    // extend nor end the surface: it ends at the last level known cell before a step, or before
+    // unknown cells that run to the end of the search.
+    auto walk = [&](double sign, double* d) {
+      Eigen::Vector2i last = c0;  // the last known level cell
+      double d_last = 0.0, u = 0.0;
+      for (; u + ds <= narrow_.search_half_width; u += ds) {
+        const Eigen::Vector2i c2 = e.cell_of(q + sign * (u + ds) * n);
+        if (!e.contains(c2.x(), c2.y())) break;
+        if (c2 == last) {
+          d_last = u + ds;
+          continue;
+        }
+        if (!e.known(c2.x(), c2.y())) continue;
+        if (std::abs(e.ground(c2.x(), c2.y()) - e.ground(last.x(), last.y())) >= step) {
+          *d = d_last;
+          return true;
+        }
+        last = c2;
+        d_last = u + ds;
+      }
+      *d = d_last;
+      return d_last + e.resolution() < u;  // ended in unknown cells: bounded at the last known one
+    };
+    double a = 0.0, b = 0.0;
+    if (!walk(1.0, &a) || !walk(-1.0, &b) || a + b >= narrow_.width) return false;
+    *out = q + 0.5 * (a - b) * n;
+    return true;
   }
 
   // The narrow-terrain target: from the sample nearest the robot (within ±5 s of the trajectory's
@@ -302,17 +364,72 @@ class PtnavHighLevel final : public HighLevelPlanner {
       along += (c[k + 1].centre - c[k].centre).norm();
     }
     any = any || c[k].narrow;
-    if (!any) return false;
-    const double r0 = (c[k].centre - p).norm();
+    // Approach: narrow terrain within kApproach past the target. The robot lines up with the
+    // corridor's centre line and heading before it gets there (entering a ramp diagonally near its
+    // low end, where its sides are no steps yet, leaves it off-centre and turning on the slope).
+    bool approach = false;
+    if (!any) {
+      double ahead = 0.0;
+      for (std::size_t j = k + 1; j < c.size() && ahead < kApproach; ++j) {
+        ahead += (c[j].centre - c[j - 1].centre).norm();
+        if (c[j].blocked) break;
+        if (c[j].narrow) {
+          approach = true;
+          break;
+        }
+      }
+      if (!approach) return false;
+    }
+    // The centre line near the robot as a straight line fitted (principal axis) to the narrow
+    // samples from kFitMargin behind the robot to kFitMargin past the target: one sample's centre
+    // is off by a cell where the sweeps left a gap, and a heading taken between two samples
+    // 0.35 m apart turns the robot by 0.3 rad for it, enough to put a foot off a plank.
+    Eigen::Vector2d target = c[k].centre, axis = c[k].centre - c[k0].centre;
+    bool fitted = false;
+    {
+      std::vector<Eigen::Vector2d> pts;
+      double back = 0.0;
+      std::size_t j0 = k0;
+      while (j0 > 0 && back < kFitMargin) {
+        back += (c[j0].centre - c[j0 - 1].centre).norm();
+        --j0;
+      }
+      double fwd = 0.0;
+      for (std::size_t j = j0; j < c.size(); ++j) {
+        if (j > k) {
+          fwd += (c[j].centre - c[j - 1].centre).norm();
+          if (fwd > (approach ? kApproach + kFitMargin : kFitMargin)) break;
+        }
+        if (c[j].narrow) pts.push_back(c[j].centre);
+      }
+      if (pts.size() >= 5) {
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        for (const auto& q : pts) mean += q;
+        mean /= static_cast<double>(pts.size());
+        Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+        for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+        const Eigen::Vector2d d = eig.eigenvectors().col(1);  // the largest eigenvalue's
+        if (eig.eigenvalues()(1) > 1e-9 && std::sqrt(eig.eigenvalues()(1) / static_cast<double>(pts.size())) > 0.05) {
+          Eigen::Vector2d ref = c[k].centre - c[k0].centre;
+          if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
+          axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
+          target = mean + axis * axis.dot(c[k].centre - mean);
+          fitted = true;
+        }
+      }
+    }
+    if (approach && !fitted) return false;
+    const double r0 = (target - p).norm();
     const double T_rule = feasible_prescribed_time(r0, law_limits_.v_max, k_r_, m_, std::max(local_.min_time, c[k].t - c[k0].t));
     if (T_rule < 0.0) return false;
     out->valid = true;
-    out->target_W = c[k].centre;
+    out->target_W = target;
     // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it narrow_.speed.
     out->T = std::max(T_rule, (1.0 + m_) * r0 / narrow_.speed);
     out->t0 = t;
     out->final = k + 1 == c.size();
-    Eigen::Vector2d dir = c[k].centre - c[k0].centre;
+    Eigen::Vector2d dir = axis;
     if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
     if (dir.norm() > 1e-6) {
       out->has_heading = true;
