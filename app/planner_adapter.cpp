@@ -28,6 +28,24 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 
+// The straight line through `pts` (at least 5) along their principal axis: their mean and the
+// unit direction of the largest eigenvalue of their scatter. False when fewer points, or when
+// they spread no more than `min_spread` (rms along the axis) [m].
+bool principal_axis(const std::vector<Eigen::Vector2d>& pts, double min_spread, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
+  if (pts.size() < 5) return false;
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (const auto& q : pts) m += q;
+  m /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& q : pts) cov += (q - m) * (q - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const double largest = eig.eigenvalues()(1);
+  if (!(largest > 1e-9 && std::sqrt(largest / static_cast<double>(pts.size())) > min_spread)) return false;
+  *mean = m;
+  *dir = eig.eigenvectors().col(1);
+  return true;
+}
+
 // The sensed map as the planner sees it near the robot: within `radius` of the robot (inside the
 // LiDAR's nearest ring, where every visible cell has been hit) unknown cells beside a raised known
 // cell are possible drops (GridPlanningMap::shadow_edge) and count as collisions; everything else
@@ -402,21 +420,13 @@ class PtnavHighLevel final : public HighLevelPlanner {
         }
         if (c[j].narrow) pts.push_back(c[j].centre);
       }
-      if (pts.size() >= 5) {
-        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        for (const auto& q : pts) mean += q;
-        mean /= static_cast<double>(pts.size());
-        Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-        for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-        const Eigen::Vector2d d = eig.eigenvectors().col(1);  // the largest eigenvalue's
-        if (eig.eigenvalues()(1) > 1e-9 && std::sqrt(eig.eigenvalues()(1) / static_cast<double>(pts.size())) > 0.05) {
-          Eigen::Vector2d ref = c[k].centre - c[k0].centre;
-          if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
-          axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
-          target = mean + axis * axis.dot(c[k].centre - mean);
-          fitted = true;
-        }
+      Eigen::Vector2d mean, d;
+      if (principal_axis(pts, 0.05, &mean, &d)) {
+        Eigen::Vector2d ref = c[k].centre - c[k0].centre;
+        if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
+        axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
+        target = mean + axis * axis.dot(c[k].centre - mean);
+        fitted = true;
       }
     }
     if (approach && !fitted) return false;

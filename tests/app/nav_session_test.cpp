@@ -83,6 +83,12 @@ TEST(NavSession, DisturbancesRecovered) {
 bool on_plank(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && std::abs(p.y()) < 0.25 && p.z() > 0.45; }
 // Through the detour: in the wall's x range, south of its opening's edge (y < -3.8).
 bool on_detour(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && p.y() < -3.8; }
+// How many of the run's trajectory samples satisfy `where`.
+int samples_where(const RunOutput& out, bool (*where)(const Eigen::Vector3d&)) {
+  int n = 0;
+  for (const auto& p : out.result.trajectory) n += where(p) ? 1 : 0;
+  return n;
+}
 
 // Sensed map: every feasible path crosses the 0.35 m plank. Needs the live traversability rules of
 // core/mapping (unseen cells make no steps, neighbour-difference steps, shadow edges near the robot)
@@ -91,9 +97,7 @@ TEST(NavSession, BridgeCrossesThePlank) {
   testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge");
   expect_success(out);
-  int on = 0;
-  for (const auto& p : out.result.trajectory) on += on_plank(p) ? 1 : 0;
-  EXPECT_GT(on, 10) << "the robot never walked along the plank";
+  EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
 }
 
 // The crossing must not depend on how the robot meets the ramp: start poses that reach it straight,
@@ -109,9 +113,7 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
     const std::string path = variant("bridge", [&](Scenario* s) { s->robot.start = st; }, "bridge-start-" + std::to_string(i));
     const RunOutput out = run(path);
     expect_success(out);
-    int on = 0;
-    for (const auto& p : out.result.trajectory) on += on_plank(p) ? 1 : 0;
-    EXPECT_GT(on, 10) << "the robot never walked along the plank";
+    EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
   }
 }
 
@@ -119,13 +121,8 @@ TEST(NavSession, BridgeDetourGoesAround) {
   testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge-detour");
   expect_success(out);
-  int plank = 0, detour = 0;
-  for (const auto& p : out.result.trajectory) {
-    plank += on_plank(p) ? 1 : 0;
-    detour += on_detour(p) ? 1 : 0;
-  }
-  EXPECT_EQ(plank, 0) << "the robot climbed the bridge though a cheaper way around exists";
-  EXPECT_GT(detour, 5);
+  EXPECT_EQ(samples_where(out, on_plank), 0) << "the robot climbed the bridge though a cheaper way around exists";
+  EXPECT_GT(samples_where(out, on_detour), 5);
 }
 
 TEST(NavSession, Grassland) {
