@@ -11,20 +11,20 @@ set_target_properties(ptnav_rrd_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(ptnav_app)
 target_sources(ptnav_app PRIVATE
-  version.cpp
-  yaml_io.cpp
-  scenario_io.cpp
-  app_config.cpp
-  cli.cpp
-  commands/config_command.cpp
-  commands/scenario_command.cpp
-  commands/walk_command.cpp
-  commands/study_command.cpp
-  study_output.cpp
-  study_rerun.cpp
-  commands/plan_command.cpp
-  commands/view_command.cpp
-  commands/rrd_demo_command.cpp
+  cli/version.cpp
+  config/yaml_io.cpp
+  config/scenario_io.cpp
+  config/app_config.cpp
+  cli/cli.cpp
+  cli/commands/config_command.cpp
+  cli/commands/scenario_command.cpp
+  cli/commands/walk_command.cpp
+  cli/commands/study_command.cpp
+  viz/study_output.cpp
+  viz/study_rerun.cpp
+  cli/commands/plan_command.cpp
+  cli/commands/view_command.cpp
+  cli/commands/rrd_demo_command.cpp
   rerun/arrow_ipc.cpp
   rerun/chunk.cpp
   rerun/components.cpp
@@ -35,17 +35,17 @@ target_sources(ptnav_app PRIVATE
   rerun/blueprint.cpp
   rerun/live_server.cpp
   rerun/sink_options.cpp
-  navigator.cpp
-  run_report.cpp
-  kinematic_backend.cpp
-  control_adapter.cpp
-  planner_adapter.cpp
-  nav_session.cpp
-  sim_backend.cpp
-  rerun_nav_viewer.cpp
-  terrain_layer.cpp
-  scenario_meshes.cpp
-  commands/run_command.cpp
+  nav/navigator.cpp
+  nav/run_report.cpp
+  backends/kinematic/kinematic_backend.cpp
+  nav/control_adapter.cpp
+  nav/planner_adapter.cpp
+  nav/nav_session.cpp
+  backends/sim/sim_backend.cpp
+  viz/rerun_nav_viewer.cpp
+  viz/terrain_layer.cpp
+  config/scenario_meshes.cpp
+  cli/commands/run_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
@@ -54,6 +54,6 @@ ptnav_warnings(ptnav_app)
 target_compile_definitions(ptnav_app PUBLIC PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PTNAV_VERSION="${PROJECT_VERSION}")
 
-add_executable(ptnav main.cpp)
+add_executable(ptnav cli/main.cpp)
 target_link_libraries(ptnav PRIVATE ptnav_app)
 ptnav_warnings(ptnav)

@@ -1,6 +1,6 @@
 #pragma once
 // Tunables of the simulated A1: physics engine, trot controller, command limits, LiDAR and the
-// state-noise model. Plain values (STYLE.md §6); app/app_config.hpp lists them for YAML and --set.
+// state-noise model. Plain values (STYLE.md §6); app/config/app_config.hpp lists them for YAML and --set.
 // Sources of defaults are cited per field; "A1-FACTS" is ../shared/a1/A1-FACTS.md.
 #include <string>
 

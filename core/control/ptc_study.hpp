@@ -1,6 +1,6 @@
 #pragma once
 // The paper's numerical study (Section IV-A, Fig. 4) as data: the runs, their time series and
-// metrics. `ptnav study ptc` writes it out (app/commands/study_command.cpp); the viewer can log
+// metrics. `ptnav study ptc` writes it out (app/cli/commands/study_command.cpp); the viewer can log
 // the same runs.
 //
 // Fig. 4(a): eight starts on a circle of radius 2 m around the target (the origin), at bearings

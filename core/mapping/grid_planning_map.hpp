@@ -8,7 +8,7 @@
 // plank must be >= 3 cells (0.3 m at 0.1 m) wide in the map and the centre is then kept to its
 // middle cells (|y| <= 0.1 m on the 0.35 m plank: 4 cells, the two outer ones edges); R does not
 // apply to the drops at its sides (nothing there rises above the robot). The A1's feet (±0.13 m)
-// need |y| <= 0.045 m, finer than the grid: app/planner_adapter.cpp centres the local target. So 0.15 m rubble
+// need |y| <= 0.045 m, finer than the grid: app/nav/planner_adapter.cpp centres the local target. So 0.15 m rubble
 // blocks a robot on the floor beside it (0.15 > 0 + 0.12) but not one on a 0.3 m plank above it,
 // and things above body_height were dropped as overhangs when the surface was built.
 // R = robot_radius + safety_margin + res·√2 + 0.45·res: obstacles are rasterised conservatively

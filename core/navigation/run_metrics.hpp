@@ -1,6 +1,6 @@
 #pragma once
 // Metrics of one navigation run, accumulated tick by tick (pure: time comes in as arguments).
-// The report of `ptnav run` is written from these (app/run_report.hpp).
+// The report of `ptnav run` is written from these (app/nav/run_report.hpp).
 //
 // Local-target arrival-time error (the paper's headline promise): a local target set at t0 with
 // planned time T "arrives" at the first tick where r <= arrival_tolerance; its error is

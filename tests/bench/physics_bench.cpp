@@ -3,7 +3,7 @@
 // Run: build/release/tests/physics_bench   (counters: rtf = simulated seconds per CPU second)
 #include <benchmark/benchmark.h>
 
-#include "app/scenario_io.hpp"
+#include "app/config/scenario_io.hpp"
 #include "physics/simulation.hpp"
 
 namespace {

@@ -21,7 +21,7 @@
 #include <benchmark/benchmark.h>
 #include <ompl/util/Console.h>
 
-#include "app/scenario_io.hpp"
+#include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/planning/planner.hpp"
 

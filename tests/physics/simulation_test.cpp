@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scenario_io.hpp"
+#include "app/config/scenario_io.hpp"
 #include "physics/input_error.hpp"
 #include "physics/walk_metrics.hpp"
 

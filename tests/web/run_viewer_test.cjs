@@ -118,7 +118,7 @@ async function main() {
     fs.writeFileSync(path.join(outDir, 'run-indoor-3d.png'), PNG.sync.write(view));
     const colours = distinctColours(view);
     check(colours > 200, `the 3D view is not blank (${colours} distinct colours > 200)`);
-    // The terrain cost layer's crimson (non-traversable cells, app/terrain_layer.cpp) is drawn.
+    // The terrain cost layer's crimson (non-traversable cells, app/viz/terrain_layer.cpp) is drawn.
     const crimson = colourFraction(view, [200, 20, 60]);
     check(crimson > 0.0005, `the terrain cost layer is drawn (crimson pixels ${(100 * crimson).toFixed(2)} % > 0.05 %)`);
     if (updateGolden) {

@@ -1,5 +1,5 @@
-// Tests the viewer options of the CLI (app/rerun/sink_options.hpp, app/commands/view_command.cpp,
-// app/commands/rrd_demo_command.cpp) through the real `ptnav` binary: each bad input is a clear
+// Tests the viewer options of the CLI (app/rerun/sink_options.hpp, app/cli/commands/view_command.cpp,
+// app/cli/commands/rrd_demo_command.cpp) through the real `ptnav` binary: each bad input is a clear
 // error with its own exit code, and `--rrd -` writes a decodable stream to stdout.
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/cli.hpp"
+#include "app/cli/cli.hpp"
 #include "tests/app/rerun/independent_decode.hpp"
 #include "tests/test_support.hpp"
 

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
-#include "app/scenario_io.hpp"
+#include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "tests/core/planning/random_scenarios.hpp"
 

@@ -1,0 +1,103 @@
+#include "app/backends/sim/sim_backend.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <spdlog/spdlog.h>
+
+#include "physics/mesh_io.hpp"
+
+namespace ptnav::app {
+
+namespace {
+
+std::string resolve_mesh(const std::string& file, const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  if (p.is_absolute()) return file;
+  const fs::path root = fs::path(PTNAV_SOURCE_DIR) / p;
+  if (fs::exists(root)) return root.string();
+  const fs::path beside = fs::path(scenario_file).parent_path() / p;
+  return beside.string();
+}
+
+}  // namespace
+
+SimBackend::SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
+                       std::uint64_t seed) {
+  physics::SimPaths paths;
+  paths.urdf_file = (std::filesystem::path(PTNAV_SOURCE_DIR) / "assets" / "a1" / "a1.urdf").string();
+  paths.source_root = PTNAV_SOURCE_DIR;
+  paths.scenario_file = scenario_file;
+  sim_ = std::make_unique<physics::Simulation>(scenario, params, seed, paths);
+  lidar_ = params.lidar.enabled;
+  state_.foot_contacts.assign(4, false);
+  refresh();
+}
+
+BackendCapabilities SimBackend::capabilities() const { return BackendCapabilities{lidar_, true, true, true, "sim-a1"}; }
+
+void SimBackend::send(const VelocityCommand& c) { (void)sim_->set_command(c.v_x, c.v_y, c.omega); }
+
+void SimBackend::advance(double dt_s) {
+  sim_->step(dt_s);
+  refresh();
+}
+
+void SimBackend::refresh() {
+  const physics::RobotState& s = sim_->state();
+  state_.time = s.time;
+  state_.p_WB = s.p_WB;
+  state_.R_WB = s.q_WB;
+  state_.v_WB_W = s.v_WB;
+  state_.w_WB_W = s.w_WB;
+  for (std::size_t i = 0; i < 4; ++i) state_.foot_contacts[i] = s.foot_contact[i];
+  state_.obstacle_contacts = s.obstacle_contact ? 1 : 0;
+  state_.collision_events = s.collisions;
+  state_.fallen = s.fallen;
+  if (auto scan = sim_->lidar_scan()) {
+    state_.scan.stamp = scan->time;
+    state_.scan.origin_W = scan->origin;
+    state_.scan.points_W.clear();
+    state_.scan.points_W.reserve(scan->points.size());
+    for (const Eigen::Vector3f& p : scan->points) state_.scan.points_W.push_back(p.cast<double>());
+    ++state_.scan.sequence;
+  }
+}
+
+std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const std::string& scenario_file,
+                                               const AppConfig& config, std::uint64_t seed) {
+  return std::make_unique<SimBackend>(scenario, scenario_file, config.sim, seed);
+}
+
+LinkPoseSource link_pose_source(RobotBackend* backend) {
+  auto* sim = dynamic_cast<SimBackend*>(backend);
+  if (!sim) return {};
+  return [sim] { return link_poses(sim->simulation()); };
+}
+
+std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::string& scenario_file) {
+  std::vector<FootprintDisc> out;
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const auto* m = std::get_if<MeshObstacle>(&scenario.obstacles[i]);
+    if (!m) continue;
+    FootprintDisc d;
+    d.center = m->position.head<2>();
+    try {
+      const physics::TriangleMesh mesh =
+          physics::load_mesh(resolve_mesh(m->file, scenario_file), "obstacles[" + std::to_string(i) + "].mesh.file");
+      double r = 0.0;
+      for (const Eigen::Vector3f& v : mesh.vertices) {
+        if (m->position.z() + m->scale * v.z() > 0.6) continue;  // above the body: cannot be hit
+        r = std::max(r, m->scale * std::hypot(static_cast<double>(v.x()), static_cast<double>(v.y())));
+      }
+      d.radius = r;
+    } catch (const std::exception& e) {
+      spdlog::debug("mesh footprint of '{}' unknown: {}", m->file, e.what());
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace ptnav::app

@@ -1,0 +1,46 @@
+#pragma once
+// The simulated A1 (physics::Simulation, Bullet) as a RobotBackend: ground-truth state, foot
+// contacts, robot–obstacle contacts, `fallen`, LiDAR sweeps; commands clamped by the simulation.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/config/app_config.hpp"
+#include "app/backends/backend.hpp"
+#include "app/viz/rerun_nav_viewer.hpp"
+#include "core/navigation/clearance.hpp"
+#include "physics/simulation.hpp"
+
+namespace ptnav::app {
+
+class SimBackend final : public RobotBackend {
+ public:
+  // Builds the world of `scenario` (loaded from `scenario_file`) with the A1 at its start.
+  SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
+             std::uint64_t seed);
+  BackendCapabilities capabilities() const override;
+  const BackendState& state() const override { return state_; }
+  void send(const VelocityCommand& command) override;
+  void advance(double dt_s) override;
+  // The simulation, for the viewer (link poses, model).
+  const physics::Simulation& simulation() const { return *sim_; }
+
+ private:
+  void refresh();
+  std::unique_ptr<physics::Simulation> sim_;
+  bool lidar_{false};
+  BackendState state_;
+};
+
+// Makes the sim backend for `ptnav run`.
+std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const std::string& scenario_file,
+                                               const AppConfig& config, std::uint64_t seed);
+
+// The link poses of the simulated A1 for the viewer (empty source for other backends).
+LinkPoseSource link_pose_source(RobotBackend* backend);
+
+// Footprint discs of the scenario's mesh obstacles (vertices below 0.6 m, i.e. what the body can
+// hit; scaled, rotated, placed), in scenario order; meshes that fail to load get radius 0.
+std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::string& scenario_file);
+
+}  // namespace ptnav::app

@@ -1,0 +1,259 @@
+#pragma once
+// The single application configuration: defaults (the structs' own), then a YAML file
+// (config/ptnav.yaml by default), then command-line overrides. Each module's sub-struct is handed
+// down by const& (STYLE.md §6). The list of fields comes from one place, describe_fields() below,
+// which the reader, the writer and the editor all use.
+#include <string>
+
+#include "app/config/yaml_io.hpp"
+#include "app/backends/kinematic/kinematic_backend.hpp"
+#include "app/nav/navigator.hpp"
+#include "core/control/reactive_params.hpp"
+#include "core/planning/trajectory_optimizer.hpp"
+#include "physics/sim_params.hpp"
+#include "core/mapping/mapping_params.hpp"
+#include "core/planning/local_target.hpp"
+#include "core/planning/planner.hpp"
+
+namespace ptnav::app {
+
+// Everything tunable in ptnav, by module.
+struct AppConfig {
+  ReactiveParams reactive;  // the reactive planner, Section III-B
+  MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
+  PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
+  LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
+  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav/nav_ports.hpp)
+  physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
+  NavigatorParams nav;      // the navigator loop (app/nav/navigator.hpp)
+  KinematicBackendParams kinematic;  // the ideal-robot backend (app/backends/kinematic/kinematic_backend.hpp)
+  bool operator==(const AppConfig&) const = default;
+};
+
+// Visits every field of a parameter struct: v.field(key, &value, "unit/comment") and
+// v.section(key, [&]{...}) for nested structs. One list, used for load, save and listing.
+template <class V> void describe_fields(V& v, PtLawParams* p) {
+  v.field("prescribed_time_s", &p->prescribed_time_s, "T of eq. (7) [s]");
+  v.field("k_r", &p->k_r, "k_r of eq. (7a) [1/s]");
+  v.field("k_delta", &p->k_delta, "k_delta of eq. (7b) [1/s]");
+  v.field("m", &p->m, "m of eq. (7), positive integer");
+}
+template <class V> void describe_fields(V& v, ClfLawParams* p) {
+  v.field("k_r1", &p->k_r1, "k_r1 of eq. (9a) [m/s]");
+  v.field("k_r2", &p->k_r2, "k_r2 of eq. (9a) [m]");
+  v.field("k_delta1", &p->k_delta1, "k_delta1 of eq. (9b) [m/s]");
+  v.field("k_delta2", &p->k_delta2, "k_delta2 of eq. (9b) [m]");
+}
+template <class V> void describe_fields(V& v, VelocityLimits* p) {
+  v.field("enabled", &p->enabled, "apply the limits");
+  v.field("vx_max", &p->vx_max, "[m/s]");
+  v.field("vy_max", &p->vy_max, "[m/s]");
+  v.field("wz_max", &p->wz_max, "[rad/s]");
+}
+template <class V> void describe_fields(V& v, ReactiveParams* p) {
+  v.field("controller", &p->controller, "ptc (prescribed-time law (7), then (9)) | clf (the CLF baseline (9))");
+  v.section("pt", &p->pt);
+  v.section("clf", &p->clf);
+  v.field("alpha", &p->alpha, "weight of omega^2 in eq. (6) [m^2]");
+  v.section("limits", &p->limits);
+  v.field("control_rate_hz", &p->control_rate_hz, "[Hz]");
+  v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
+  v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
+}
+template <class V> void describe_fields(V& v, NavigatorParams* p) {
+  v.field("planning_rate_hz", &p->planning_rate_hz, "planning cycles per second [Hz]");
+  v.field("planner_latency_s", &p->planner_latency_s, "a plan requested at t starts at t + this [s]");
+  v.field("goal_tolerance", &p->goal_tolerance, "goal reached within this distance [m]");
+  v.field("max_plan_failures", &p->max_plan_failures, "consecutive failed planning cycles before a planner fault");
+  v.field("arrival_tolerance", &p->arrival_tolerance, "local target arrived within this distance [m]");
+  v.field("viewer_rate_hz", &p->viewer_rate_hz, "viewer frames per second of sim time [Hz]");
+  v.field("field_grid_half_width", &p->field_grid_half_width, "PT field arrows: grid half width [m]");
+  v.field("field_grid_n", &p->field_grid_n, "PT field arrows per side");
+  v.field("stop_on_collision", &p->stop_on_collision, "end the run at the first collision");
+}
+template <class V> void describe_fields(V& v, KinematicBackendParams* p) {
+  v.field("lag_s", &p->lag_s, "velocity tracking time constant [s]");
+  v.field("mass", &p->mass, "trunk mass for disturbances [kg]");
+  v.field("body_radius", &p->body_radius, "collision footprint radius [m]");
+  v.field("height", &p->height, "trunk height [m]");
+}
+template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
+  v.field("weight_time", &p->weight_time, "lambda_t of eq. (13), per second of total time");
+  v.field("weight_obstacle", &p->weight_obstacle, "lambda_o of eq. (13), on the sampled collision penalty [1/(m^3 s)]");
+  v.field("weight_dynamics", &p->weight_dynamics, "lambda_d of eq. (13), on the cubic relative v/a/j excess");
+  v.field("weight_terrain", &p->weight_terrain, "lambda_h of eq. (13), per metre travelled at terrain cost 1");
+  v.field("weight_energy", &p->weight_energy, "lambda_e, on the jerk energy [s^5/m^2]");
+  v.field("clearance_margin", &p->clearance_margin, "d_c = map inflation radius + this [m]");
+  v.field("max_vel", &p->max_vel, "velocity limit, per axis or on the norm [m/s]");
+  v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
+  v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
+  v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
+  v.field("piece_length", &p->piece_length, "arc length per MINCO piece of the search guess [m]");
+  v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");
+  v.field("memory_size", &p->memory_size, "L-BFGS correction pairs");
+  v.field("max_iterations", &p->max_iterations, "L-BFGS iterations per solve");
+  v.field("rel_cost_tol", &p->rel_cost_tol, "L-BFGS relative cost decrease test");
+  v.field("past", &p->past, "L-BFGS iterations spanned by the decrease test");
+  v.field("max_restarts", &p->max_restarts, "re-solves with raised weights after a failed post-check");
+  v.field("weight_growth", &p->weight_growth, "weight factor per re-solve");
+  v.field("warm_restarts", &p->warm_restarts, "re-solve from the last result (true) or from the guess");
+  v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
+  v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
+}
+template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
+  v.field("step_s", &p->step_s, "fixed physics step [s]");
+  v.field("solver_iterations", &p->solver_iterations, "constraint solver iterations per step");
+  v.field("friction", &p->friction, "friction coefficient of the world (effective foot friction)");
+  v.field("restitution", &p->restitution, "restitution of the world");
+  v.field("gravity", &p->gravity, "[m/s^2]");
+  v.field("fallen_tilt_rad", &p->fallen_tilt_rad, "fallen when |roll| or |pitch| exceeds this [rad]");
+}
+template <class V> void describe_fields(V& v, physics::CommandLimits* p) {
+  v.field("vx_max", &p->vx_max, "|v_x| limit [m/s]");
+  v.field("vy_max", &p->vy_max, "|v_y| limit [m/s]");
+  v.field("wz_max", &p->wz_max, "|omega_z| limit [rad/s]");
+  v.field("accel_max", &p->accel_max, "reference ramp [m/s^2]");
+  v.field("yaw_accel_max", &p->yaw_accel_max, "reference ramp [rad/s^2]");
+}
+template <class V> void describe_fields(V& v, physics::GaitParams* p) {
+  v.field("body_height", &p->body_height, "trunk height above the feet [m]");
+  v.field("stand_up_speed", &p->stand_up_speed, "height reference rate when standing up [m/s]");
+  v.field("period_s", &p->period_s, "trot period [s]");
+  v.field("duty", &p->duty, "stance fraction");
+  v.field("swing_height", &p->swing_height, "foot lift [m]");
+  v.field("raibert_gain", &p->raibert_gain, "foot placement velocity feedback [s]");
+  v.field("mu", &p->mu, "friction coefficient assumed by the force distribution");
+  v.field("kp_xy", &p->kp_xy, "[1/s^2]");
+  v.field("kd_xy", &p->kd_xy, "[1/s]");
+  v.field("kp_z", &p->kp_z, "[1/s^2]");
+  v.field("kd_z", &p->kd_z, "[1/s]");
+  v.field("kp_rot", &p->kp_rot, "[1/s^2]");
+  v.field("kd_rot", &p->kd_rot, "[1/s]");
+  v.field("kp_swing", &p->kp_swing, "swing foot stiffness [N/m]");
+  v.field("kd_swing", &p->kd_swing, "swing foot damping [N s/m]");
+  v.field("torque_max", &p->torque_max, "motor torque limit [N m]");
+  v.field("joint_speed_max", &p->joint_speed_max, "motor speed limit [rad/s]");
+}
+template <class V> void describe_fields(V& v, physics::LidarParams* p) {
+  v.field("enabled", &p->enabled, "simulate the LiDAR");
+  v.field("beams", &p->beams, "vertical channels");
+  v.field("fov_up_deg", &p->fov_up_deg, "highest beam elevation [deg]");
+  v.field("fov_down_deg", &p->fov_down_deg, "lowest beam elevation [deg]");
+  v.field("samples_per_rev", &p->samples_per_rev, "azimuth samples per revolution");
+  v.field("rate_hz", &p->rate_hz, "revolutions per second [Hz]");
+  v.field("range_min", &p->range_min, "[m]");
+  v.field("range_max", &p->range_max, "[m]");
+  v.field("mount_x", &p->mount_x, "sensor origin in the trunk frame [m]");
+  v.field("mount_y", &p->mount_y, "[m]");
+  v.field("mount_z", &p->mount_z, "[m]");
+}
+template <class V> void describe_fields(V& v, physics::NoiseParams* p) {
+  v.field("enabled", &p->enabled, "add noise to the reported base estimate");
+  v.field("position_stddev", &p->position_stddev, "[m]");
+  v.field("yaw_stddev", &p->yaw_stddev, "[rad]");
+  v.field("velocity_stddev", &p->velocity_stddev, "[m/s, rad/s]");
+  v.field("drift_stddev", &p->drift_stddev, "random-walk drift [m/sqrt(s)]");
+}
+template <class V> void describe_fields(V& v, physics::SimParams* p) {
+  v.section("physics", &p->physics);
+  v.section("limits", &p->limits);
+  v.section("gait", &p->gait);
+  v.section("lidar", &p->lidar);
+  v.section("noise", &p->noise);
+  v.field("start_crouched", &p->start_crouched, "spawn crouched and stand up");
+}
+template <class V> void describe_fields(V& v, MappingParams* p) {
+  v.field("resolution", &p->resolution, "grid / voxel size [m]");
+  v.field("robot_radius", &p->robot_radius, "A1 footprint radius [m]");
+  v.field("safety_margin", &p->safety_margin, "clearance kept beyond the robot radius [m]");
+  v.field("slope_critical", &p->slope_critical, "slope score reaches 0 [rad]");
+  v.field("step_critical", &p->step_critical, "step score reaches 0; obstacle height above local ground [m]");
+  v.field("roughness_critical", &p->roughness_critical, "roughness score reaches 0 [m]");
+  v.field("footprint_radius", &p->footprint_radius, "disc averaged into the terrain cost h [m]");
+  v.field("body_height", &p->body_height, "obstacles higher above the ground are overhangs [m]");
+  v.field("sensor_max_range", &p->sensor_max_range, "LiDAR ray insertion range [m]");
+}
+template <class V> void describe_fields(V& v, PlanningLimits* p) {
+  v.field("v_max", &p->v_max, "speed limit (norm) [m/s]");
+  v.field("a_max", &p->a_max, "acceleration limit (norm) [m/s^2]");
+  v.field("j_max", &p->j_max, "jerk limit (norm) [m/s^3]");
+}
+template <class V> void describe_fields(V& v, KinodynamicAstarParams* p) {
+  v.field("m_u", &p->m_u, "input samples per axis");
+  v.field("m_t", &p->m_t, "durations per input (tau ... m_t tau)");
+  v.field("tau", &p->tau, "base primitive duration [s]");
+  v.field("w_t", &p->w_t, "weight of time in (12) [1/s]");
+  v.field("w_e", &p->w_e, "weight of ||u||^2 in (12)");
+  v.field("w_o", &p->w_o, "weight of m_o(d_s) in (12) [1/s]");
+  v.field("w_te", &p->w_te, "weight of h^2 in (12) [1/s]");
+  v.field("d_s", &p->d_s, "m_o window half-side [m]");
+  v.field("lambda_heu", &p->lambda_heu, "heuristic inflation");
+  v.field("w_tb", &p->w_tb, "tie-breaker weight [1/m^2]");
+  v.field("tb_velocity_weight", &p->tb_velocity_weight, "velocity weight in the tie-breaker [s]");
+  v.field("shot_radius", &p->shot_radius, "analytic shot tried within this distance [m]");
+  v.field("max_expansions", &p->max_expansions, "node budget");
+  v.field("start_speed_tolerance", &p->start_speed_tolerance, "accepted relative start speed excess");
+}
+template <class V> void describe_fields(V& v, OmplParams* p) {
+  v.field("sst_selection_radius", &p->sst_selection_radius, "SST selection radius (state units)");
+  v.field("sst_pruning_radius", &p->sst_pruning_radius, "SST pruning radius (state units)");
+  v.field("sst_goal_bias", &p->sst_goal_bias, "SST goal bias");
+  v.field("goal_radius", &p->goal_radius, "SST goal disc [m]");
+  v.field("propagation_step", &p->propagation_step, "SST propagation step [s]");
+  v.field("max_control_steps", &p->max_control_steps, "SST steps per control");
+  v.field("seed", &p->seed, "OMPL seed per plan (> 0 repeatable, 0 = OMPL's time-based seeds)");
+  v.field("solve_fraction", &p->solve_fraction, "share of the budget for the OMPL solve (rest: simplification)");
+}
+template <class V> void describe_fields(V& v, PlannerParams* p) {
+  v.section("limits", &p->limits);
+  v.section("astar", &p->astar);
+  v.section("ompl", &p->ompl);
+  v.section("optimizer", &p->optimizer);
+  v.field("optimise", &p->optimise, "run the spatiotemporal optimisation after the search");
+  v.field("budget_s", &p->budget_s, "default time budget per plan [s]");
+  v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
+}
+template <class V> void describe_fields(V& v, LocalTargetParams* p) {
+  v.field("look_ahead", &p->look_ahead, "local target look-ahead on the trajectory [s]");
+  v.field("min_time", &p->min_time, "smallest prescribed time [s]");
+  v.field("reach_radius", &p->reach_radius, "target reached within [m]");
+  v.field("check_horizon", &p->check_horizon, "replanning collision check horizon [s]");
+  v.field("check_dt", &p->check_dt, "replanning check spacing [s]");
+  v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
+  v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
+}
+template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
+  v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
+  v.field("width", &p->width, "free interval across the path below which it is narrow [m]");
+  v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
+  v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
+  v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "new narrow-terrain target this often [s]");
+  v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
+}
+template <class V> void describe_fields(V& v, AppConfig* c) {
+  v.section("reactive", &c->reactive);
+  v.section("mapping", &c->mapping);
+  v.section("planner", &c->planner);
+  v.section("local_target", &c->local_target);
+  v.section("narrow_terrain", &c->narrow_terrain);
+  v.section("sim", &c->sim);
+  v.section("nav", &c->nav);
+  v.section("kinematic", &c->kinematic);
+}
+
+// Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".
+std::string validate(const AppConfig& config);
+
+// Loads `path` on top of the defaults. Unknown key, wrong type, missing file: LoadError naming file, line, key.
+AppConfig load_app_config(const std::string& path);
+// Parses config YAML text on top of the defaults; `file` names it in errors.
+AppConfig parse_app_config(const std::string& text, const std::string& file);
+// The YAML text of a config, every field written out.
+std::string app_config_to_yaml(const AppConfig& config);
+// Applies one override "reactive.pt.k_r=0.05" (from --set); throws LoadError with file "--set".
+void apply_override(AppConfig* config, const std::string& assignment);
+// Default config file: <source>/config/ptnav.yaml.
+std::string default_config_path();
+
+}  // namespace ptnav::app

@@ -1,0 +1,225 @@
+#include "app/config/yaml_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace ptnav::app {
+
+LoadError::LoadError(std::string file, int line, std::string key, std::string reason)
+    : std::runtime_error(fmt::format("{}:{}: {}{}{}", file, line, key, key.empty() ? "" : ": ", reason)),
+      file_(std::move(file)), line_(line), key_(std::move(key)), reason_(std::move(reason)) {}
+
+int line_of(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+YAML::Node load_yaml_string(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+  }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_yaml_string(text.str(), path);
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsDefined() || node_.IsNull()) {
+    node_ = YAML::Node(YAML::NodeType::Map);
+  } else if (!node_.IsMap()) {
+    throw LoadError(file_, ptnav::app::line_of(node), path_.empty() ? "(top level)" : path_, "expected a mapping");
+  }
+}
+
+bool MapReader::has(const std::string& key) const {
+  const YAML::Node v = node_[key];
+  return v.IsDefined() && !v.IsNull();
+}
+
+YAML::Node MapReader::child(const std::string& key) {
+  read_.insert(key);
+  if (!node_[key].IsDefined()) return YAML::Node();
+  return node_[key];
+}
+
+std::string MapReader::key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+int MapReader::line_of(const std::string& key) const {
+  const YAML::Node v = node_[key];
+  const int line = ptnav::app::line_of(v);
+  return line ? line : ptnav::app::line_of(node_);
+}
+
+void MapReader::fail(const std::string& key, const std::string& reason) const {
+  throw LoadError(file_, line_of(key), key_path(key), reason);
+}
+
+void MapReader::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!read_.count(key)) {
+      throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key), "unknown key");
+    }
+  }
+}
+
+double as_double(const YAML::Node& node, const std::string& file, const std::string& where) {
+  if (!node.IsScalar()) throw LoadError(file, line_of(node), where, "expected a number");
+  const std::string& s = node.Scalar();
+  for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "-.inf", "-.Inf", "-.INF", "+.inf", "nan", "inf", "-inf"}) {
+    if (s == special) throw LoadError(file, line_of(node), where, fmt::format("must be finite, got '{}'", s));
+  }
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size()) {
+    throw LoadError(file, line_of(node), where, fmt::format("expected a number, got '{}'", s));
+  }
+  if (!std::isfinite(value)) throw LoadError(file, line_of(node), where, fmt::format("must be finite, got '{}'", s));
+  return value;
+}
+
+std::vector<double> as_doubles(const YAML::Node& node, const std::string& file, const std::string& where,
+                               std::initializer_list<std::size_t> sizes) {
+  std::string expected;
+  for (std::size_t n : sizes) expected += (expected.empty() ? "" : " or ") + std::to_string(n);
+  if (!node.IsSequence()) {
+    throw LoadError(file, line_of(node), where, fmt::format("expected a list of {} numbers", expected));
+  }
+  bool ok = false;
+  for (std::size_t n : sizes) ok = ok || node.size() == n;
+  if (!ok) {
+    throw LoadError(file, line_of(node), where,
+                    fmt::format("expected a list of {} numbers, got {}", expected, node.size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(as_double(node[i], file, fmt::format("{}[{}]", where, i)));
+  }
+  return out;
+}
+
+void MapReader::read(const std::string& key, double* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  *out = as_double(v, file_, key_path(key));
+}
+
+void MapReader::read(const std::string& key, int* out, bool required) {
+  double d = 0;
+  const bool present = has(key);
+  read(key, &d, required);
+  if (!present) return;
+  if (d != std::floor(d) || std::abs(d) > 1e9) fail(key, fmt::format("expected an integer, got '{}'", node_[key].Scalar()));
+  *out = static_cast<int>(d);
+}
+
+void MapReader::read(const std::string& key, std::uint64_t* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  if (!v.IsScalar()) fail(key, "expected a non-negative integer");
+  const std::string& s = v.Scalar();
+  std::uint64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size()) fail(key, fmt::format("expected a non-negative integer, got '{}'", s));
+  *out = value;
+}
+
+void MapReader::read(const std::string& key, bool* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) {
+    fail(key, fmt::format("expected true or false, got '{}'", v.IsScalar() ? v.Scalar() : "a collection"));
+  }
+  *out = v.Scalar() == "true";
+}
+
+void MapReader::read(const std::string& key, std::string* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  if (!v.IsScalar()) fail(key, "expected a string");
+  *out = v.Scalar();
+}
+
+void MapReader::read(const std::string& key, Eigen::Vector2d* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  const auto d = as_doubles(v, file_, key_path(key), {2});
+  *out = Eigen::Vector2d(d[0], d[1]);
+}
+
+void MapReader::read(const std::string& key, Eigen::Vector3d* out, bool required) {
+  const YAML::Node v = child(key);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (required) fail(key, "missing");
+    return;
+  }
+  const auto d = as_doubles(v, file_, key_path(key), {3});
+  *out = Eigen::Vector3d(d[0], d[1], d[2]);
+}
+
+std::string format_double(double value) {
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), value);
+  std::string s(buf, ptr);
+  // Keep a decimal point or exponent so the value reads back as a float, not an integer.
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+void emit_vector(YAML::Emitter* out, const double* values, std::size_t n) {
+  *out << YAML::Flow << YAML::BeginSeq;
+  for (std::size_t i = 0; i < n; ++i) *out << YAML::Value << format_double(values[i]);
+  *out << YAML::EndSeq;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write (cannot create '{}')", path, tmp.string()));
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot replace the file: {}", path, ec.message()));
+  }
+}
+
+}  // namespace ptnav::app

@@ -1,0 +1,131 @@
+#pragma once
+// The two seams of the navigator besides the backend: the high-level side (mapping, replanning
+// policy, kinodynamic search + optimisation, off the control thread) and the local controller
+// (the PT law or the CLF baseline, on the control thread). Each is a thin adapter over the part
+// that owns the algorithm (core/planning, core/mapping, core/control); the navigator itself only
+// sequences, times and checks them.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "app/backends/backend.hpp"
+#include "core/planning/trajectory.hpp"
+
+namespace ptnav::app {
+
+struct TerrainSnapshot;  // app/viz/terrain_layer.hpp
+
+// What the control thread hands to the high-level side once per planning cycle.
+struct HighLevelJob {
+  double t{0.0};                        // sim time of the request [s]
+  Eigen::Vector2d p_W{0, 0};            // robot position at t [m]
+  Eigen::Vector2d v_W{0, 0};            // robot velocity at t, in W [m/s]
+  double yaw{0.0};                      // heading at t [rad]
+  double plan_start_t{0.0};             // the time a new plan will start at (t + latency) [s]
+  int goal_index{0};                    // which goal of the scenario
+  Eigen::Vector2d goal_W{0, 0};         // the goal [m]
+  bool goal_changed{false};             // first plan for this goal
+  std::shared_ptr<const LidarScan> scan;  // sweeps since the last job (null: none / exact map)
+  Trajectory current;                   // the trajectory being followed (empty: none); start_time on the sim clock
+  double min_clearance_now{1e9};        // robot's clearance from the map right now (policy input) [m]
+};
+
+// Why a new plan was made (or not).
+enum class PlanEvent { kKeep, kNewPlan, kFailed };
+
+// What the high-level side returns.
+struct HighLevelResult {
+  PlanEvent event{PlanEvent::kKeep};
+  Trajectory trajectory;                    // kNewPlan: the optimised trajectory, start_time on the sim clock
+  std::vector<Eigen::Vector2d> kino_path;   // kNewPlan: the kinodynamic path, sampled (viewer)
+  std::string reason;                       // kNewPlan: the policy's trigger; kFailed: the planner's detail
+  bool fatal{false};                        // kFailed: retrying cannot help (goal inside an obstacle, out of bounds)
+  double search_s{0.0};                     // compute time of the search [s, wall]
+  double optimise_s{0.0};                   // compute time of the optimisation [s, wall]
+  double map_update_s{0.0};                 // compute time of the map update [s, wall]
+  // Map visuals (filled only when the job asked for them; cheap copies for the viewer).
+  std::vector<Eigen::Vector3f> occupied;    // occupied voxel centres [m]
+  float voxel_size{0.1f};                   // [m]
+  std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
+};
+
+// Tracking on narrow terrain (a plank, a ramp, a doorway), app/nav/planner_adapter.cpp. Where the free
+// interval across the trajectory (the planning map's free cells along its normal) is narrower than
+// `width`, the local target is the centre of that interval `look_ahead` metres on from the point of
+// the trajectory nearest the robot, renewed every `retarget_period_s`, its T chosen so that the
+// PT law starts at `speed`, and the controller holds the corridor's heading. On the A1 the feet
+// stand at y = ±0.13 m (thigh planes, A1-FACTS §4), so on a 0.35 m plank the trunk centre must stay
+// within ±0.045 m of the centre line: a 2 s look-ahead target (about 1 m) and the PT law's own
+// heading (which drifts by 0.4 rad while the law's v_y does the work) put a foot over the edge.
+struct NarrowTerrainParams {
+  bool enabled{true};              // use the narrow-terrain rule at all
+  double width{0.6};               // free interval narrower than this is narrow: the 2 × 0.3 m footprint radius [m]
+  double search_half_width{0.5};   // how far along the normal the interval is searched [m]
+  double look_ahead{0.35};         // target distance along the centre line (about the trunk's half length + 0.1) [m]
+  double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
+  double retarget_period_s{0.2};   // a new target this often [s]
+  double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
+                                   // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
+  bool operator==(const NarrowTerrainParams&) const = default;
+};
+
+// The local target and its planned time, chosen from the trajectory by the local-target rule.
+struct NavTarget {
+  bool valid{false};
+  Eigen::Vector2d target_W{0, 0};  // [m]
+  double T{0.0};                   // planned time to reach it, counted from t0 [s]
+  double t0{0.0};                  // sim time the target was set [s]
+  bool final{false};               // the target is the goal itself
+  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
+  // drives r; the law's own omega is replaced (see app/nav/control_adapter.cpp).
+  bool has_heading{false};
+  double heading{0.0};             // [rad]
+  bool operator==(const NavTarget&) const = default;
+};
+
+// The high-level side. Runs on the planning worker thread only (never concurrently with itself).
+class HighLevelPlanner {
+ public:
+  virtual ~HighLevelPlanner() = default;
+  // One planning cycle: integrate the scan into the map, ask the replanning policy, plan if it says so.
+  virtual HighLevelResult cycle(const HighLevelJob& job, bool want_map_visuals) = 0;
+  // Clearance of a point from the true world geometry (for the report, not for planning) [m].
+  // Const and thread-safe.
+  virtual double true_clearance(const Eigen::Vector2d& p_W) const = 0;
+  // The local-target rule: the target and its planned time T from the trajectory at time t,
+  // given the robot pose (x, y, yaw) and the target now active (`current`, maybe invalid);
+  // `new_plan` is true on the first call after a new trajectory was adopted. Returns `current`
+  // unchanged to keep it. Pure, const and thread-safe (it runs on the control thread).
+  virtual NavTarget local_target(const Trajectory& trajectory, double t, const Eigen::Vector3d& pose,
+                                   const NavTarget& current, bool new_plan) const = 0;
+  // For logs ("ptnav", "direct").
+  virtual std::string name() const = 0;
+};
+
+// Diagnostics of one controller step (for the viewer and the checks).
+struct ControlDiag {
+  double r{0.0};          // distance to the local target [m]
+  double delta{0.0};      // bearing of the target from the heading [rad]
+  double t_rel{0.0};      // time since the target was set [s]
+  bool saturated{false};  // the limits scaled the command
+  bool extended{false};   // t >= T: the CLF extension (9) is active
+};
+
+// The local controller on the control thread.
+class LocalController {
+ public:
+  virtual ~LocalController() = default;
+  // A new local target; resets the law's clock to t0.
+  virtual void set_target(const NavTarget& target) = 0;
+  // One step at time t from the planar pose (x, y, yaw); writes the command and diagnostics.
+  virtual VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) = 0;
+  // The PT vector field at a hypothetical pose (viewer arrows), no state change. Returns the
+  // world-frame velocity the law would command there.
+  virtual Eigen::Vector2d field(const Eigen::Vector3d& pose, double t) const = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace ptnav::app

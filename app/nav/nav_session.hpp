@@ -1,0 +1,53 @@
+#pragma once
+// One navigation run put together: scenario, backend, high-level planner, controller, viewer
+// sinks, the navigator, the report and the exit status. `ptnav run`, `ptnav demo`, the
+// integration tests and the benchmark all go through run_navigation().
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/config/app_config.hpp"
+#include "app/nav/navigator.hpp"
+#include "app/rerun/sink_options.hpp"
+
+namespace ptnav::app {
+
+// What to run and how (the options of `ptnav run`).
+struct RunRequest {
+  std::string scenario;               // built-in name or path
+  bool fast{false};                   // --fast
+  bool headless{false};               // --headless: no live viewer page
+  std::uint64_t seed{1};              // --seed
+  std::string map{"sensed"};          // --map exact|sensed
+  std::string controller{"ptc"};      // --controller ptc|clf
+  std::string backend{"sim"};         // --backend sim|kinematic
+  rerun::SinkOptions sinks;           // --rrd FILE|-, --serve [PORT], --realtime, --serve-linger
+  std::string report;                 // --report FILE ("" = none)
+  double timeout_s{300.0};            // --timeout (sim time) [s]
+  // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
+  double planner_fault_after_s{-1.0}; // from this sim time on every planning cycle fails (< 0: never)
+};
+
+// What came out.
+struct RunOutput {
+  RunResult result;
+  nlohmann::json report;
+  int exit_code{0};
+  std::string viewer_url;  // the live page, if served
+};
+
+// Maps an outcome (and the collision count) to the process exit status (ExitCode in cli.hpp).
+int exit_code_for(const RunResult& result);
+
+// Runs it. Without --headless and without any sink option the live page is served on the default
+// port. `on_viewer_ready(url)` is called once the live page serves (before the run starts). When
+// serving, returns after the page has lingered (sinks.linger_s, default until Ctrl-C).
+// Throws LoadError for a bad scenario, std::invalid_argument for a bad option value.
+RunOutput run_navigation(const RunRequest& request, const AppConfig& config,
+                         const std::function<void(const std::string&)>& on_viewer_ready = {},
+                         const std::function<bool()>& stop_flag = {});
+
+}  // namespace ptnav::app

@@ -1,0 +1,128 @@
+#pragma once
+// The navigator: closes the loop of Section III of the paper.
+//
+//   every control tick (default 500 Hz, on the calling thread):
+//     state from the backend -> fault checks (fall, backend fault) -> goal reached? next goal
+//     -> adopt a finished high-level result -> local target and T from the trajectory
+//     -> PT law (or CLF) -> NaN check -> command to the backend -> advance -> metrics, viewer
+//   every planning cycle (default 10 Hz, on a worker thread, app/nav/latest_worker.hpp):
+//     new LiDAR sweeps into the maps -> replanning policy -> kinodynamic A* + MINCO when it says so
+//
+// Timing of the handoff. A job is posted at sim time t with the state at t; its plan starts at
+// t + L (L = planner_latency_s). Real-time mode: the result is adopted at the first tick after
+// it is ready (truly asynchronous; a job is skipped while the previous one still runs, and the
+// skip is counted). --fast mode: the simulation does not advance past t + L until the job's
+// result is in, and adopts it exactly at the first tick >= t + L; so a run is deterministic for
+// a seed regardless of machine speed (the planner's wall time never changes what happens).
+//
+// Faults (each stops the robot — zero command, held — logs the reason once and ends the run):
+// fall -> kRobotFault; backend fault -> kRobotFault; high-level failures on `max_plan_failures`
+// consecutive cycles (or one fatal failure: goal inside an obstacle, outside the map) ->
+// kPlannerFault; a non-finite command -> never sent (zero instead), counted, kControllerFault;
+// sim time beyond the timeout -> kTimeout. Collisions are counted, logged and reported but do
+// not stop the run (the exit status says so at the end).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/backends/backend.hpp"
+#include "app/nav/nav_ports.hpp"
+#include "core/navigation/run_metrics.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ptnav::app {
+
+// Tunables of the navigator loop.
+struct NavigatorParams {
+  double control_rate_hz{500.0};      // control loop rate [Hz]; `ptnav run` takes reactive.control_rate_hz
+  double planning_rate_hz{5.0};       // planning cycles per second (each takes the LiDAR sweeps since the last) [Hz]
+  double planner_latency_s{0.1};      // L: a plan requested at t starts at t + L [s]
+  double goal_tolerance{0.25};        // goal reached when the trunk is this close [m]
+  int max_plan_failures{5};           // consecutive failed planning cycles before a planner fault
+  double arrival_tolerance{0.05};     // local target "arrived" at this distance [m] (the rule's reach radius)
+  double viewer_rate_hz{25.0};        // viewer frames per second of sim time [Hz]
+  double field_grid_half_width{2.0};  // PT vector field arrows: grid half width around the robot [m]
+  int field_grid_n{9};                // … arrows per side
+  bool stop_on_collision{false};      // end the run at the first collision
+  bool operator==(const NavigatorParams&) const = default;
+};
+
+// How a run ended.
+enum class RunOutcome { kAllGoalsReached, kRobotFault, kPlannerFault, kControllerFault, kTimeout, kStopped };
+
+// One goal's result.
+struct GoalResult {
+  Eigen::Vector2d position{0, 0};  // [m]
+  bool reached{false};
+  double time{0.0};                // sim time of arrival since the run started [s] (0 if not reached)
+  double leg_time{0.0};            // since the previous goal [s]
+};
+
+// Everything the report holds.
+struct RunResult {
+  RunOutcome outcome{RunOutcome::kStopped};
+  std::string reason;                      // the fault's reason in words ("" when all goals were reached)
+  std::vector<GoalResult> goals;
+  double sim_time{0.0};                    // [s]
+  double wall_time{0.0};                   // [s]
+  std::int64_t collisions{0};              // robot–obstacle contact events
+  std::int64_t falls{0};
+  double min_clearance{1e9};               // smallest true clearance of the trunk centre seen [m]
+  double path_length{0.0};                 // travelled distance in the plane [m]
+  std::int64_t replans{0};                 // new plans adopted (the first plan of each goal included)
+  std::int64_t plan_failures{0};           // failed planning cycles
+  std::int64_t planning_cycles{0};         // planning cycles run
+  std::int64_t planning_skipped{0};        // real-time mode: cycles skipped because the worker was busy
+  std::int64_t nan_commands{0};            // non-finite commands caught before the backend
+  std::int64_t saturated_ticks{0};         // ticks where the limits scaled the command
+  std::int64_t ticks{0};                   // control ticks
+  std::vector<std::string> events;         // replans and goal events, "t=12.30 s: …"
+  ArrivalTracker arrival;                  // local-target arrival-time error
+  SampleStats planner_total_s;             // wall time per planning cycle that planned [s]
+  SampleStats planner_search_s;            // … of the search [s]
+  SampleStats planner_optimise_s;          // … of the optimisation [s]
+  SampleStats map_update_s;                // wall time of map updates per cycle [s]
+  SampleStats loop_period_s;               // wall period between ticks (real-time mode) [s]
+  SampleStats tick_compute_s;              // wall compute time of one tick [s]
+  std::int64_t loop_misses{0};             // real-time ticks later than 1.5 periods
+  std::vector<Eigen::Vector3d> trajectory; // trunk (x, y, z) every 0.05 s of sim time [m]
+  std::int64_t disturbances{0};            // kicks and drags in the scenario
+  bool recovered{true};                    // no fall and no collision during or after any disturbance
+  bool stop_commanded{false};              // the run ended with the robot commanded to stop (every non-success end)
+  double final_speed{0.0};                 // trunk speed at the very end (after the stop was held 0.5 s) [m/s]
+  double real_time_factor() const { return wall_time > 0 ? sim_time / wall_time : 0.0; }
+};
+
+// What the run options choose.
+struct RunOptions {
+  bool fast{false};           // as fast as the machine allows (deterministic handoff), else real time
+  double timeout_s{300.0};    // sim time limit [s]
+  bool verbose_events{true};  // log events at info level
+};
+
+class NavViewer;  // app/nav/nav_viewer.hpp
+
+// Runs one scenario on one backend. Owns nothing but its own loop state; the parts are passed in.
+class Navigator final {
+ public:
+  Navigator(const Scenario& scenario, const NavigatorParams& params, RobotBackend* backend,
+            std::unique_ptr<HighLevelPlanner> planner, std::unique_ptr<LocalController> controller,
+            NavViewer* viewer /* may be null */);
+  ~Navigator();
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
+
+  // Runs until every goal is reached, a fault, the timeout, or `stop_flag` (if given) turns true.
+  RunResult run(const RunOptions& options, const std::function<bool()>& stop_flag = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Human-readable name of an outcome ("all goals reached", "robot fault", …).
+std::string to_string(RunOutcome outcome);
+
+}  // namespace ptnav::app

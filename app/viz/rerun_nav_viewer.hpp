@@ -1,0 +1,80 @@
+#pragma once
+// NavViewer over the Rerun recording API (app/rerun/): what `ptnav run` shows in the viewer.
+//   world/obstacles, world/terrain, world/goals   the scenario (static)
+//   world/robot (+ /body, /heading, /links/*)     the trunk pose every frame, the legs when the
+//                                                 backend reports link poses
+//   world/robot_path                              the path driven so far
+//   world/map/occupied                            occupied voxels of the sensed map
+//   world/map/terrain_cost/<tile>                 the elevation map's terrain cost h and traversable
+//                                                 mask (app/viz/terrain_layer.hpp), at most 1 Hz, changed tiles only
+//   world/plan/kinodynamic, world/plan/trajectory the A* path; the optimised trajectory coloured by speed
+//   world/plan/local_target                       the PT law's target, labelled with its T
+//   world/field                                   the PT vector field on a grid around the robot
+//   plots/r, plots/delta, plots/cmd/*, plots/speed the time series
+//   log                                           replans, goal events and faults
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/nav/nav_viewer.hpp"
+#include "app/rerun/recording.hpp"
+#include "app/viz/terrain_layer.hpp"
+#include "physics/simulation.hpp"
+
+namespace ptnav::app {
+
+// Supplies the robot's link poses for the viewer (sim backend); may be empty.
+struct LinkPose {
+  std::string name;                 // entity name under world/a1
+  Eigen::Vector3d p_W{0, 0, 0};     // link origin in W [m]
+  Eigen::Quaterniond R_W{Eigen::Quaterniond::Identity()};
+};
+using LinkPoseSource = std::function<std::vector<LinkPose>()>;
+
+// Computes the link poses of the simulated robot (world frame) from its model and link transforms.
+std::vector<LinkPose> link_poses(const physics::Simulation& sim);
+// Logs the link poses as Transform3D at world/a1/<link> (at the stream's current time).
+void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& links);
+
+// Logs the scenario statically: the Z-up world, obstacles (boxes, cylinders, meshes), the terrain
+// as a height field over the bounds, and the goals. Shared by `ptnav run`, `walk` and `plan`.
+void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario);
+// Logs the kinodynamic (front-end) path at world/plan/kinodynamic (nothing if < 2 points).
+void log_kinodynamic_path(rerun::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path);
+// Logs the trajectory at world/plan/trajectory in short segments coloured by speed (blue slow →
+// red at v_max [m/s]); nothing if empty.
+void log_trajectory(rerun::RecordingStream* rec, const Trajectory& trajectory, double v_max);
+
+// Logs the robot's link visuals (boxes, cylinders, spheres, meshes of the URDF) statically at
+// world/a1/<link>, in each link's frame; the per-frame link poses then animate them.
+void log_robot_visuals(rerun::RecordingStream* rec, const physics::RobotModel& model);
+
+class RerunNavViewer final : public NavViewer {
+ public:
+  // `rec` must outlive the viewer. `links` (optional) is called once per frame.
+  RerunNavViewer(rerun::RecordingStream* rec, LinkPoseSource links = {});
+  // The robot is drawn from its links (log_robot_visuals) instead of the trunk box.
+  void set_articulated(bool articulated) { articulated_ = articulated; }
+  void begin(const Scenario& scenario) override;
+  void frame(const NavFrame& frame) override;
+  void plan(double t, const HighLevelResult& result) override;
+  void map(double t, const HighLevelResult& result) override;
+  void event(double t, const std::string& level, const std::string& text) override;
+  void finish() override;
+
+ private:
+  void set_time(double t, std::int64_t step);
+  rerun::RecordingStream* rec_;
+  LinkPoseSource links_;
+  std::vector<rerun::Vec3f> path_;     // robot path so far
+  double last_path_log_t_{-1e9};
+  std::int64_t step_{0};
+  double v_max_{0.5};                  // colour scale of the trajectory [m/s]
+  bool articulated_{false};
+  static constexpr double kTerrainPeriod = 1.0;  // terrain cost layer at most this often [s of sim time]
+  TerrainCostLayer terrain_;
+  double last_terrain_t_{-1e9};
+};
+
+}  // namespace ptnav::app

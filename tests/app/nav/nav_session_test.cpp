@@ -1,0 +1,207 @@
+// Tests app/nav/nav_session.hpp end to end (label integration): `ptnav run` of the five experiments
+// with the sensed map on the simulated A1, headless and --fast; and the fault paths.
+// Each run's wall time is printed (the suite's timing lives in the report, not in assertions).
+#include "app/nav/nav_session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/cli/cli.hpp"
+#include "app/config/scenario_io.hpp"
+#include "tests/test_support.hpp"
+
+namespace ptnav::app {
+namespace {
+
+RunOutput run(const std::string& scenario, const std::string& map = "sensed", const std::string& controller = "ptc",
+              double timeout_s = 300.0, double fault_after = -1.0) {
+  RunRequest r;
+  r.scenario = scenario;
+  r.fast = true;
+  r.headless = true;
+  r.map = map;
+  r.controller = controller;
+  r.timeout_s = timeout_s;
+  r.planner_fault_after_s = fault_after;
+  AppConfig config = load_app_config(default_config_path());
+  RunOutput out = run_navigation(r, config);
+  std::printf("[ run ] %s (%s map, %s): %s, sim %.1f s, wall %.1f s, replans %lld, collisions %lld, falls %lld, "
+              "arrival |e| mean %.3f s max %.3f s\n",
+              scenario.c_str(), map.c_str(), controller.c_str(), to_string(out.result.outcome).c_str(),
+              out.result.sim_time, out.result.wall_time, static_cast<long long>(out.result.replans),
+              static_cast<long long>(out.result.collisions), static_cast<long long>(out.result.falls),
+              out.result.arrival.abs_error.mean(),
+              out.result.arrival.abs_error.count ? out.result.arrival.abs_error.max : 0.0);
+  for (const std::string& e : out.result.events) std::printf("        %s\n", e.c_str());
+  return out;
+}
+
+// A successful run may pass through transient planning failures (a kick pushes the robot into an
+// obstacle's safety zone, a sweep reveals a wall across the plan): they are warnings in the log,
+// and the run must still end with every goal reached. Each end-to-end test therefore allows
+// warnings (AllowLogWarnings) and asserts the outcome instead.
+void expect_success(const RunOutput& out) {
+  EXPECT_EQ(out.result.outcome, RunOutcome::kAllGoalsReached) << out.result.reason;
+  for (std::size_t i = 0; i < out.result.goals.size(); ++i) EXPECT_TRUE(out.result.goals[i].reached) << "goal " << i + 1;
+  EXPECT_EQ(out.result.collisions, 0);
+  EXPECT_EQ(out.result.falls, 0);
+  EXPECT_EQ(out.result.nan_commands, 0);
+  EXPECT_EQ(out.exit_code, kExitOk);
+  EXPECT_GT(out.result.arrival.arrived, 0);  // local targets were reached, so the error is measured
+}
+
+// Writes a variant of a built-in scenario to a temp file and returns its path.
+std::string variant(const std::string& base, const std::function<void(Scenario*)>& edit, const std::string& name) {
+  Scenario s = load_scenario(resolve_scenario_path(base));
+  edit(&s);
+  s.name = name;
+  const std::string path = (std::filesystem::temp_directory_path() / ("ptnav_" + name + ".yaml")).string();
+  save_scenario(s, path);
+  return path;
+}
+
+TEST(NavSession, Indoor) {
+  testing::AllowLogWarnings allow;
+  expect_success(run("indoor"));
+}
+
+TEST(NavSession, DisturbancesRecovered) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("disturbances");
+  expect_success(out);
+  EXPECT_EQ(out.result.disturbances, 5);
+  EXPECT_TRUE(out.result.recovered);
+}
+
+// On the plank: inside its footprint (x in [-1.5, 1.5], |y| <= 0.175) with the trunk raised by it.
+bool on_plank(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && std::abs(p.y()) < 0.25 && p.z() > 0.45; }
+// Through the detour: in the wall's x range, south of its opening's edge (y < -3.8).
+bool on_detour(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && p.y() < -3.8; }
+// How many of the run's trajectory samples satisfy `where`.
+int samples_where(const RunOutput& out, bool (*where)(const Eigen::Vector3d&)) {
+  int n = 0;
+  for (const auto& p : out.result.trajectory) n += where(p) ? 1 : 0;
+  return n;
+}
+
+// Sensed map: every feasible path crosses the 0.35 m plank. Needs the live traversability rules of
+// core/mapping (unseen cells make no steps, neighbour-difference steps, shadow edges near the robot)
+// and the narrow-terrain target rule with heading hold (app/nav/planner_adapter.cpp).
+TEST(NavSession, BridgeCrossesThePlank) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("bridge");
+  expect_success(out);
+  EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
+}
+
+// The crossing must not depend on how the robot meets the ramp: start poses that reach it straight,
+// diagonally near its low end, and from either side of the hall (the last three used to fall at the
+// ramp top or the plank end).
+TEST(NavSession, BridgeCrossesFromSeveralStarts) {
+  testing::AllowLogWarnings allow;
+  const std::vector<Eigen::Vector3d> starts = {
+      {-7.0, 0.0, 0.3}, {-5.0, -4.0, 0.3}, {-6.0, -2.0, 0.3}, {-6.0, 2.0, 0.3}, {-6.5, 3.5, 0.3}};
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Eigen::Vector3d st = starts[i];
+    SCOPED_TRACE("start (" + std::to_string(st.x()) + ", " + std::to_string(st.y()) + ", " + std::to_string(st.z()) + ")");
+    const std::string path = variant("bridge", [&](Scenario* s) { s->robot.start = st; }, "bridge-start-" + std::to_string(i));
+    const RunOutput out = run(path);
+    expect_success(out);
+    EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
+  }
+}
+
+TEST(NavSession, BridgeDetourGoesAround) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("bridge-detour");
+  expect_success(out);
+  EXPECT_EQ(samples_where(out, on_plank), 0) << "the robot climbed the bridge though a cheaper way around exists";
+  EXPECT_GT(samples_where(out, on_detour), 5);
+}
+
+TEST(NavSession, Grassland) {
+  testing::AllowLogWarnings allow;
+  expect_success(run("grassland"));
+}
+
+// --- faults: the robot is stopped, the reason is given, the exit status is distinct ---
+
+void expect_stopped(const RunOutput& out) {
+  EXPECT_TRUE(out.result.stop_commanded);
+  EXPECT_TRUE(out.report["stop_commanded"].get<bool>());
+  EXPECT_FALSE(out.result.reason.empty());
+  EXPECT_FALSE(out.report["reason"].get<std::string>().empty());
+  EXPECT_EQ(out.report["exit_code"].get<int>(), out.exit_code);
+}
+
+TEST(NavSessionFaults, GoalInsideAnObstacle) {
+  testing::AllowLogWarnings allow;
+  const std::string path = variant("indoor", [](Scenario* s) { s->goals = {Goal{{0.5, -6.5}, std::nullopt}}; },
+                                   "goal-in-obstacle");
+  const RunOutput out = run(path, "exact", "ptc", 60.0);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
+  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  EXPECT_FALSE(out.result.goals[0].reached);
+  expect_stopped(out);
+}
+
+TEST(NavSessionFaults, GoalUnreachableMidRun) {
+  testing::AllowLogWarnings allow;
+  // Goal 1 is fine; goal 2 sits in a closed pen of walls: known only once goal 1 is reached.
+  const std::string path = variant(
+      "indoor",
+      [](Scenario* s) {
+        s->goals = {Goal{{-4.0, -8.0}, std::nullopt}, Goal{{-6.0, 6.0}, std::nullopt}};
+        for (const auto& [c, sz] : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+                 {{-6.0, 7.2, 0.5}, {2.6, 0.2, 1.0}}, {{-6.0, 4.8, 0.5}, {2.6, 0.2, 1.0}},
+                 {{-7.2, 6.0, 0.5}, {0.2, 2.6, 1.0}}, {{-4.8, 6.0, 0.5}, {0.2, 2.6, 1.0}}}) {
+          BoxObstacle b;
+          b.center = c;
+          b.size = sz;
+          s->obstacles.emplace_back(b);
+        }
+      },
+      "goal-unreachable");
+  const RunOutput out = run(path, "exact", "ptc", 120.0);
+  EXPECT_TRUE(out.result.goals[0].reached);
+  EXPECT_FALSE(out.result.goals[1].reached);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
+  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  expect_stopped(out);
+}
+
+TEST(NavSessionFaults, PlannerFailingRepeatedly) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("indoor", "exact", "ptc", 60.0, /*fault_after=*/3.0);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
+  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  EXPECT_GE(out.result.plan_failures, 5);
+  EXPECT_NE(out.result.reason.find("in a row"), std::string::npos) << out.result.reason;
+  expect_stopped(out);
+}
+
+TEST(NavSessionFaults, AFall) {
+  testing::AllowLogWarnings allow;
+  const std::string path = variant(
+      "indoor",
+      [](Scenario* s) {
+        s->disturbances = {Kick{3.0, {0.0, 0.0, 0.0}}};
+        std::get<Kick>(s->disturbances[0]).impulse = {0.0, 120.0, 40.0};  // 10 m/s sideways and up: no A1 survives
+      },
+      "fall");
+  const RunOutput out = run(path, "exact", "ptc", 60.0);
+  EXPECT_EQ(out.result.falls, 1);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kRobotFault);
+  EXPECT_EQ(out.exit_code, kExitRobotFault);
+  EXPECT_NE(out.result.reason.find("fell"), std::string::npos) << out.result.reason;
+  expect_stopped(out);
+}
+
+}  // namespace
+}  // namespace ptnav::app
