@@ -23,7 +23,15 @@ if(PTNAV_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- dependencies (../shared/DEPENDENCIES.md) ----
+# ---- dependencies: Debian packages (app/setup.sh PKGS) ----
+# Known quirks of these packages on Debian, each seen here:
+# - OMPL's config gives variables only (package `ompl`, lower case) and names Boost's
+#   serialization/filesystem/system .so files that libompl-dev does not pull in (libboost-*-dev do).
+# - Bullet: plain find_package(Bullet) runs CMake's FindBullet (absolute paths, the single-precision
+#   build: no BT_USE_DOUBLE_PRECISION); Bullet's own CONFIG mode gives relative paths that fail.
+# - assimp's config says 5.2.4, so ask for 5.2; find_package(civetweb) needs the civetweb binary package.
+# - Every dependency is included as SYSTEM (imported targets are; OMPL, Bullet and OctoMap are wrapped
+#   below): with plain -I, Bullet, OMPL and Eigen raise warnings under our warning set.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(ompl REQUIRED)
@@ -45,7 +53,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 
-# OMPL and Bullet give variables only: wrap them as SYSTEM interface targets (gotcha 11).
+# OMPL and Bullet give variables only: wrap them as SYSTEM interface targets (no warnings from their headers).
 add_library(ptnav_ompl INTERFACE)
 target_include_directories(ptnav_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ptnav_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)

@@ -9,7 +9,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 mode="${1:-demo}"; shift || true
 
-# The Debian package set of ../shared/DEPENDENCIES.md that ptnav uses, plus the browser and plotting tools.
+# The Debian packages ptnav builds and runs with, plus the browser and plotting tools.
 PKGS=(build-essential cmake ninja-build pkg-config libeigen3-dev liboctomap-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libbullet-dev libbullet-extras-dev
   libassimp-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libprotobuf-dev protobuf-compiler

@@ -1,18 +1,18 @@
 #pragma once
 // Tunables of the simulated A1: physics engine, trot controller, command limits, LiDAR and the
 // state-noise model. Plain values (STYLE.md §6); app/config/app_config.hpp lists them for YAML and --set.
-// Sources of defaults are cited per field; "A1-FACTS" is ../shared/a1/A1-FACTS.md.
+// Sources of defaults are cited per field (the A1 model's own sources: assets/a1/README.md).
 #include <string>
 
 namespace ptnav::physics {
 
 // The Bullet world.
 struct PhysicsParams {
-  double step_s{0.001};          // fixed physics step [s]; 1 kHz like motion_imitation (A1-FACTS §3)
+  double step_s{0.001};          // fixed physics step [s]; 1 kHz like motion_imitation
   int solver_iterations{10};     // sequential-impulse iterations per step (motion_imitation uses 30; 10 suffice here)
   double friction{0.8};          // Coulomb friction of ground, terrain and obstacles; robot links are 1.0 and
                                  // Bullet multiplies the two, so this is the effective foot friction
-                                 // (MuJoCo Menagerie foot friction 0.8, A1-FACTS §3)
+                                 // (MuJoCo Menagerie foot friction 0.8)
   double restitution{0.0};       // coefficient of restitution of the world (robot links are 1.0, product)
   double gravity{9.81};          // [m/s^2], along -z
   double fallen_tilt_rad{0.8};   // `fallen` when |roll| or |pitch| exceeds this [rad] (or the trunk touches ground)
@@ -22,7 +22,7 @@ struct PhysicsParams {
 // Body-frame command limits. Commands beyond them are clamped and counted (issue 4).
 // Inside the envelope measured on flat ground (physics/NOTES.md: forward tracked to 3 m/s, sideways
 // to 0.7 m/s, yaw to 3 rad/s) with margin; Go1's documented trot range is vx -1.1..1.5, vy +-1.0,
-// yaw +-4 (A1-FACTS §1.9), and the A1 spec sheet says up to 3.3 m/s (§2.4).
+// yaw +-4, and the A1 spec sheet says up to 3.3 m/s.
 struct CommandLimits {
   double vx_max{1.5};         // |v_x| [m/s]
   double vy_max{0.5};         // |v_y| [m/s]
@@ -35,7 +35,7 @@ struct CommandLimits {
 // The trot and its stance (force) and swing (Cartesian PD) controllers.
 struct GaitParams {
   double body_height{0.30};    // trunk origin above the ground under the feet [m] (legged_control and
-                               // fast_and_efficient use 0.3, A1-FACTS §2.3)
+                               // fast_and_efficient use 0.3)
   double stand_up_speed{0.15}; // rate at which the height reference rises to body_height when standing up [m/s]
   double period_s{0.36};       // trot period [s] (unitree_guide 0.45, fast_and_efficient 0.5)
   double duty{0.5};            // stance fraction of the period (unitree_guide, fast_and_efficient 0.5)
@@ -50,8 +50,8 @@ struct GaitParams {
   double kd_rot{35.0};         // [1/s]
   double kp_swing{500.0};      // swing foot Cartesian stiffness [N/m] (unitree_guide 400)
   double kd_swing{12.0};       // swing foot damping [N s/m] (unitree_guide 10)
-  double torque_max{33.5};     // motor torque limit [N m] (A1-FACTS §2.1)
-  double joint_speed_max{21.0};// motor speed limit [rad/s]: no torque further along beyond it (A1-FACTS §2.1)
+  double torque_max{33.5};     // motor torque limit [N m] (unitree_ros, assets/a1/README.md)
+  double joint_speed_max{21.0};// motor speed limit [rad/s]: no torque further along beyond it (unitree_ros, assets/a1/README.md)
   bool operator==(const GaitParams&) const = default;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The robot backend: what the navigator reads from a robot and sends to it. The simulated A1
 // (app/backends/sim/sim_backend.hpp, over physics/) and the ideal kinematic robot (app/backends/kinematic/kinematic_backend.hpp)
-// implement it today; a live A1 over the UDP high-level protocol (A1-FACTS §1) can implement it
+// implement it today; a live A1 over the UDP high-level protocol (Unitree's high-level UDP protocol) can implement it
 // later without touching the navigator.
 //
 // Frames: W is the world frame (x forward, y left, z up), B the trunk (x forward, y left, z up).

@@ -1,5 +1,5 @@
 #pragma once
-// The Rerun archetypes ptnav logs (../shared/rerun/RRD-FORMAT.md §7.2), as value structs in the
+// The Rerun archetypes ptnav logs (app/rerun/README.md §7.2), as value structs in the
 // spirit of Rerun's C++ SDK: `Points3D(positions).with_radii({0.05f}).with_colors({c})`.
 // Empty optional fields are not logged; a one-element radii/colors list applies to every instance.
 // Each archetype's `as_components()` gives the component batches of one log call (one row).

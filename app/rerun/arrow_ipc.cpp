@@ -244,7 +244,7 @@ void write_ipc_stream(const ArrowRecordBatch& batch, std::vector<std::uint8_t>* 
   // 1. Schema message.
   {
     Builder fbb(1024);
-    fbb.ForceDefaults(true);  // Duration.unit etc. must be explicit (RRD-FORMAT.md §11.3)
+    fbb.ForceDefaults(true);  // Duration.unit etc. must be explicit (README.md §11.3)
     std::vector<flatbuffers::Offset<void>> fields;
     fields.reserve(batch.fields.size());
     for (const ArrowField& f : batch.fields) fields.push_back(write_field(&fbb, f));

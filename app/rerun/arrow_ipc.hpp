@@ -1,6 +1,6 @@
 #pragma once
 // A minimal Arrow IPC *stream* writer (Schema + one RecordBatch + EOS), enough for Rerun chunks
-// (../shared/rerun/RRD-FORMAT.md §5). Written by us because Debian has no libarrow; the flatbuffer
+// (app/rerun/README.md §5). Written by us because Debian has no libarrow; the flatbuffer
 // metadata is built with Debian's flatbuffers builder so that it is verifier-clean.
 #include <cstdint>
 #include <span>

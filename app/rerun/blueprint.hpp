@@ -1,5 +1,5 @@
 #pragma once
-// ptnav's default viewer layout as a Rerun blueprint (../shared/rerun/RRD-FORMAT.md §9): the 3D
+// ptnav's default viewer layout as a Rerun blueprint (app/rerun/README.md §9): the 3D
 // world view (/world) on the left; on the right three time-series views (/plots/r,
 // /plots/delta, /plots/cmd) above a text log (/log) / about (/about) tab pair.
 #include <array>

@@ -117,7 +117,7 @@ ArrowRecordBatch ChunkBuilder::take(const Tuid& chunk_id) {
   rb.schema_metadata = {{"rerun:entity_path", entity_path_},
                         {"rerun:id", chunk_id_string(chunk_id)},
                         {"sorbet:version", "0.1.3"}};
-  // Row ids: FixedSizeBinary(16), big-endian time_ns then inc (RRD-FORMAT.md §6.2).
+  // Row ids: FixedSizeBinary(16), big-endian time_ns then inc (README.md §6.2).
   {
     ArrowField f{"rerun.controls.RowId", false, ArrowType{ArrowKind::kFixedSizeBinary, 16, {}},
                  {{"ARROW:extension:metadata", R"({"namespace":"row"})"},
@@ -134,7 +134,7 @@ ArrowRecordBatch ChunkBuilder::take(const Tuid& chunk_id) {
     rb.fields.push_back(std::move(f));
     rb.columns.push_back(std::move(a));
   }
-  // Index columns (RRD-FORMAT.md §6.3).
+  // Index columns (README.md §6.3).
   for (std::size_t t = 0; t < timelines_.size(); ++t) {
     const Timeline& tl = timelines_[t];
     ArrowField f{tl.name, true,
@@ -149,7 +149,7 @@ ArrowRecordBatch ChunkBuilder::take(const Tuid& chunk_id) {
     rb.fields.push_back(std::move(f));
     rb.columns.push_back(std::move(a));
   }
-  // Component columns: List<inner>, outer child "item" nullable (RRD-FORMAT.md §6.4).
+  // Component columns: List<inner>, outer child "item" nullable (README.md §6.4).
   for (Column& c : columns_) {
     ArrowField inner{"item", true, *c.type, {}};
     ArrowField f{c.descriptor->component, true, ArrowType{ArrowKind::kList, 0, {std::move(inner)}},

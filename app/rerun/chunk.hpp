@@ -1,5 +1,5 @@
 #pragma once
-// Rerun chunks ("sorbet" 0.1.3, ../shared/rerun/RRD-FORMAT.md §6): rows of component data for one
+// Rerun chunks ("sorbet" 0.1.3, app/rerun/README.md §6): rows of component data for one
 // entity, turned into one Arrow record batch (row-id column, index columns, component columns).
 #include <cstdint>
 #include <string>
@@ -45,7 +45,7 @@ struct Timeline {
   bool operator==(const Timeline&) const = default;
 };
 
-// Identifies a component column: its three metadata names (all needed, RRD-FORMAT.md §6.4).
+// Identifies a component column: its three metadata names (all needed, README.md §6.4).
 struct ComponentDescriptor {
   std::string archetype;       // e.g. rerun.archetypes.Points3D
   std::string component;       // column name, e.g. Points3D:positions

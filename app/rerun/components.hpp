@@ -1,5 +1,5 @@
 #pragma once
-// Rerun component datatypes as Arrow types (../shared/rerun/RRD-FORMAT.md §7.1) and builders
+// Rerun component datatypes as Arrow types (app/rerun/README.md §7.1) and builders
 // that turn C++ values into ComponentBatches. Every nested field is named "item" and is not
 // nullable: the viewer compares types exactly (§6.5).
 #include <array>

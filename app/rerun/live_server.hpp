@@ -2,7 +2,7 @@
 // The live viewer page: a local web server (civetweb) that serves assets/web/ (our page with
 // @rerun-io/web-viewer 0.33.0) and the recording at /recording.rrd, either a file (`ptnav view`)
 // or the live stream of a running command (a growing HTTP response with chunked transfer that the
-// page opens with follow_if_http, RRD-FORMAT.md §8.2).
+// page opens with follow_if_http, README.md §8.2).
 //
 // Late joiners get the stream header, store info, blueprint and all static chunks, then the
 // most recent temporal chunks (bounded by history_bytes). Each page has a bounded queue: when a

@@ -13,7 +13,7 @@ namespace {
 void set_store_id(const StoreId& s, ptnav::rrd::StoreId* out) {
   out->set_kind(s.kind == StoreKind::kBlueprint ? ptnav::rrd::STORE_KIND_BLUEPRINT : ptnav::rrd::STORE_KIND_RECORDING);
   out->set_recording_id(s.recording_id);
-  out->mutable_application_id()->set_id(s.application_id);  // always (RRD-FORMAT.md §4.1)
+  out->mutable_application_id()->set_id(s.application_id);  // always (README.md §4.1)
 }
 
 void set_tuid(const Tuid& t, ptnav::rrd::Tuid* out) {
@@ -70,7 +70,7 @@ EncodedMessage encode_arrow_msg(const StoreId& store, const Tuid& chunk_id, bool
   std::string compressed;
   std::span<const std::uint8_t> payload = ipc;
   if (lz4) {
-    // One raw LZ4 block, no frame (RRD-FORMAT.md §4.3).
+    // One raw LZ4 block, no frame (README.md §4.3).
     const int bound = LZ4_compressBound(static_cast<int>(ipc.size()));
     compressed.resize(static_cast<std::size_t>(bound));
     const int n = LZ4_compress_default(reinterpret_cast<const char*>(ipc.data()), compressed.data(),

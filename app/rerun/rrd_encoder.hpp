@@ -1,5 +1,5 @@
 #pragma once
-// The .rrd stream layer (../shared/rerun/RRD-FORMAT.md §1–§4): 12-byte stream header, 16-byte
+// The .rrd stream layer (app/rerun/README.md §1–§4): 12-byte stream header, 16-byte
 // message headers, the protobuf payloads (our own rrd.proto, Debian's libprotobuf), optional LZ4
 // of the Arrow IPC payload, and the end marker + StreamFooter for files.
 #include <array>

@@ -2,8 +2,8 @@
 #include <string_view>
 // Tunables of the reactive planner (Section III-B of the paper). Defaults are the paper's
 // (Section IV-A: T = 4 s, k_r = k_delta = 0.01, alpha = m = k_r1 = k_r2 = k_delta1 = k_delta2 = 1).
-// Velocity limits are the A1's (../shared/a1/A1-FACTS.md §1.7, §2.4): Unitree's reference
-// controller uses vx ±0.4, vy ±0.3, yaw ±0.5; the body reaches far more (spec: up to 3.3 m/s), and
+// Velocity limits are the A1's: Unitree's reference controller (unitree_legged_sdk examples) uses
+// vx ±0.4, vy ±0.3, yaw ±0.5; the body reaches far more (spec sheet: up to 3.3 m/s), and
 // our simulated trot tracks 1.0 m/s forward, 0.4 m/s sideways and 1.0 rad/s, which we adopt.
 
 namespace ptnav {

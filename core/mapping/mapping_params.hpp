@@ -6,7 +6,7 @@ struct MappingParams {
   double resolution{0.1};          // cell / voxel edge [m] (Fast-Planner and EGO-Planner use 0.1)
   double robot_radius{0.3};        // A1 footprint: circumscribed radius of the 0.5 x 0.3 m body+legs [m]
   double safety_margin{0.1};       // extra clearance the planner must keep, d_c [m]
-  // Terrain layers, ANYbotics traversability_estimation style (../shared/research/planning-anchors.md §6).
+  // Terrain layers, ANYbotics traversability_estimation style.
   double slope_critical{0.785398};  // slope at which the slope score reaches 0: pi/4 rad (code default)
   double step_critical{0.12};       // step at which the step score reaches 0 (yaml: 0.12 m); also the
                                     // height above the local ground from which something is an obstacle [m]

@@ -3,7 +3,7 @@
 // two-loop recursion) with the Lewis–Overton weak-Wolfe bisection line search (Lewis & Overton,
 // "Nonsmooth optimization via quasi-Newton methods", Math. Prog. 141, 2013) and the Li–Fukushima
 // cautious update. Defaults follow LBFGS-Lite's lbfgs.hpp as recorded in
-// shared/research/planning-anchors.md §2 (facts only; the code is ours).
+// the published LBFGS-Lite defaults (facts only; the code is ours).
 #include <functional>
 
 #include <Eigen/Core>

@@ -12,8 +12,9 @@
 //    within goal_radius. Objective: positional path length (OMPL has no minimum-time objective
 //    for control planners). The trajectory ends inside the goal disc, not necessarily at rest.
 // All three are anytime: they run until `should_stop` returns true and return their best solution.
-// Gotchas (../shared/DEPENDENCIES.md 1–4): solve() is called through SimpleSetup; none of these
-// planners uses the buggy default 2-D projection; SST leaks states under LSan (suppressed in
+// OMPL 1.5.2 as Debian ships it: solve() is called through SimpleSetup (a concrete planner's
+// solve(PlannerTerminationCondition) hides solve(double)); none of these planners uses the default
+// projection of a 1–2-D RealVectorStateSpace, which aborts in 1.5.2 (fixed upstream in 1.6.0); SST leaks states under LSan (suppressed in
 // tests/lsan.supp). OMPL's console output goes through ompl::msg (set its level in app).
 // Reproducibility: every OMPL RNG instance (planner, state / control samplers, the informed
 // sampler, the path simplifier, GNAT's pivots) takes its seed from one global seed generator when

@@ -63,7 +63,7 @@ namespace ptnav {
 // Tunables of optimize_trajectory(). Sources: GCOPTER global_planning.yaml and gcopter.hpp
 // (WeightT 20, ChiVec 1e4, IntegralIntervs 16, SmoothingEps 1e-2, RelCostTol 1e-5, past 3),
 // EGO-Planner advanced_param.xml (dist0 0.5 m, max_iter 200, mem 16, 3 restarts with x2) as
-// recorded in shared/research/planning-anchors.md §2–3, and PlanningLimits (planning_limits.hpp)
+// from LBFGS-Lite and GCOPTER's published defaults, and PlanningLimits (planning_limits.hpp)
 // for v/a/j; piece length, N_t and the stall test were measured here (see above). The caller
 // should copy its PlanningLimits into max_vel/max_acc/max_jerk.
 struct TrajectoryOptimizerParams {

@@ -34,7 +34,7 @@ TEST(LegKinematics, ReadsTheA1Geometry) {
 TEST(LegKinematics, UnitreeStandPosePutsTheFoot318mmBelowTheHip) {
   const LegGeometry g = a1_leg_geometry(a1());
   const Eigen::Vector3d p = foot_position(g, 1, Eigen::Vector3d(0.0, 0.67, -1.3)) - g.hip[1];
-  EXPECT_NEAR(p.z(), -0.318, 1e-3);  // A1-FACTS §2.3
+  EXPECT_NEAR(p.z(), -0.318, 1e-3);  // Unitree stand: feet 0.318 m below the hips (assets/a1/README.md)
   EXPECT_NEAR(p.y(), 0.0838, 1e-9);
 }
 

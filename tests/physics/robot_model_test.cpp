@@ -21,7 +21,7 @@ TEST(RobotModel, TheA1HasTwelveRevoluteJointsWithItsPublishedLimits) {
     EXPECT_EQ(j.velocity, 21.0) << j.name;
   }
   EXPECT_EQ(revolute, 12);
-  EXPECT_NEAR(m.total_mass(), 12.776, 1e-9);  // parameter set A (A1-FACTS §2.2 rounds it to 12.78)
+  EXPECT_NEAR(m.total_mass(), 12.776, 1e-9);  // parameter set A (assets/a1/README.md)
   const RobotJoint& calf = m.joints[static_cast<std::size_t>(m.find_joint("RL_calf_joint"))];
   EXPECT_NEAR(calf.lower, -2.696534, 1e-9);
   EXPECT_NEAR(calf.upper, -0.916298, 1e-9);

@@ -1,7 +1,10 @@
 // What the real-viewer scripts share (viewer_test.cjs, run_viewer_test.cjs, nav_screenshot.cjs):
 // the repository root and its npm packages (assets/web), command-line options, a timed log, the
 // ptnav child processes (spawned, awaited, or serving a viewer page), and Debian's chromium with
-// the SwiftShader WebGL recipe of ../shared/rerun/RRD-FORMAT.md §12.
+// a SwiftShader WebGL recipe: headless chromium through playwright-core's launchPersistentContext
+// (a fresh temporary profile; --user-data-dir cannot be passed to launch()), render_backend "webgl"
+// (WebGPU finds no adapter without a GPU), --use-angle=swiftshader --enable-unsafe-swiftshader, and
+// console.debug silenced before the page loads (the viewer's debug log halves its load speed).
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Takes the README's picture: a `ptnav run` recording opened in our viewer page (Rerun 0.33 web
 // viewer) in Debian's chromium (playwright-core, WebGL through SwiftShader, the recipe of
-// viewer_test.cjs and RRD-FORMAT.md §12), saved as a PNG.
+// viewer_test.cjs and tests/web/browser_support.cjs), saved as a PNG.
 //   node tests/web/nav_screenshot.cjs --rrd run.rrd --out assets/readme/indoor-run.png [--wait 25]
 //        [--panels expanded|collapsed] [--width 1280] [--height 720] [--zoom 0]
 // It waits until the viewer has ingested the whole recording (the sim_time range stops growing),

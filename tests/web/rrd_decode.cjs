@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Independent decode of a .rrd file for the test suite: the framing and protobuf are read here
-// (a few lines, from RRD-FORMAT.md), every chunk's Arrow IPC payload is parsed by the npm
+// (a few lines, from app/rerun/README.md), every chunk's Arrow IPC payload is parsed by the npm
 // `apache-arrow` package (a library we did not write). Prints one JSON document on stdout:
 //   { header, messages: [{kind, store, compression, chunk: {entity_path, chunk_id, num_rows,
 //     fields: [{name, type, nullable, metadata, children}], columns: {name: [values per row]}}}],
@@ -56,7 +56,7 @@ function tuid(buf) {
   return { time_ns: (one(m, 1) ?? null)?.toString(16), inc: (one(m, 2) ?? null)?.toString(16) };
 }
 
-// --- LZ4 raw block decoder (the format is tiny; RRD-FORMAT.md §4.3) ---
+// --- LZ4 raw block decoder (the format is tiny; app/rerun/README.md §4.3) ---
 function lz4Block(src, size) {
   const dst = Buffer.alloc(size);
   let s = 0, d = 0;

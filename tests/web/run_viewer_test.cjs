@@ -2,7 +2,7 @@
 // Real-viewer test of a `ptnav run` recording (issue 6 item 5): `ptnav run indoor --headless --fast
 // --rrd F --timeout 10` is opened by URL (`ptnav view F`) in our page (Rerun 0.33 web viewer,
 // assets/web) in Debian's chromium driven by playwright-core, WebGL through SwiftShader (the
-// recipe of viewer_test.cjs and RRD-FORMAT.md §12). Asserts:
+// recipe of viewer_test.cjs and tests/web/browser_support.cjs). Asserts:
 //   - recording_open (version 0.33.0, application ptnav) and no error in the viewer console;
 //   - the whole run is ingested (the sim_time range reaches the run's end);
 //   - the 3D view is not blank (many distinct colours) and, with a checked-in golden PNG, looks

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Real-viewer test: a ptnav recording opened in the Rerun 0.33 web viewer (our page,
 // assets/web) in Debian's chromium driven by playwright-core, WebGL through SwiftShader
-// (RRD-FORMAT.md §12). Asserts: the viewer's recording_open event, no error in the console, and
+// (tests/web/browser_support.cjs). Asserts: the viewer's recording_open event, no error in the console, and
 // that clicking the 3D view where a known logged object is drawn selects that object's entity.
 //
 //   node tests/web/viewer_test.cjs --ptnav build/release/app/ptnav --mode file|live

@@ -1,6 +1,6 @@
 // Tests app/rerun/chunk.hpp and app/rerun/arrow_ipc.hpp: the Arrow IPC layout of chunks
 // (alignment, buffer offsets, validity bitmaps, nested names and nullability), checked against
-// the spec's known-good vector (testdata/minimal.rrd = RRD-FORMAT.md Appendix A).
+// the spec's known-good vector (testdata/minimal.rrd, see testdata/README.md).
 #include "app/rerun/chunk.hpp"
 
 #include <gtest/gtest.h>

@@ -128,7 +128,7 @@ TEST(Recording, EveryArchetypeDecodesIndependentlyWithTheLoggedValues) {
   EXPECT_GE(bp_chunks, 10);
   EXPECT_TRUE(activated);
 
-  // Types exactly as the spec requires (RRD-FORMAT.md §7.1), values as logged.
+  // Types exactly as the spec requires (app/rerun/README.md §7.1), values as logged.
   const auto robot = testing::rrd::chunks_of(doc, "/world/robot");
   ASSERT_EQ(robot.size(), 1u);
   EXPECT_EQ(robot[0]["num_rows"], 3);

@@ -28,7 +28,7 @@ TEST(RrdEncoder, StreamHeaderIsRrf2Version0330Protobuf) {
 }
 
 TEST(RrdEncoder, SetStoreInfoMatchesTheSpecBytes) {
-  // RRD-FORMAT.md Appendix A: message header + the 49-byte SetStoreInfo payload.
+  // testdata/minimal.rrd: message header + the 49-byte SetStoreInfo payload.
   const EncodedMessage m = encode_set_store_info(kRec, Tuid{0x18F0000000000000ull, 0x11});
   EXPECT_EQ(m.bytes, hex("01 00 00 00 00 00 00 00 31 00 00 00 00 00 00 00"
                          "0a 12 09 00 00 00 00 00 00 f0 18 11 11 00 00 00"

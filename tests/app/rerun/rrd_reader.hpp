@@ -1,7 +1,7 @@
 #pragma once
 // Test-side reader of .rrd streams: framing, protobuf (via our rrd.proto) and the Arrow IPC
 // flatbuffers read slot by slot with flatbuffers' generic Table API, so the tests can check the
-// layout the spec requires (RRD-FORMAT.md §1–§6).
+// layout the spec requires (app/rerun/README.md §1–§6).
 #include <cstdint>
 #include <cstring>
 #include <fstream>
