@@ -15,6 +15,7 @@ target_sources(ptnav_core PRIVATE
   mapping/occupancy_map.cpp
   mapping/elevation_map.cpp
   mapping/grid_planning_map.cpp
+  mapping/terrain_snapshot.cpp
   planning/obvp.cpp
   planning/kinodynamic_astar.cpp
   planning/ompl_planners.cpp

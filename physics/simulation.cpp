@@ -186,25 +186,10 @@ struct Simulation::Impl {
     return btTransform(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)), bt(p));
   }
 
+  // The mesh file named by `field`, through the caller's resolver (app/config/asset_paths.hpp);
+  // without one the name is used as given (load_mesh reports a missing file).
   std::string resolve_mesh(const std::string& file, const std::string& field) const {
-    namespace fs = std::filesystem;
-    std::vector<fs::path> tried;
-    const fs::path p(file);
-    if (p.is_absolute()) {
-      tried.push_back(p);
-    } else {
-      if (!paths.scenario_file.empty()) tried.push_back(fs::path(paths.scenario_file).parent_path() / p);
-      if (!paths.source_root.empty()) tried.push_back(fs::path(paths.source_root) / p);
-      tried.push_back(p);
-    }
-    std::string looked;
-    for (const fs::path& t : tried) {
-      std::error_code ec;
-      if (fs::is_regular_file(t, ec)) return t.lexically_normal().string();
-      looked += (looked.empty() ? "" : ", ") + t.lexically_normal().string();
-    }
-    throw InputError(paths.scenario_file.empty() ? std::string("<scenario>") : paths.scenario_file, field,
-                     "no such mesh file '" + file + "' (looked in " + looked + ")");
+    return paths.resolve_mesh ? paths.resolve_mesh(file, field) : file;
   }
 
   void build_world() {

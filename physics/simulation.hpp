@@ -12,6 +12,7 @@
 // Frames: W world (z up), B trunk link frame (x forward, y left). Units SI, angles in radians.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,8 +31,11 @@ namespace ptnav::physics {
 // Where the simulation finds its files.
 struct SimPaths {
   std::string urdf_file;      // the robot (e.g. <source>/assets/a1/a1.urdf)
-  std::string source_root;    // mesh paths in the scenario resolve here ...
-  std::string scenario_file;  // ... or next to this file (also named in errors); may be empty
+  std::string scenario_file;  // where the scenario came from, named in errors; may be empty
+  // Maps a mesh file named in the scenario (and the field naming it, for errors) to the file to
+  // load; throws InputError when there is none. The app passes its one resolver
+  // (app/config/asset_paths.hpp); empty: names are used as given.
+  std::function<std::string(const std::string& file, const std::string& field)> resolve_mesh;
 };
 
 // The base state as a (possibly noisy) estimator would report it.

@@ -35,6 +35,10 @@ function(add_ptnav_bench name source)
   endif()
 endfunction()
 
+# The layout: includes follow the dependency direction of README.md's layout table.
+add_test(NAME layering_test COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
+set_tests_properties(layering_test PROPERTIES LABELS unit)
+
 add_ptnav_test(scenario_test core/scenario/scenario_test.cpp LIBS ptnav_core)
 add_ptnav_test(polar_model_test core/control/polar_model_test.cpp LIBS ptnav_core)
 add_ptnav_test(reactive_laws_test core/control/reactive_laws_test.cpp LIBS ptnav_core)
@@ -148,5 +152,5 @@ add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
 add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
-add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
+add_ptnav_test(nav_session_test app/cli/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)

@@ -1,4 +1,5 @@
 #include "app/config/app_config.hpp"
+#include "app/config/asset_paths.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -255,6 +256,6 @@ void apply_override(AppConfig* config, const std::string& assignment) {
   *config = updated;
 }
 
-std::string default_config_path() { return std::string(PTNAV_SOURCE_DIR) + "/config/ptnav.yaml"; }
+std::string default_config_path() { return source_path("config/ptnav.yaml"); }
 
 }  // namespace ptnav::app

@@ -6,8 +6,9 @@
 #include <string>
 
 #include "app/config/yaml_io.hpp"
-#include "app/backends/kinematic/kinematic_backend.hpp"
-#include "app/nav/navigator.hpp"
+#include "app/backends/kinematic/kinematic_params.hpp"
+#include "app/nav/narrow_terrain_params.hpp"
+#include "app/nav/navigator_params.hpp"
 #include "core/control/reactive_params.hpp"
 #include "core/planning/trajectory_optimizer.hpp"
 #include "physics/sim_params.hpp"
@@ -23,10 +24,10 @@ struct AppConfig {
   MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
   PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
   LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
-  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav/nav_ports.hpp)
+  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav/narrow_terrain_params.hpp)
   physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
-  NavigatorParams nav;      // the navigator loop (app/nav/navigator.hpp)
-  KinematicBackendParams kinematic;  // the ideal-robot backend (app/backends/kinematic/kinematic_backend.hpp)
+  NavigatorParams nav;      // the navigator loop (app/nav/navigator_params.hpp)
+  KinematicBackendParams kinematic;  // the ideal-robot backend (app/backends/kinematic/kinematic_params.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 

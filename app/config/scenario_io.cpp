@@ -1,4 +1,5 @@
 #include "app/config/scenario_io.hpp"
+#include "app/config/asset_paths.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -291,7 +292,7 @@ void save_scenario(const Scenario& scenario, const std::string& path) {
 std::string resolve_scenario_path(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   if (fs::exists(name_or_path)) return name_or_path;
-  const fs::path dir = fs::path(PTNAV_SOURCE_DIR) / "config" / "scenarios";
+  const fs::path dir = fs::path(source_path("config/scenarios"));
   const fs::path builtin = dir / (name_or_path + ".yaml");
   if (name_or_path.find('/') == std::string::npos && fs::exists(builtin)) return builtin.string();
   std::string names;

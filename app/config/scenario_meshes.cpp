@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "app/config/asset_paths.hpp"
 #include "physics/mesh_io.hpp"
 
 namespace ptnav::app {
@@ -14,12 +15,8 @@ std::vector<TriangleMesh> load_scenario_meshes(const Scenario& sc, const std::st
   for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
     const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
     if (!m) continue;
-    std::filesystem::path file(m->file);
-    if (file.is_relative()) {
-      const auto root = std::filesystem::path(PTNAV_SOURCE_DIR) / file;
-      file = std::filesystem::exists(root) ? root : std::filesystem::path(scenario_file).parent_path() / file;
-    }
-    const physics::TriangleMesh mesh = physics::load_mesh(file.string(), fmt::format("obstacles[{}].mesh.file", i));
+    const std::string field = fmt::format("obstacles[{}].mesh.file", i);
+    const physics::TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
     const Eigen::Matrix3d R = Eigen::AngleAxisd(m->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     TriangleMesh w;
     w.vertices.reserve(mesh.vertices.size());

@@ -29,25 +29,11 @@
 
 #include "app/backends/backend.hpp"
 #include "app/nav/nav_ports.hpp"
+#include "app/nav/navigator_params.hpp"
 #include "core/navigation/run_metrics.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ptnav::app {
-
-// Tunables of the navigator loop.
-struct NavigatorParams {
-  double control_rate_hz{500.0};      // control loop rate [Hz]; `ptnav run` takes reactive.control_rate_hz
-  double planning_rate_hz{5.0};       // planning cycles per second (each takes the LiDAR sweeps since the last) [Hz]
-  double planner_latency_s{0.1};      // L: a plan requested at t starts at t + L [s]
-  double goal_tolerance{0.25};        // goal reached when the trunk is this close [m]
-  int max_plan_failures{5};           // consecutive failed planning cycles before a planner fault
-  double arrival_tolerance{0.05};     // local target "arrived" at this distance [m] (the rule's reach radius)
-  double viewer_rate_hz{25.0};        // viewer frames per second of sim time [Hz]
-  double field_grid_half_width{2.0};  // PT vector field arrows: grid half width around the robot [m]
-  int field_grid_n{9};                // … arrows per side
-  bool stop_on_collision{false};      // end the run at the first collision
-  bool operator==(const NavigatorParams&) const = default;
-};
 
 // How a run ended.
 enum class RunOutcome { kAllGoalsReached, kRobotFault, kPlannerFault, kControllerFault, kTimeout, kStopped };

@@ -14,7 +14,6 @@
 #include <spdlog/spdlog.h>
 
 #include "app/config/scenario_meshes.hpp"
-#include "app/viz/terrain_layer.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/mapping/occupancy_map.hpp"
 #include "core/planning/local_target.hpp"

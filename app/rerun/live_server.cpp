@@ -15,6 +15,8 @@
 #include <civetweb.h>
 #include <spdlog/spdlog.h>
 
+#include "app/config/asset_paths.hpp"
+
 namespace ptnav::app::rerun {
 namespace {
 
@@ -185,7 +187,7 @@ int stream_handler(struct mg_connection* conn, void* cbdata) {
   return 200;
 }
 
-// The web viewer imports "./re_viewer" without extension (RRD-FORMAT.md §8.1).
+// The web viewer imports "./re_viewer" without extension (README.md §8.1).
 int re_viewer_js_handler(struct mg_connection* conn, void* cbdata) {
   const auto* root = static_cast<const std::string*>(cbdata);
   // civetweb matches handlers by prefix: leave re_viewer.js, re_viewer_bg.wasm … to the file server.
@@ -208,7 +210,7 @@ int log_message(const struct mg_connection*, const char* message) {
 
 std::string default_web_root() {
   if (const char* env = std::getenv("PTNAV_WEB_ROOT"); env != nullptr && *env != '\0') return env;
-  return std::string(PTNAV_SOURCE_DIR) + "/assets/web";
+  return source_path("assets/web");
 }
 
 void check_rrd_file(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "app/config/asset_paths.hpp"
 #include "app/rerun/entities.hpp"
 #include "app/viz/terrain_layer.hpp"
 
@@ -151,7 +152,7 @@ void RerunNavViewer::set_time(double t, std::int64_t step) {
   rec_->set_time_duration_secs(rr::timelines::kSimTime, t);
 }
 
-void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc) {
+void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc, const std::string& scenario_file) {
   rec->log_static(ent::kWorld, rr::ViewCoordinates::right_hand_z_up());
   // obstacles
   std::vector<rr::Vec3f> half, centers;
@@ -167,9 +168,8 @@ void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc) {
     } else if (const auto* m = std::get_if<MeshObstacle>(&o)) {
       const std::string path = ent::child(ent::kObstacles, fmt::format("mesh_{}", n_mesh++));
       try {
-        std::filesystem::path file(m->file);
-        if (file.is_relative() && !std::filesystem::exists(file)) file = std::filesystem::path(PTNAV_SOURCE_DIR) / file;
-        rec->log_static(path, rr::Asset3D::from_file(file.string()).with_albedo_factor({{60, 140, 60, 255}}));
+        const std::string file = resolve_scenario_file(m->file, scenario_file, fmt::format("obstacles[{}].mesh.file", &o - sc.obstacles.data()));
+        rec->log_static(path, rr::Asset3D::from_file(file).with_albedo_factor({{60, 140, 60, 255}}));
         rec->log_static(path, rr::Transform3D(v3(m->position.x(), m->position.y(), m->position.z()), yaw_quat(m->yaw))
                                    .with_scale({v3(m->scale, m->scale, m->scale)}));
       } catch (const std::exception& e) {
@@ -211,8 +211,8 @@ void RerunNavViewer::begin(const Scenario& sc) {
                                                 "ground that costs: pale yellow (cheap) to deep orange (h = 1), "
                                                 "crimson where the robot may not stand (slope or step too large).",
                                                 sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
-  log_scenario_world(rec_, sc);
-  // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, A1-FACTS §2) unless its links are drawn,
+  log_scenario_world(rec_, sc, scenario_file_);
+  // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, assets/a1/README.md) unless its links are drawn,
   // and its heading, in the base frame
   if (!articulated_)
     rec_->log_static(ent::kRobotBody, rr::Boxes3D({v3(0.1335, 0.097, 0.057)})

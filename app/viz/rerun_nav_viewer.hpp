@@ -39,7 +39,9 @@ void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& li
 
 // Logs the scenario statically: the Z-up world, obstacles (boxes, cylinders, meshes), the terrain
 // as a height field over the bounds, and the goals. Shared by `ptnav run`, `walk` and `plan`.
-void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario);
+// Mesh files resolve as everywhere else (app/config/asset_paths.hpp), next to `scenario_file`
+// first ("" for none); a mesh that cannot be loaded is left out of the drawing.
+void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario, const std::string& scenario_file = "");
 // Logs the kinodynamic (front-end) path at world/plan/kinodynamic (nothing if < 2 points).
 void log_kinodynamic_path(rerun::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path);
 // Logs the trajectory at world/plan/trajectory in short segments coloured by speed (blue slow →
@@ -56,6 +58,8 @@ class RerunNavViewer final : public NavViewer {
   RerunNavViewer(rerun::RecordingStream* rec, LinkPoseSource links = {});
   // The robot is drawn from its links (log_robot_visuals) instead of the trunk box.
   void set_articulated(bool articulated) { articulated_ = articulated; }
+  // The file the scenario came from, so that its mesh files resolve next to it ("" for none).
+  void set_scenario_file(std::string scenario_file) { scenario_file_ = std::move(scenario_file); }
   void begin(const Scenario& scenario) override;
   void frame(const NavFrame& frame) override;
   void plan(double t, const HighLevelResult& result) override;
@@ -72,6 +76,7 @@ class RerunNavViewer final : public NavViewer {
   std::int64_t step_{0};
   double v_max_{0.5};                  // colour scale of the trajectory [m/s]
   bool articulated_{false};
+  std::string scenario_file_;          // mesh files resolve next to it first
   static constexpr double kTerrainPeriod = 1.0;  // terrain cost layer at most this often [s of sim time]
   TerrainCostLayer terrain_;
   double last_terrain_t_{-1e9};

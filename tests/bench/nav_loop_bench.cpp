@@ -6,7 +6,7 @@
 //   ./build/release/tests/nav_loop_bench
 #include <benchmark/benchmark.h>
 
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 
 namespace ptnav::app {
 namespace {

@@ -3,6 +3,7 @@
 // Run: build/release/tests/physics_bench   (counters: rtf = simulated seconds per CPU second)
 #include <benchmark/benchmark.h>
 
+#include "app/config/asset_paths.hpp"
 #include "app/config/scenario_io.hpp"
 #include "physics/simulation.hpp"
 
@@ -14,9 +15,9 @@ using ptnav::physics::Simulation;
 
 SimPaths paths(const char* scenario = "indoor") {
   SimPaths p;
-  p.urdf_file = std::string(PTNAV_SOURCE_DIR) + "/assets/a1/a1.urdf";
-  p.source_root = PTNAV_SOURCE_DIR;
+  p.urdf_file = ptnav::app::source_path("assets/a1/a1.urdf");
   p.scenario_file = ptnav::app::resolve_scenario_path(scenario);
+  p.resolve_mesh = ptnav::app::scenario_file_resolver(p.scenario_file);
   return p;
 }
 

@@ -2,6 +2,8 @@
 // crosses a plank, survives a kick, is deterministic; LiDAR, disturbances, contacts, bad input.
 #include "physics/simulation.hpp"
 
+#include "app/config/asset_paths.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -20,7 +22,7 @@ constexpr double kDeg = M_PI / 180.0;
 SimPaths paths_for(const std::string& scenario_file = "") {
   SimPaths p;
   p.urdf_file = "assets/a1/a1.urdf";
-  p.source_root = ".";
+  p.resolve_mesh = ptnav::app::scenario_file_resolver(scenario_file);
   p.scenario_file = scenario_file;
   return p;
 }

@@ -6,19 +6,11 @@
 // navigator runs on when the Bullet A1 is not wanted (--backend kinematic): fast, and the
 // reference that separates planner/controller behaviour from legged dynamics.
 #include "app/backends/backend.hpp"
+#include "app/backends/kinematic/kinematic_params.hpp"
 #include "core/navigation/clearance.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ptnav::app {
-
-// Tunables of the ideal robot.
-struct KinematicBackendParams {
-  double lag_s{0.15};         // time constant of the velocity tracking [s] (0 = instant)
-  double mass{12.0};          // trunk mass for disturbances [kg] (A1: about 12 kg, A1-FACTS §2)
-  double body_radius{0.15};   // collision footprint radius [m]
-  double height{0.30};        // trunk height reported in p_WB.z [m]
-  bool operator==(const KinematicBackendParams&) const = default;
-};
 
 class KinematicBackend final : public RobotBackend {
  public:

@@ -5,30 +5,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include "app/config/asset_paths.hpp"
 #include "physics/mesh_io.hpp"
 
 namespace ptnav::app {
 
-namespace {
-
-std::string resolve_mesh(const std::string& file, const std::string& scenario_file) {
-  namespace fs = std::filesystem;
-  const fs::path p(file);
-  if (p.is_absolute()) return file;
-  const fs::path root = fs::path(PTNAV_SOURCE_DIR) / p;
-  if (fs::exists(root)) return root.string();
-  const fs::path beside = fs::path(scenario_file).parent_path() / p;
-  return beside.string();
-}
-
-}  // namespace
-
 SimBackend::SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
                        std::uint64_t seed) {
   physics::SimPaths paths;
-  paths.urdf_file = (std::filesystem::path(PTNAV_SOURCE_DIR) / "assets" / "a1" / "a1.urdf").string();
-  paths.source_root = PTNAV_SOURCE_DIR;
+  paths.urdf_file = source_path("assets/a1/a1.urdf");
   paths.scenario_file = scenario_file;
+  paths.resolve_mesh = scenario_file_resolver(scenario_file);
   sim_ = std::make_unique<physics::Simulation>(scenario, params, seed, paths);
   lidar_ = params.lidar.enabled;
   state_.foot_contacts.assign(4, false);
@@ -70,12 +57,6 @@ std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const s
   return std::make_unique<SimBackend>(scenario, scenario_file, config.sim, seed);
 }
 
-LinkPoseSource link_pose_source(RobotBackend* backend) {
-  auto* sim = dynamic_cast<SimBackend*>(backend);
-  if (!sim) return {};
-  return [sim] { return link_poses(sim->simulation()); };
-}
-
 std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::string& scenario_file) {
   std::vector<FootprintDisc> out;
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
@@ -84,8 +65,8 @@ std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::
     FootprintDisc d;
     d.center = m->position.head<2>();
     try {
-      const physics::TriangleMesh mesh =
-          physics::load_mesh(resolve_mesh(m->file, scenario_file), "obstacles[" + std::to_string(i) + "].mesh.file");
+      const std::string field = "obstacles[" + std::to_string(i) + "].mesh.file";
+      const physics::TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
       double r = 0.0;
       for (const Eigen::Vector3f& v : mesh.vertices) {
         if (m->position.z() + m->scale * v.z() > 0.6) continue;  // above the body: cannot be hit

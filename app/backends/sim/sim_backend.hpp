@@ -7,7 +7,6 @@
 
 #include "app/config/app_config.hpp"
 #include "app/backends/backend.hpp"
-#include "app/viz/rerun_nav_viewer.hpp"
 #include "core/navigation/clearance.hpp"
 #include "physics/simulation.hpp"
 
@@ -35,9 +34,6 @@ class SimBackend final : public RobotBackend {
 // Makes the sim backend for `ptnav run`.
 std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const std::string& scenario_file,
                                                const AppConfig& config, std::uint64_t seed);
-
-// The link poses of the simulated A1 for the viewer (empty source for other backends).
-LinkPoseSource link_pose_source(RobotBackend* backend);
 
 // Footprint discs of the scenario's mesh obstacles (vertices below 0.6 m, i.e. what the body can
 // hit; scaled, rotated, placed), in scenario order; meshes that fail to load get radius 0.

@@ -8,7 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 
 namespace ptnav::app {
 

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/asset_paths.hpp"
 #include "app/config/scenario_io.hpp"
 
 namespace ptnav::app {
@@ -15,7 +16,7 @@ void add_scenario_command(CLI::App* app, CliContext* ctx) {
   CLI::App* list = cmd->add_subcommand("list", "list the built-in scenarios");
   list->callback([ctx] {
     guarded(ctx, [] {
-      const auto dir = std::filesystem::path(PTNAV_SOURCE_DIR) / "config" / "scenarios";
+      const auto dir = std::filesystem::path(source_path("config/scenarios"));
       std::vector<std::filesystem::path> files;
       for (const auto& e : std::filesystem::directory_iterator(dir)) {
         if (e.path().extension() == ".yaml") files.push_back(e.path());

@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/asset_paths.hpp"
 #include "app/rerun/entities.hpp"
 #include "app/rerun/sink_options.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
@@ -179,12 +180,12 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
       }
       Scenario scenario = flat_scenario();
       physics::SimPaths paths;
-      paths.source_root = PTNAV_SOURCE_DIR;
-      paths.urdf_file = o.urdf.empty() ? std::string(PTNAV_SOURCE_DIR) + "/assets/a1/a1.urdf" : o.urdf;
+      paths.urdf_file = o.urdf.empty() ? source_path("assets/a1/a1.urdf") : o.urdf;
       if (!o.scenario.empty()) {
         paths.scenario_file = resolve_scenario_path(o.scenario);
         scenario = load_scenario(paths.scenario_file);
       }
+      paths.resolve_mesh = scenario_file_resolver(paths.scenario_file);
       // Open the viewer outputs first: a bad --rrd path or a busy port fails before the walk.
       auto session = rerun::RecordingSession::open(sinks, fmt::format("walk {} (seed {})", scenario.name, o.seed));
       physics::Simulation sim(scenario, config.sim, o.seed, paths);

@@ -1,7 +1,7 @@
-// Tests app/nav/nav_session.hpp end to end (label integration): `ptnav run` of the five experiments
+// Tests app/cli/nav_session.hpp end to end (label integration): `ptnav run` of the five experiments
 // with the sensed map on the simulated A1, headless and --fast; and the fault paths.
 // Each run's wall time is printed (the suite's timing lives in the report, not in assertions).
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 
 #include <memory>
 
@@ -16,6 +16,17 @@
 #include "app/viz/rerun_nav_viewer.hpp"
 
 namespace ptnav::app {
+
+namespace {
+
+// The link poses of the simulated A1 for the viewer (empty source for other backends).
+LinkPoseSource link_pose_source(RobotBackend* backend) {
+  auto* sim = dynamic_cast<SimBackend*>(backend);
+  if (!sim) return {};
+  return [sim] { return link_poses(sim->simulation()); };
+}
+
+}  // namespace
 
 int exit_code_for(const RunResult& r) {
   switch (r.outcome) {
@@ -76,6 +87,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (session) {
     if (session->server()) out.viewer_url = session->server()->url();
     viewer = std::make_unique<RerunNavViewer>(&session->rec(), link_pose_source(backend.get()));
+    viewer->set_scenario_file(path);
     if (const auto* sim = dynamic_cast<const SimBackend*>(backend.get())) {
       log_robot_visuals(&session->rec(), sim->simulation().model());
       viewer->set_articulated(true);

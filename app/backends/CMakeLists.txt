@@ -1,0 +1,10 @@
+# ptnav_app_backends: the robot backends behind backend.hpp. Each backend is a subfolder with its
+# own CMakeLists.txt adding its sources here; a new one (e.g. a1/, the live Unitree A1) is a folder
+# and one add_subdirectory() line. Uses config only (README.md here).
+add_library(ptnav_app_backends)
+target_link_libraries(ptnav_app_backends PUBLIC ptnav_app_config ptnav_physics ptnav_core spdlog::spdlog)
+ptnav_warnings(ptnav_app_backends)
+
+add_subdirectory(kinematic)
+add_subdirectory(sim)
+# add_subdirectory(a1)

@@ -1,0 +1,1 @@
+target_sources(ptnav_app_backends PRIVATE kinematic_backend.cpp)  # the ideal robot
