@@ -13,7 +13,7 @@ reactive:
 # follow on schedule. Limits on the norm, as the kinodynamic A* (core/planning/planning_limits.hpp).
 planner:
   limits: {v_max: 0.5, a_max: 0.5}
-  optimizer: {max_vel: 0.5, max_acc: 0.5, per_axis_limits: false}
+  optimizer: {per_axis_limits: false}  # its v/a/j limits are planner.limits
 # The PT law front-loads each local target (r(t) = r0·exp(-c·Phi(t)): 87 % of the way after half
 # of T), so the robot runs up to ~0.4 r0 ahead of the trajectory's clock by design; the 0.3 m
 # deviation trigger of planning-anchors §10.17 would then replan on every target.

@@ -18,6 +18,9 @@ struct Reader {
     map->read(key, &text);
     if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'");
   }
+  void retired(const char* key, const char* reason) {
+    if (map->has(key)) map->fail(key, reason);
+  }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
     Reader r{&child};
@@ -60,6 +63,10 @@ struct Setter {
     field(key, &name, doc);
     if (!parse_controller(name, value)) throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'");
   }
+  void retired(const char* key, const char* reason) {
+    if (done || depth + 1 != parts.size() || parts[depth] != key) return;
+    throw LoadError("--set", 0, join(depth + 1), reason);
+  }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
     ++depth;
@@ -98,9 +105,6 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_terrain >= 0.0)) return "planner.optimizer.weight_terrain: must be >= 0";
   if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
   if (!(o.clearance_margin >= 0.0)) return "planner.optimizer.clearance_margin: must be >= 0";
-  if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
-  if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
-  if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
   if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";

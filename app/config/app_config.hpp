@@ -33,6 +33,11 @@ struct AppConfig {
 
 // Visits every field of a parameter struct: v.field(key, &value, "unit/comment") and
 // v.section(key, [&]{...}) for nested structs. One list, used for load, save and listing.
+// A key that is no longer a setting is named with retired_field(v, key, reason): visitors that
+// read input (the YAML reader, --set) reject it with that reason; the others skip it.
+template <class V> void retired_field(V& v, const char* key, const char* reason) {
+  if constexpr (requires { v.retired(key, reason); }) v.retired(key, reason);
+}
 template <class V> void describe_fields(V& v, PtLawParams* p) {
   v.field("prescribed_time_s", &p->prescribed_time_s, "T of eq. (7) [s]");
   v.field("k_r", &p->k_r, "k_r of eq. (7a) [1/s]");
@@ -85,9 +90,11 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("weight_terrain", &p->weight_terrain, "lambda_h of eq. (13), per metre travelled at terrain cost 1");
   v.field("weight_energy", &p->weight_energy, "lambda_e, on the jerk energy [s^5/m^2]");
   v.field("clearance_margin", &p->clearance_margin, "d_c = map inflation radius + this [m]");
-  v.field("max_vel", &p->max_vel, "velocity limit, per axis or on the norm [m/s]");
-  v.field("max_acc", &p->max_acc, "acceleration limit [m/s^2]");
-  v.field("max_jerk", &p->max_jerk, "jerk limit [m/s^3]");
+  // The optimiser's limits are the planner's (Planner copies planner.limits into them), so they
+  // are no settings of their own: setting one is an error that names the key to use instead.
+  retired_field(v, "max_vel", "not a setting: the optimiser uses planner.limits.v_max");
+  retired_field(v, "max_acc", "not a setting: the optimiser uses planner.limits.a_max");
+  retired_field(v, "max_jerk", "not a setting: the optimiser uses planner.limits.j_max");
   v.field("per_axis_limits", &p->per_axis_limits, "limits per axis (the A*'s box); false = on the norm");
   v.field("piece_length", &p->piece_length, "arc length per MINCO piece of the search guess [m]");
   v.field("samples_per_piece", &p->samples_per_piece, "N_t: penalty samples per piece");

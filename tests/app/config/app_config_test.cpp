@@ -56,10 +56,29 @@ TEST(AppConfig, BadInputNamesFileLineAndKey) {
 
 TEST(AppConfig, OptimizerDefaultsAreTheStructsAndBadValuesNameTheKey) {
   EXPECT_EQ(AppConfig{}.planner.optimizer, TrajectoryOptimizerParams{});
-  const AppConfig c = parse_app_config("planner:\n  optimizer: {max_vel: 0.8}\n", "c.yaml");
-  EXPECT_EQ(c.planner.optimizer.max_vel, 0.8);
+  const AppConfig c = parse_app_config("planner:\n  optimizer: {weight_energy: 0.8}\n", "c.yaml");
+  EXPECT_EQ(c.planner.optimizer.weight_energy, 0.8);
   EXPECT_EQ(c.planner.optimizer.weight_time, 20.0);
   expect_error("planner:\n  optimizer:\n    clearance_margin: -1\n", 3, "planner.optimizer.clearance_margin", "must be >= 0");
+}
+
+// The optimiser's v/a/j limits are the planner's (planner.limits): setting them is an error that
+// names the key and the one to use, in a file and in --set, and they are not written out.
+TEST(AppConfig, OptimizerLimitsAreNoSettings) {
+  expect_error("planner:\n  optimizer:\n    max_vel: 0.8\n", 3, "planner.optimizer.max_vel", "planner.limits.v_max");
+  expect_error("planner:\n  optimizer: {max_acc: 0.5}\n", 2, "planner.optimizer.max_acc", "planner.limits.a_max");
+  expect_error("planner:\n  optimizer:\n    weight_time: 5\n    max_jerk: 2\n", 4, "planner.optimizer.max_jerk",
+               "planner.limits.j_max");
+  AppConfig c;
+  try {
+    apply_override(&c, "planner.optimizer.max_vel=0.8");
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.key(), "planner.optimizer.max_vel");
+    EXPECT_NE(e.reason().find("planner.limits.v_max"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(c, AppConfig{});
+  EXPECT_EQ(app_config_to_yaml(c).find("max_vel"), std::string::npos);
 }
 
 TEST(AppConfig, MissingFileIsAnError) {
