@@ -10,7 +10,7 @@ namespace ptnav::app {
 // `width`, the local target is the centre of that interval `look_ahead` metres on from the point of
 // the trajectory nearest the robot, renewed every `retarget_period_s`, its T chosen so that the
 // PT law starts at `speed`, and the controller holds the corridor's heading. On the A1 the feet
-// stand at y = ±0.13 m (thigh planes, A1-FACTS §4), so on a 0.35 m plank the trunk centre must stay
+// stand at y = ±0.13 m (thigh planes, assets/a1/README.md), so on a 0.35 m plank the trunk centre must stay
 // within ±0.045 m of the centre line: a 2 s look-ahead target (about 1 m) and the PT law's own
 // heading (which drifts by 0.4 rad while the law's v_y does the work) put a foot over the edge.
 struct NarrowTerrainParams {
