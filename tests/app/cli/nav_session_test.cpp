@@ -44,8 +44,8 @@ RunOutput run(const std::string& scenario, const std::string& map = "sensed", co
 
 // A successful run may pass through transient planning failures (a kick pushes the robot into an
 // obstacle's safety zone, a sweep reveals a wall across the plan): they are warnings in the log,
-// and the run must still end with every goal reached. Each end-to-end test therefore allows
-// warnings (AllowLogWarnings) and asserts the outcome instead.
+// and the run must still end with every goal reached. Only the tests that were seen to log them
+// (BridgeCrossesFromSeveralStarts, the fault tests) allow warnings; the others must log none.
 void expect_success(const RunOutput& out) {
   EXPECT_EQ(out.result.outcome, RunOutcome::kAllGoalsReached) << out.result.reason;
   for (std::size_t i = 0; i < out.result.goals.size(); ++i) EXPECT_TRUE(out.result.goals[i].reached) << "goal " << i + 1;
@@ -67,12 +67,10 @@ std::string variant(const std::string& base, const std::function<void(Scenario*)
 }
 
 TEST(NavSession, Indoor) {
-  testing::AllowLogWarnings allow;
   expect_success(run("indoor"));
 }
 
 TEST(NavSession, DisturbancesRecovered) {
-  testing::AllowLogWarnings allow;
   const RunOutput out = run("disturbances");
   expect_success(out);
   EXPECT_EQ(out.result.disturbances, 5);
@@ -94,7 +92,6 @@ int samples_where(const RunOutput& out, bool (*where)(const Eigen::Vector3d&)) {
 // core/mapping (unseen cells make no steps, neighbour-difference steps, shadow edges near the robot)
 // and the narrow-terrain target rule with heading hold (app/nav/planner_adapter.cpp).
 TEST(NavSession, BridgeCrossesThePlank) {
-  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge");
   expect_success(out);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
@@ -104,6 +101,7 @@ TEST(NavSession, BridgeCrossesThePlank) {
 // diagonally near its low end, and from either side of the hall (the last three used to fall at the
 // ramp top or the plank end).
 TEST(NavSession, BridgeCrossesFromSeveralStarts) {
+  // Some starts pass through transient planning failures near the ramps (4 warnings measured).
   testing::AllowLogWarnings allow;
   const std::vector<Eigen::Vector3d> starts = {
       {-7.0, 0.0, 0.3}, {-5.0, -4.0, 0.3}, {-6.0, -2.0, 0.3}, {-6.0, 2.0, 0.3}, {-6.5, 3.5, 0.3}};
@@ -118,7 +116,6 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
 }
 
 TEST(NavSession, BridgeDetourGoesAround) {
-  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge-detour");
   expect_success(out);
   EXPECT_EQ(samples_where(out, on_plank), 0) << "the robot climbed the bridge though a cheaper way around exists";
@@ -126,7 +123,6 @@ TEST(NavSession, BridgeDetourGoesAround) {
 }
 
 TEST(NavSession, Grassland) {
-  testing::AllowLogWarnings allow;
   expect_success(run("grassland"));
 }
 
