@@ -9,6 +9,7 @@ target_sources(ptnav_core PRIVATE
   control/reactive_controller.cpp
   control/closed_loop_sim.cpp
   control/ptc_study.cpp
+  control/heading_hold.cpp
   planning/minco.cpp
   planning/lbfgs.cpp
   planning/trajectory_optimizer.cpp
@@ -22,6 +23,10 @@ target_sources(ptnav_core PRIVATE
   planning/planner.cpp
   navigation/run_metrics.cpp
   navigation/clearance.cpp
+  navigation/narrow_terrain.cpp
+  navigation/target_rule.cpp
+  navigation/start_state.cpp
+  navigation/replan_policy.cpp
 )
 target_include_directories(ptnav_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_core PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl)

@@ -113,6 +113,11 @@ set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TAR
 # Navigation metrics (issue 6), pure core.
 add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
 add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
+add_ptnav_test(narrow_terrain_test core/navigation/narrow_terrain_test.cpp LIBS ptnav_core)
+add_ptnav_test(target_rule_test core/navigation/target_rule_test.cpp LIBS ptnav_core)
+add_ptnav_test(start_state_test core/navigation/start_state_test.cpp LIBS ptnav_core)
+add_ptnav_test(replan_policy_test core/navigation/replan_policy_test.cpp LIBS ptnav_core)
+add_ptnav_test(heading_hold_test core/control/heading_hold_test.cpp LIBS ptnav_core)
 
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
 set(PTNAV_ASAN_TESTS

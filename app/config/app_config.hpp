@@ -23,7 +23,7 @@ struct AppConfig {
   MappingParams mapping;    // occupancy / elevation / planning maps (core/mapping)
   PlannerParams planner;    // the high-level planner, Section III-C (core/planning/planner.hpp)
   LocalTargetParams local_target;  // local target, T and replanning policy (core/planning/local_target.hpp)
-  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (app/nav/nav_ports.hpp)
+  NarrowTerrainParams narrow_terrain;  // tracking on planks, ramps, doorways (core/navigation/narrow_terrain.hpp)
   physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   NavigatorParams nav;      // the navigator loop (app/nav/navigator.hpp)
   KinematicBackendParams kinematic;  // the ideal-robot backend (app/backends/kinematic/kinematic_backend.hpp)

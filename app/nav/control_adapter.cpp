@@ -1,9 +1,9 @@
 #include "app/nav/control_adapter.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "core/control/heading_hold.hpp"
 #include "core/control/reactive_controller.hpp"
 
 namespace ptnav::app {
@@ -20,7 +20,7 @@ class ReactiveLocalController final : public LocalController {
   }
   VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) override {
     ReactiveOutput o = step_reactive(params_, Pose2{pose.x(), pose.y(), pose.z()}, t, &state_);
-    if (has_heading_) hold_heading(pose.z(), &o.twist);
+    if (has_heading_) o.twist = hold_heading(HeadingHoldParams{kHeadingGain, params_.limits.wz_max}, heading_, pose.z(), o.twist);
     if (diag) {
       diag->r = o.polar.r;
       diag->delta = o.polar.delta;
@@ -41,20 +41,7 @@ class ReactiveLocalController final : public LocalController {
   }
 
  private:
-  // Heading hold on narrow terrain: omega = k·(heading − yaw), saturated at wz_max; the law's
-  // body-frame translation (v_x, v_y) is kept, so the distance r to the target still follows the
-  // law (ṙ = −(cos δ·v_x + sin δ·v_y) does not involve omega); only the bearing δ is steered
-  // differently. While the heading error is large the translation is scaled by cos²(error) so
-  // the robot turns before it walks on (a diagonal stance is wider than a 0.35 m plank).
-  void hold_heading(double yaw, BodyTwist* u) const {
-    const double e = std::remainder(heading_ - yaw, 2.0 * M_PI);
-    const double w = std::clamp(kHeadingGain * e, -params_.limits.wz_max, params_.limits.wz_max);
-    const double c = std::max(0.0, std::cos(e));
-    u->v_x *= c * c;
-    u->v_y *= c * c;
-    u->omega = w;
-  }
-  static constexpr double kHeadingGain = 2.0;  // [1/s]
+  static constexpr double kHeadingGain = 2.0;  // heading hold on narrow terrain (core/control/heading_hold.hpp) [1/s]
 
   ReactiveParams params_;
   ReactiveState state_;

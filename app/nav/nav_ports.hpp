@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 
 #include "app/backends/backend.hpp"
+#include "core/navigation/nav_target.hpp"
+#include "core/navigation/narrow_terrain.hpp"
 #include "core/planning/trajectory.hpp"
 
 namespace ptnav::app {
@@ -52,39 +54,8 @@ struct HighLevelResult {
   std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
 };
 
-// Tracking on narrow terrain (a plank, a ramp, a doorway), app/nav/planner_adapter.cpp. Where the free
-// interval across the trajectory (the planning map's free cells along its normal) is narrower than
-// `width`, the local target is the centre of that interval `look_ahead` metres on from the point of
-// the trajectory nearest the robot, renewed every `retarget_period_s`, its T chosen so that the
-// PT law starts at `speed`, and the controller holds the corridor's heading. On the A1 the feet
-// stand at y = ±0.13 m (thigh planes, A1-FACTS §4), so on a 0.35 m plank the trunk centre must stay
-// within ±0.045 m of the centre line: a 2 s look-ahead target (about 1 m) and the PT law's own
-// heading (which drifts by 0.4 rad while the law's v_y does the work) put a foot over the edge.
-struct NarrowTerrainParams {
-  bool enabled{true};              // use the narrow-terrain rule at all
-  double width{0.6};               // free interval narrower than this is narrow: the 2 × 0.3 m footprint radius [m]
-  double search_half_width{0.5};   // how far along the normal the interval is searched [m]
-  double look_ahead{0.35};         // target distance along the centre line (about the trunk's half length + 0.1) [m]
-  double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
-  double retarget_period_s{0.2};   // a new target this often [s]
-  double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
-                                   // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
-  bool operator==(const NarrowTerrainParams&) const = default;
-};
-
-// The local target and its planned time, chosen from the trajectory by the local-target rule.
-struct NavTarget {
-  bool valid{false};
-  Eigen::Vector2d target_W{0, 0};  // [m]
-  double T{0.0};                   // planned time to reach it, counted from t0 [s]
-  double t0{0.0};                  // sim time the target was set [s]
-  bool final{false};               // the target is the goal itself
-  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
-  // drives r; the law's own omega is replaced (see app/nav/control_adapter.cpp).
-  bool has_heading{false};
-  double heading{0.0};             // [rad]
-  bool operator==(const NavTarget&) const = default;
-};
+// NavTarget (the local target) is core/navigation/nav_target.hpp; NarrowTerrainParams (the
+// narrow-terrain rule) core/navigation/narrow_terrain.hpp.
 
 // The high-level side. Runs on the planning worker thread only (never concurrently with itself).
 class HighLevelPlanner {

@@ -8,7 +8,6 @@
 #include <map>
 #include <mutex>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
 #include <spdlog/spdlog.h>
@@ -17,6 +16,10 @@
 #include "app/viz/terrain_layer.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/mapping/occupancy_map.hpp"
+#include "core/navigation/narrow_terrain.hpp"
+#include "core/navigation/replan_policy.hpp"
+#include "core/navigation/start_state.hpp"
+#include "core/navigation/target_rule.hpp"
 #include "core/planning/local_target.hpp"
 #include "core/planning/planner.hpp"
 
@@ -27,24 +30,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-
-// The straight line through `pts` (at least 5) along their principal axis: their mean and the
-// unit direction of the largest eigenvalue of their scatter. False when fewer points, or when
-// they spread no more than `min_spread` (rms along the axis) [m].
-bool principal_axis(const std::vector<Eigen::Vector2d>& pts, double min_spread, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
-  if (pts.size() < 5) return false;
-  Eigen::Vector2d m = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) m += q;
-  m /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : pts) cov += (q - m) * (q - m).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const double largest = eig.eigenvalues()(1);
-  if (!(largest > 1e-9 && std::sqrt(largest / static_cast<double>(pts.size())) > min_spread)) return false;
-  *mean = m;
-  *dir = eig.eigenvectors().col(1);
-  return true;
-}
 
 // The sensed map as the planner sees it near the robot: within `radius` of the robot (inside the
 // LiDAR's nearest ring, where every visible cell has been hit) unknown cells beside a raised known
@@ -137,39 +122,25 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
     // The map the planner queries this cycle (exact maps: no unknown cells, so the same answers).
     const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
-    if (!job.current.empty()) annotate_corridor(view, job.current, job.t, job.p_W);
+    if (!job.current.empty()) record_corridor(view, job.current, job.t, job.p_W);
 
     // 3. the replanning policy
-    std::string why;
-    if (job.current.empty()) {
-      why = job.goal_changed ? "new goal" : "no plan";
-    } else {
-      const ReplanReason rr = should_replan(local_, view, job.current, job.t - job.current.start_time, job.p_W,
-                                            job.goal_W);
-      if (rr == ReplanReason::kNone) return r;
-      why = to_string(rr);
-    }
+    const ReplanDecision decision =
+        decide_replan(local_, view, job.current, job.t, job.p_W, job.goal_W, job.goal_changed);
+    if (!decision.replan) return r;
+    const std::string& why = decision.reason;
 
     // 4. plan: kinodynamic A* from the state predicted at t + L, then MINCO
-    const double L = job.plan_start_t - job.t;
-    Eigen::Vector2d v0 = job.v_W;
-    if (v0.norm() > limits_.v_max) v0 *= limits_.v_max / v0.norm();
-    Eigen::Vector2d p0 = job.p_W + L * v0;
-    if (view.in_collision(p0)) p0 = job.p_W;
-    if (view.in_collision(p0)) {
-      // pushed into the inflated zone (a kick, a new obstacle): start from the nearest free point
-      // within 0.6 m; the PT law walks the robot back out along the plan's first metres
-      if (!nearest_free(view, p0, 0.6, &p0)) {
-        r.event = PlanEvent::kFailed;
-        r.reason = fmt::format("the robot at ({:.2f}, {:.2f}) is inside an obstacle's safety zone with no free "
-                               "point within 0.6 m", job.p_W.x(), job.p_W.y());
-        return r;
-      }
-      v0.setZero();
+    const PlanStart start = plan_start_state(view, job.p_W, job.v_W, job.plan_start_t - job.t, limits_.v_max);
+    if (start.status == PlanStartStatus::kNoFreePoint) {
+      r.event = PlanEvent::kFailed;
+      r.reason = fmt::format("the robot at ({:.2f}, {:.2f}) is inside an obstacle's safety zone with no free "
+                             "point within 0.6 m", job.p_W.x(), job.p_W.y());
+      return r;
     }
     PlanRequest q;
-    q.start = p0;
-    q.start_velocity = v0;
+    q.start = start.position;
+    q.start_velocity = start.velocity;
     q.goal = job.goal_W;
     if (!job.current.empty()) {
       q.previous = &job.current;
@@ -203,7 +174,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
                                  : params_.optimise ? fmt::format("A* path kept (optimiser: {})", od.substr(0, od.find(':')))
                                                     : "";
     traj.start_time = job.plan_start_t;
-    annotate_corridor(view, traj, traj.start_time, q.start);
+    record_corridor(view, traj, traj.start_time, q.start);
     r.event = PlanEvent::kNewPlan;
     r.reason = fmt::format("{}; {}", why, opt_note);
     r.trajectory = std::move(traj);
@@ -214,27 +185,10 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
   NavTarget local_target(const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
                          bool new_plan) const override {
-    const Eigen::Vector2d p = pose.head<2>();
-    const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= local_.reach_radius);
-    // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line,
-    // renewed every narrow_.retarget_period_s, at a walking speed of narrow_.speed.
-    NavTarget narrow;
-    const bool is_narrow = narrow_target(tr, t, p, &narrow);
-    if (is_narrow) {
-      const bool stale = !cur.valid || new_plan || reached || t >= cur.t0 + narrow_.retarget_period_s;
-      return stale ? narrow : cur;
-    }
-    if (cur.valid && !new_plan && !reached) return cur;
-    if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
-    const LocalTarget lt = choose_local_target(local_, law_limits_, k_r_, m_, tr, t - tr.start_time, p);
-    if (!lt.feasible) return NavTarget{};
-    NavTarget out;
-    out.valid = true;
-    out.target_W = lt.position;
-    out.T = lt.T;
-    out.t0 = t;
-    out.final = lt.is_goal;
-    return out;
+    std::lock_guard<std::mutex> lock(corridor_mutex_);
+    const auto it = corridors_.find(tr.start_time);
+    const std::vector<CorridorSample>* corridor = it == corridors_.end() ? nullptr : &it->second;
+    return next_nav_target(rule_, corridor, tr, t, pose, cur, new_plan);
   }
 
   std::string name() const override { return "ptnav (kinodynamic A* + MINCO)"; }
@@ -243,224 +197,14 @@ class PtnavHighLevel final : public HighLevelPlanner {
   void read_params(const AppConfig& config);
   PlannerParams params_;
 
-  // The trajectory sampled every kCorridorDt with, per sample, the centre of the free interval
-  // across it (along the normal, within ±narrow_.search_half_width) and whether that interval is
-  // narrower than narrow_.width. Computed on the worker thread when the plan is made (the map is
-  // not read from the control thread); looked up by the trajectory's start time.
-  struct CorridorSample {
-    double t{0.0};
-    Eigen::Vector2d centre{0, 0};
-    bool narrow{false};
-    bool blocked{false};  // the trajectory point itself is in collision on the current map
-  };
-  static constexpr double kCorridorDt = 0.05;  // [s]
-  static constexpr double kApproach = 1.0;     // line up with narrow terrain this far past the target [m]
-  static constexpr double kFitMargin = 0.5;    // centre-line fit: this far behind the robot and past the target [m]
-
-  // The interval is searched only from kCorridorBehind before the trajectory point nearest the
-  // robot to kCorridorAhead after it (the local target looks no further); it is refreshed every
-  // planning cycle as the map fills in.
-  static constexpr double kCorridorBehind = 1.0, kCorridorAhead = 4.0;  // [s]
-
-  void annotate_corridor(const PlanningMap& map, const Trajectory& tr, double t, const Eigen::Vector2d& robot) {
-    std::vector<CorridorSample> out;
-    const double end = tr.duration(), ds = 0.1 * map.resolution();  // 1 cm steps at 0.1 m cells
-    const double clock = t - tr.start_time;
-    double t_robot = std::clamp(clock, 0.0, end), best = std::numeric_limits<double>::infinity();
-    for (double u = std::max(0.0, clock - 5.0); u <= std::min(end, clock + 5.0); u += kCorridorDt) {
-      const double d = (tr.position(u) - robot).squaredNorm();
-      if (d < best) {
-        best = d;
-        t_robot = u;
-      }
-    }
-    for (double u = 0.0;; u += kCorridorDt) {
-      const double tc = std::min(u, end);
-      CorridorSample c;
-      c.t = tc;
-      const Eigen::Vector2d q = tr.position(tc);
-      c.centre = q;
-      Eigen::Vector2d v = tr.velocity(tc);
-      if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
-      const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + kCorridorAhead;
-      c.blocked = in_window && map.in_collision(q);
-      if (in_window && v.norm() > 1e-6 && !c.blocked) {
-        const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
-        auto free_to = [&](double sign) {
-          double d = 0.0;
-          while (d + ds <= narrow_.search_half_width && !map.in_collision(q + sign * (d + ds) * n)) d += ds;
-          return d;
-        };
-        const double a = free_to(1.0), b = free_to(-1.0);
-        c.narrow = a + b < narrow_.width;
-        if (c.narrow) {
-          c.centre = q + 0.5 * (a - b) * n;
-          // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
-          // the other a seen step (blocked by the inflation disc): by up to a cell, more than a
-          // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
-          // by steps or unseen cells on both sides and narrow, is the better centre line.
-          Eigen::Vector2d s;
-          if (surface_centre(q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
-        }
-      }
-      out.push_back(c);
-      if (tc >= end) break;
-    }
+  // The corridor record (core/navigation/narrow_terrain.hpp) of each recent trajectory, by its
+  // start time. Made on the worker thread when the plan is made and refreshed every planning cycle
+  // as the map fills in (the map is not read from the control thread); read by local_target().
+  void record_corridor(const PlanningMap& map, const Trajectory& tr, double t, const Eigen::Vector2d& robot) {
+    std::vector<CorridorSample> out = annotate_corridor(narrow_, map, map_->elevation(), tr, t, robot);
     std::lock_guard<std::mutex> lock(corridor_mutex_);
     corridors_[tr.start_time] = std::move(out);
     while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
-  }
-
-  // The middle of the walkable surface under q across the direction n: from q's cell along ±n (1 cm
-  // steps) while the cells are known and level with their neighbour (ground difference below the
-  // map's step_critical). False when q's cell is unknown, a side is not bounded within
-  // narrow_.search_half_width, or the surface is not narrower than narrow_.width.
-  bool surface_centre(const Eigen::Vector2d& q, const Eigen::Vector2d& n, Eigen::Vector2d* out) const {
-    const ElevationMap& e = map_->elevation();
-    const double step = e.params().step_critical, ds = 0.1 * e.resolution();
-    const Eigen::Vector2i c0 = e.cell_of(q);
-    if (!e.contains(c0.x(), c0.y()) || !e.known(c0.x(), c0.y())) return false;
-    // Unknown cells (a gap in the sweeps on the plank top, or the unseen side of a drop) neither
-    // extend nor end the surface: it ends at the last level known cell before a step, or before
-    // unknown cells that run to the end of the search.
-    auto walk = [&](double sign, double* d) {
-      Eigen::Vector2i last = c0;  // the last known level cell
-      double d_last = 0.0, u = 0.0;
-      for (; u + ds <= narrow_.search_half_width; u += ds) {
-        const Eigen::Vector2i c2 = e.cell_of(q + sign * (u + ds) * n);
-        if (!e.contains(c2.x(), c2.y())) break;
-        if (c2 == last) {
-          d_last = u + ds;
-          continue;
-        }
-        if (!e.known(c2.x(), c2.y())) continue;
-        if (std::abs(e.ground(c2.x(), c2.y()) - e.ground(last.x(), last.y())) >= step) {
-          *d = d_last;
-          return true;
-        }
-        last = c2;
-        d_last = u + ds;
-      }
-      *d = d_last;
-      return d_last + e.resolution() < u;  // ended in unknown cells: bounded at the last known one
-    };
-    double a = 0.0, b = 0.0;
-    if (!walk(1.0, &a) || !walk(-1.0, &b) || a + b >= narrow_.width) return false;
-    *out = q + 0.5 * (a - b) * n;
-    return true;
-  }
-
-  // The narrow-terrain target: from the sample nearest the robot (within ±5 s of the trajectory's
-  // clock), the centre-line point narrow_.look_ahead further on. False when the terrain there is
-  // not narrow (or the trajectory has no corridor record).
-  bool narrow_target(const Trajectory& tr, double t, const Eigen::Vector2d& p, NavTarget* out) const {
-    if (!narrow_.enabled) return false;
-    std::lock_guard<std::mutex> lock(corridor_mutex_);
-    const auto it = corridors_.find(tr.start_time);
-    if (it == corridors_.end() || it->second.empty()) return false;
-    const std::vector<CorridorSample>& c = it->second;
-    const double clock = t - tr.start_time;
-    std::size_t k0 = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      if (std::abs(c[k].t - clock) > 5.0) continue;
-      const double d = (c[k].centre - p).squaredNorm();
-      if (d < best) {
-        best = d;
-        k0 = k;
-      }
-    }
-    if (!std::isfinite(best)) return false;
-    bool any = false;
-    std::size_t k = k0;
-    double along = 0.0;
-    // Walk on along the centre line; on narrow terrain never past a point that the map now shows
-    // in collision (the plan leaving a ramp over a drop just seen): wait short of it for the replan.
-    for (; k + 1 < c.size() && along < narrow_.look_ahead; ++k) {
-      any = any || c[k].narrow;
-      if (any && c[k + 1].blocked) break;
-      along += (c[k + 1].centre - c[k].centre).norm();
-    }
-    any = any || c[k].narrow;
-    // Approach: narrow terrain within kApproach past the target. The robot lines up with the
-    // corridor's centre line and heading before it gets there (entering a ramp diagonally near its
-    // low end, where its sides are no steps yet, leaves it off-centre and turning on the slope).
-    bool approach = false;
-    if (!any) {
-      double ahead = 0.0;
-      for (std::size_t j = k + 1; j < c.size() && ahead < kApproach; ++j) {
-        ahead += (c[j].centre - c[j - 1].centre).norm();
-        if (c[j].blocked) break;
-        if (c[j].narrow) {
-          approach = true;
-          break;
-        }
-      }
-      if (!approach) return false;
-    }
-    // The centre line near the robot as a straight line fitted (principal axis) to the narrow
-    // samples from kFitMargin behind the robot to kFitMargin past the target: one sample's centre
-    // is off by a cell where the sweeps left a gap, and a heading taken between two samples
-    // 0.35 m apart turns the robot by 0.3 rad for it, enough to put a foot off a plank.
-    Eigen::Vector2d target = c[k].centre, axis = c[k].centre - c[k0].centre;
-    bool fitted = false;
-    {
-      std::vector<Eigen::Vector2d> pts;
-      double back = 0.0;
-      std::size_t j0 = k0;
-      while (j0 > 0 && back < kFitMargin) {
-        back += (c[j0].centre - c[j0 - 1].centre).norm();
-        --j0;
-      }
-      double fwd = 0.0;
-      for (std::size_t j = j0; j < c.size(); ++j) {
-        if (j > k) {
-          fwd += (c[j].centre - c[j - 1].centre).norm();
-          if (fwd > (approach ? kApproach + kFitMargin : kFitMargin)) break;
-        }
-        if (c[j].narrow) pts.push_back(c[j].centre);
-      }
-      Eigen::Vector2d mean, d;
-      if (principal_axis(pts, 0.05, &mean, &d)) {
-        Eigen::Vector2d ref = c[k].centre - c[k0].centre;
-        if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
-        axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
-        target = mean + axis * axis.dot(c[k].centre - mean);
-        fitted = true;
-      }
-    }
-    if (approach && !fitted) return false;
-    const double r0 = (target - p).norm();
-    const double T_rule = feasible_prescribed_time(r0, law_limits_.v_max, k_r_, m_, std::max(local_.min_time, c[k].t - c[k0].t));
-    if (T_rule < 0.0) return false;
-    out->valid = true;
-    out->target_W = target;
-    // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it narrow_.speed.
-    out->T = std::max(T_rule, (1.0 + m_) * r0 / narrow_.speed);
-    out->t0 = t;
-    out->final = k + 1 == c.size();
-    Eigen::Vector2d dir = axis;
-    if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
-    if (dir.norm() > 1e-6) {
-      out->has_heading = true;
-      out->heading = std::atan2(dir.y(), dir.x());
-    }
-    return true;
-  }
-
-  static bool nearest_free(const PlanningMap& map, const Eigen::Vector2d& p, double max_r, Eigen::Vector2d* out) {
-    const double res = map.resolution();
-    for (double rad = res; rad <= max_r + 1e-9; rad += res) {
-      const int n = std::max(8, static_cast<int>(2 * M_PI * rad / res));
-      for (int k = 0; k < n; ++k) {
-        const Eigen::Vector2d c = p + rad * Eigen::Vector2d(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n));
-        if (!map.in_collision(c)) {
-          *out = c;
-          return true;
-        }
-      }
-    }
-    return false;
   }
 
   void fill_visuals(HighLevelResult* r) const {
@@ -487,6 +231,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
   std::unique_ptr<GridPlanningMap> map_;
   std::unique_ptr<OccupancyMap> octo_;
   NarrowTerrainParams narrow_;
+  TargetRuleParams rule_;      // the local-target rule's parameters (from the above)
   mutable std::mutex corridor_mutex_;
   std::map<double, std::vector<CorridorSample>> corridors_;
   std::int64_t cycles_{0};
@@ -505,6 +250,7 @@ void PtnavHighLevel::read_params(const AppConfig& config) {
   // the law can follow on schedule (planning-anchors §5, §10.5; config/ptnav.yaml sets it).
   law_limits_ = limits_;
   law_limits_.v_max = config.reactive.limits.vx_max;
+  rule_ = TargetRuleParams{local_, law_limits_, k_r_, m_, narrow_};
 }
 
 }  // namespace

@@ -1,0 +1,210 @@
+#include "core/navigation/narrow_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/planning/local_target.hpp"
+
+namespace ptnav {
+
+bool principal_axis(const std::vector<Eigen::Vector2d>& pts, double min_spread, Eigen::Vector2d* mean,
+                    Eigen::Vector2d* dir) {
+  if (pts.size() < 5) return false;
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (const auto& q : pts) m += q;
+  m /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& q : pts) cov += (q - m) * (q - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const double largest = eig.eigenvalues()(1);
+  if (!(largest > 1e-9 && std::sqrt(largest / static_cast<double>(pts.size())) > min_spread)) return false;
+  *mean = m;
+  *dir = eig.eigenvectors().col(1);
+  return true;
+}
+
+bool surface_centre(const NarrowTerrainParams& params, const ElevationMap& e, const Eigen::Vector2d& q,
+                    const Eigen::Vector2d& n, Eigen::Vector2d* out) {
+  const double step = e.params().step_critical, ds = 0.1 * e.resolution();
+  const Eigen::Vector2i c0 = e.cell_of(q);
+  if (!e.contains(c0.x(), c0.y()) || !e.known(c0.x(), c0.y())) return false;
+  // Unknown cells (a gap in the sweeps on the plank top, or the unseen side of a drop) neither
+  // extend nor end the surface: it ends at the last level known cell before a step, or before
+  // unknown cells that run to the end of the search.
+  auto walk = [&](double sign, double* d) {
+    Eigen::Vector2i last = c0;  // the last known level cell
+    double d_last = 0.0, u = 0.0;
+    for (; u + ds <= params.search_half_width; u += ds) {
+      const Eigen::Vector2i c2 = e.cell_of(q + sign * (u + ds) * n);
+      if (!e.contains(c2.x(), c2.y())) break;
+      if (c2 == last) {
+        d_last = u + ds;
+        continue;
+      }
+      if (!e.known(c2.x(), c2.y())) continue;
+      if (std::abs(e.ground(c2.x(), c2.y()) - e.ground(last.x(), last.y())) >= step) {
+        *d = d_last;
+        return true;
+      }
+      last = c2;
+      d_last = u + ds;
+    }
+    *d = d_last;
+    return d_last + e.resolution() < u;  // ended in unknown cells: bounded at the last known one
+  };
+  double a = 0.0, b = 0.0;
+  if (!walk(1.0, &a) || !walk(-1.0, &b) || a + b >= params.width) return false;
+  *out = q + 0.5 * (a - b) * n;
+  return true;
+}
+
+std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params, const PlanningMap& map,
+                                              const ElevationMap& elevation, const Trajectory& tr, double t,
+                                              const Eigen::Vector2d& robot) {
+  std::vector<CorridorSample> out;
+  const double end = tr.duration(), ds = 0.1 * map.resolution();  // 1 cm steps at 0.1 m cells
+  const double clock = t - tr.start_time;
+  // The sample nearest the robot (within ±5 s of the trajectory's clock).
+  double t_robot = std::clamp(clock, 0.0, end), best = std::numeric_limits<double>::infinity();
+  for (double u = std::max(0.0, clock - 5.0); u <= std::min(end, clock + 5.0); u += kCorridorDt) {
+    const double d = (tr.position(u) - robot).squaredNorm();
+    if (d < best) {
+      best = d;
+      t_robot = u;
+    }
+  }
+  // Every sample; the free interval across it only within the window around the robot.
+  for (double u = 0.0;; u += kCorridorDt) {
+    const double tc = std::min(u, end);
+    CorridorSample c;
+    c.t = tc;
+    const Eigen::Vector2d q = tr.position(tc);
+    c.centre = q;
+    Eigen::Vector2d v = tr.velocity(tc);
+    if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
+    const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + kCorridorAhead;
+    c.blocked = in_window && map.in_collision(q);
+    if (in_window && v.norm() > 1e-6 && !c.blocked) {
+      const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
+      auto free_to = [&](double sign) {
+        double d = 0.0;
+        while (d + ds <= params.search_half_width && !map.in_collision(q + sign * (d + ds) * n)) d += ds;
+        return d;
+      };
+      const double a = free_to(1.0), b = free_to(-1.0);
+      c.narrow = a + b < params.width;
+      if (c.narrow) {
+        c.centre = q + 0.5 * (a - b) * n;
+        // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
+        // the other a seen step (blocked by the inflation disc): by up to a cell, more than a
+        // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
+        // by steps or unseen cells on both sides and narrow, is the better centre line.
+        Eigen::Vector2d s;
+        if (surface_centre(params, elevation, q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
+      }
+    }
+    out.push_back(c);
+    if (tc >= end) break;
+  }
+  return out;
+}
+
+bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, const std::vector<CorridorSample>& c,
+                   const Trajectory& tr, double t, const Eigen::Vector2d& p, NavTarget* out) {
+  if (!params.enabled || c.empty()) return false;
+  // The sample nearest the robot within ±5 s of the trajectory's clock.
+  const double clock = t - tr.start_time;
+  std::size_t k0 = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (std::abs(c[k].t - clock) > 5.0) continue;
+    const double d = (c[k].centre - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      k0 = k;
+    }
+  }
+  if (!std::isfinite(best)) return false;
+  bool any = false;
+  std::size_t k = k0;
+  double along = 0.0;
+  // Walk on along the centre line; on narrow terrain never past a point that the map now shows
+  // in collision (the plan leaving a ramp over a drop just seen): wait short of it for the replan.
+  for (; k + 1 < c.size() && along < params.look_ahead; ++k) {
+    any = any || c[k].narrow;
+    if (any && c[k + 1].blocked) break;
+    along += (c[k + 1].centre - c[k].centre).norm();
+  }
+  any = any || c[k].narrow;
+  // Approach: narrow terrain within kNarrowApproach past the target. The robot lines up with the
+  // corridor's centre line and heading before it gets there (entering a ramp diagonally near its
+  // low end, where its sides are no steps yet, leaves it off-centre and turning on the slope).
+  bool approach = false;
+  if (!any) {
+    double ahead = 0.0;
+    for (std::size_t j = k + 1; j < c.size() && ahead < kNarrowApproach; ++j) {
+      ahead += (c[j].centre - c[j - 1].centre).norm();
+      if (c[j].blocked) break;
+      if (c[j].narrow) {
+        approach = true;
+        break;
+      }
+    }
+    if (!approach) return false;
+  }
+  // The centre line near the robot as a straight line fitted (principal axis) to the narrow
+  // samples from kNarrowFitMargin behind the robot to kNarrowFitMargin past the target: one
+  // sample's centre is off by a cell where the sweeps left a gap, and a heading taken between two
+  // samples 0.35 m apart turns the robot by 0.3 rad for it, enough to put a foot off a plank.
+  Eigen::Vector2d target = c[k].centre, axis = c[k].centre - c[k0].centre;
+  bool fitted = false;
+  {
+    std::vector<Eigen::Vector2d> pts;
+    double back = 0.0;
+    std::size_t j0 = k0;
+    while (j0 > 0 && back < kNarrowFitMargin) {
+      back += (c[j0].centre - c[j0 - 1].centre).norm();
+      --j0;
+    }
+    double fwd = 0.0;
+    for (std::size_t j = j0; j < c.size(); ++j) {
+      if (j > k) {
+        fwd += (c[j].centre - c[j - 1].centre).norm();
+        if (fwd > (approach ? kNarrowApproach + kNarrowFitMargin : kNarrowFitMargin)) break;
+      }
+      if (c[j].narrow) pts.push_back(c[j].centre);
+    }
+    Eigen::Vector2d mean, d;
+    if (principal_axis(pts, 0.05, &mean, &d)) {
+      Eigen::Vector2d ref = c[k].centre - c[k0].centre;
+      if (ref.norm() < 0.05) ref = tr.velocity(c[k].t);
+      axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
+      target = mean + axis * axis.dot(c[k].centre - mean);
+      fitted = true;
+    }
+  }
+  if (approach && !fitted) return false;
+  // T: the rule's bound, and no faster than the law's initial speed params.speed.
+  const double r0 = (target - p).norm();
+  const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m,
+                                                 std::max(bound.min_time, c[k].t - c[k0].t));
+  if (T_rule < 0.0) return false;
+  out->valid = true;
+  out->target_W = target;
+  // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it params.speed.
+  out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.speed);
+  out->t0 = t;
+  out->final = k + 1 == c.size();
+  Eigen::Vector2d dir = axis;
+  if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
+  if (dir.norm() > 1e-6) {
+    out->has_heading = true;
+    out->heading = std::atan2(dir.y(), dir.x());
+  }
+  return true;
+}
+
+}  // namespace ptnav

@@ -1,0 +1,95 @@
+#pragma once
+// Tracking on narrow terrain (a plank, a ramp, a doorway). Where the free interval across the
+// trajectory (the planning map's free cells along its normal) is narrower than `width`, the local
+// target is the centre of that interval `look_ahead` metres on from the point of the trajectory
+// nearest the robot, renewed every `retarget_period_s`, its T chosen so that the PT law starts at
+// `speed`, and the controller holds the corridor's heading. On the A1 the feet stand at y = ±0.13 m
+// (the thigh planes of the URDF), so on a 0.35 m plank the trunk centre must stay within ±0.045 m
+// of the centre line: a 2 s look-ahead target (about 1 m) and the PT law's own heading (which
+// drifts by 0.4 rad while the law's v_y does the work) put a foot over the edge.
+//
+// Two halves: annotate_corridor() reads the map (on the planning side, when a plan is made or the
+// map changes) and records, per trajectory sample, the centre of the free interval; narrow_target()
+// reads only that record (on the control side, every tick). Pure functions of their arguments.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mapping/elevation_map.hpp"
+#include "core/navigation/nav_target.hpp"
+#include "core/planning/planning_map.hpp"
+#include "core/planning/trajectory.hpp"
+
+namespace ptnav {
+
+// Tunables of the narrow-terrain rule (config key `narrow_terrain`).
+struct NarrowTerrainParams {
+  bool enabled{true};              // use the narrow-terrain rule at all
+  double width{0.6};               // free interval narrower than this is narrow: the 2 × 0.3 m footprint radius [m]
+  double search_half_width{0.5};   // how far along the normal the interval is searched [m]
+  double look_ahead{0.35};         // target distance along the centre line (about the trunk's half length + 0.1) [m]
+  double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
+  double retarget_period_s{0.2};   // a new target this often [s]
+  double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
+                                   // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
+  bool operator==(const NarrowTerrainParams&) const = default;
+};
+
+// One sample of the corridor record of a trajectory.
+struct CorridorSample {
+  double t{0.0};                   // trajectory time of the sample [s, from its start]
+  Eigen::Vector2d centre{0, 0};    // centre of the free interval across the trajectory (the point itself if not narrow) [m]
+  bool narrow{false};              // the free interval is narrower than NarrowTerrainParams::width
+  bool blocked{false};             // the trajectory point itself is in collision on the map
+  bool operator==(const CorridorSample&) const = default;
+};
+
+// Sampling of the corridor record and the fixed margins of the rule.
+inline constexpr double kCorridorDt = 0.05;      // corridor samples this far apart in trajectory time [s]
+inline constexpr double kCorridorBehind = 1.0;   // intervals searched from this long before the sample nearest the robot [s]
+inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (the target looks no further) [s]
+inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
+inline constexpr double kNarrowFitMargin = 0.5;  // centre-line fit: this far behind the robot and past the target [m]
+
+// The straight line through `pts` (at least 5) along their principal axis: their mean and the
+// unit direction of the largest eigenvalue of their scatter. False (outputs untouched) when fewer
+// points, or when they spread no more than `min_spread` (rms along the axis) [m].
+[[nodiscard]] bool principal_axis(const std::vector<Eigen::Vector2d>& pts, double min_spread, Eigen::Vector2d* mean,
+                                  Eigen::Vector2d* dir);
+
+// The middle of the walkable surface of `elevation` under q across the unit direction n: from q's
+// cell along ±n (steps of a tenth of a cell) while the cells are known and level with their
+// neighbour (ground difference below the map's step_critical); unknown cells neither extend nor
+// end the surface unless they run to the end of the search. False when q's cell is unknown, a side
+// is not bounded within params.search_half_width, or the surface is not narrower than params.width.
+[[nodiscard]] bool surface_centre(const NarrowTerrainParams& params, const ElevationMap& elevation,
+                                  const Eigen::Vector2d& q, const Eigen::Vector2d& n, Eigen::Vector2d* out);
+
+// The corridor record of `trajectory` (every kCorridorDt of its time, end included) for a robot at
+// `robot` at sim time t: per sample, whether the free interval of `map` across the trajectory is
+// narrow and its centre (the surface_centre() of `elevation` where that is defined). Intervals are
+// searched only within [−kCorridorBehind, +kCorridorAhead] of the sample nearest the robot.
+std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params, const PlanningMap& map,
+                                              const ElevationMap& elevation, const Trajectory& trajectory, double t,
+                                              const Eigen::Vector2d& robot);
+
+// The PT law's bound on a target's T (core/planning/local_target.hpp, feasible_prescribed_time).
+struct PtTimeBound {
+  double v_max{1.0};     // the law's speed limit [m/s]
+  double k_r{0.01};      // k_r of eq. (7a) [1/s]
+  int m{1};              // m of eq. (7)
+  double min_time{0.5};  // never prescribe less [s]
+  bool operator==(const PtTimeBound&) const = default;
+};
+
+// The narrow-terrain target at sim time t for a robot at p, from the corridor record of
+// `trajectory`: from the sample nearest the robot (within ±5 s of the trajectory's clock), the
+// centre-line point params.look_ahead further on (never past a sample now blocked), projected on
+// the principal axis of the narrow samples around it; T so that the law starts at params.speed;
+// the heading along that axis. Also when narrow terrain starts within kNarrowApproach past it (the
+// robot lines up before it gets there). False when the rule does not apply there.
+[[nodiscard]] bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound,
+                                 const std::vector<CorridorSample>& corridor, const Trajectory& trajectory, double t,
+                                 const Eigen::Vector2d& p, NavTarget* out);
+
+}  // namespace ptnav

@@ -1,0 +1,23 @@
+#pragma once
+// The local target the PT law drives to, with its planned time T, and (on narrow terrain) the
+// heading the controller holds. Chosen from the trajectory by next_nav_target()
+// (core/navigation/target_rule.hpp); consumed by the local controller.
+#include <Eigen/Core>
+
+namespace ptnav {
+
+// The local target and its planned time, chosen from the trajectory by the local-target rule.
+struct NavTarget {
+  bool valid{false};               // false: no target (the robot stands)
+  Eigen::Vector2d target_W{0, 0};  // the target position in W [m]
+  double T{0.0};                   // planned time to reach it, counted from t0 [s]
+  double t0{0.0};                  // sim time the target was set [s]
+  bool final{false};               // the target is the goal itself
+  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
+  // drives r; the law's own omega is replaced (core/control/heading_hold.hpp).
+  bool has_heading{false};
+  double heading{0.0};             // [rad], CCW from W's x axis
+  bool operator==(const NavTarget&) const = default;
+};
+
+}  // namespace ptnav

@@ -1,0 +1,34 @@
+#include "core/navigation/target_rule.hpp"
+
+namespace ptnav {
+
+NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<CorridorSample>* corridor,
+                          const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
+                          bool new_plan) {
+  const Eigen::Vector2d p = pose.head<2>();
+  const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= params.local.reach_radius);
+  // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line,
+  // renewed every narrow.retarget_period_s, at a walking speed of narrow.speed.
+  NavTarget narrow;
+  const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
+  const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
+  if (is_narrow) {
+    const bool stale = !cur.valid || new_plan || reached || t >= cur.t0 + params.narrow.retarget_period_s;
+    return stale ? narrow : cur;
+  }
+  // Elsewhere: keep the target until it is reached or a new plan comes; hold the goal itself.
+  if (cur.valid && !new_plan && !reached) return cur;
+  if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
+  const LocalTarget lt =
+      choose_local_target(params.local, params.law_limits, params.k_r, params.m, tr, t - tr.start_time, p);
+  if (!lt.feasible) return NavTarget{};
+  NavTarget out;
+  out.valid = true;
+  out.target_W = lt.position;
+  out.T = lt.T;
+  out.t0 = t;
+  out.final = lt.is_goal;
+  return out;
+}
+
+}  // namespace ptnav

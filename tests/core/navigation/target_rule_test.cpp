@@ -1,0 +1,96 @@
+// Tests core/navigation/target_rule.hpp: the target is kept until reached, renewed on a new plan,
+// the goal held once it is the target; on narrow terrain renewed every retarget period with the
+// corridor's heading.
+#include "core/navigation/target_rule.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/core/planning/disc_map.hpp"
+
+namespace ptnav {
+namespace {
+
+Trajectory straight(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double speed) {
+  const Eigen::Vector2d d = to - from;
+  Trajectory t;
+  t.pieces.push_back(constant_acceleration_piece(from, speed * d.normalized(), Eigen::Vector2d::Zero(), d.norm() / speed));
+  return t;
+}
+
+TargetRuleParams rule() {
+  TargetRuleParams r;
+  r.law_limits.v_max = 1.0;
+  return r;
+}
+
+TEST(TargetRule, LookAheadTargetKeptUntilReachedAndRenewedOnANewPlan) {
+  const TargetRuleParams r = rule();
+  Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  tr.start_time = 10.0;
+  const NavTarget a = next_nav_target(r, nullptr, tr, 12.0, Eigen::Vector3d(1, 0, 0), NavTarget{}, true);
+  ASSERT_TRUE(a.valid);
+  EXPECT_TRUE(a.target_W.isApprox(tr.position(2.0 + r.local.look_ahead)));
+  EXPECT_DOUBLE_EQ(a.t0, 12.0);
+  EXPECT_FALSE(a.has_heading);
+  // Not reached yet: the same target.
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, 12.5, Eigen::Vector3d(1.2, 0, 0), a, false), a);
+  // A new plan: a new target from now.
+  const NavTarget b = next_nav_target(r, nullptr, tr, 12.5, Eigen::Vector3d(1.2, 0, 0), a, true);
+  EXPECT_DOUBLE_EQ(b.t0, 12.5);
+  // Reached (within reach_radius): the next one.
+  const NavTarget c = next_nav_target(r, nullptr, tr, 12.6, Eigen::Vector3d(a.target_W.x(), 0, 0), a, false);
+  EXPECT_GT(c.target_W.x(), a.target_W.x());
+  // Time is up (t >= t0 + T): the next one.
+  const NavTarget d = next_nav_target(r, nullptr, tr, a.t0 + a.T, Eigen::Vector3d(1.5, 0, 0), a, false);
+  EXPECT_DOUBLE_EQ(d.t0, a.t0 + a.T);
+}
+
+TEST(TargetRule, TheGoalIsHeldOnceItIsTheTarget) {
+  const TargetRuleParams r = rule();
+  const Trajectory tr = straight({0, 0}, {2, 0}, 0.5);  // 4 s
+  const NavTarget g = next_nav_target(r, nullptr, tr, 3.0, Eigen::Vector3d(1.5, 0, 0), NavTarget{}, true);
+  ASSERT_TRUE(g.final);
+  EXPECT_TRUE(g.target_W.isApprox(Eigen::Vector2d(2, 0)));
+  // Past its T the goal stays the target (the law's extension (9)).
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, g.t0 + g.T + 5.0, Eigen::Vector3d(1.9, 0, 0), g, false), g);
+}
+
+TEST(TargetRule, InfeasibleLookAheadGivesNoTarget) {
+  TargetRuleParams r = rule();
+  r.k_r = 2.0;  // k_r·r0 >= v_max for any r0 >= 0.5 m
+  const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  EXPECT_FALSE(next_nav_target(r, nullptr, tr, 0.0, Eigen::Vector3d(0, -2, 0), NavTarget{}, true).valid);
+}
+
+// Free only within |y| <= 0.2.
+class Corridor final : public PlanningMap {
+ public:
+  Eigen::Vector2d min_corner() const override { return {-1, -5}; }
+  Eigen::Vector2d max_corner() const override { return {20, 5}; }
+  double resolution() const override { return 0.1; }
+  bool in_collision(const Eigen::Vector2d& p) const override { return std::abs(p.y()) > 0.2; }
+  double clearance(const Eigen::Vector2d& p) const override { return 0.2 - std::abs(p.y()); }
+  bool nearest_obstacle(const Eigen::Vector2d&, double, ObstaclePair*) const override { return false; }
+  double terrain_cost(const Eigen::Vector2d&, Eigen::Vector2d*) const override { return 0.0; }
+  double obstacle_density(const Eigen::Vector2d&, double) const override { return 0.0; }
+};
+
+TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
+  const TargetRuleParams r = rule();
+  const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
+  const NavTarget a = next_nav_target(r, &c, tr, 4.0, Eigen::Vector3d(2, 0, 0.3), NavTarget{}, false);
+  ASSERT_TRUE(a.valid);
+  ASSERT_TRUE(a.has_heading);
+  EXPECT_NEAR(a.heading, 0.0, 0.02);
+  EXPECT_NEAR((a.target_W - Eigen::Vector2d(2, 0)).norm(), r.narrow.look_ahead, 0.06);
+  // Within the retarget period: kept; after it: renewed from the robot's new position.
+  EXPECT_EQ(next_nav_target(r, &c, tr, 4.1, Eigen::Vector3d(2.05, 0, 0), a, false), a);
+  const NavTarget b = next_nav_target(r, &c, tr, 4.0 + r.narrow.retarget_period_s, Eigen::Vector3d(2.1, 0, 0), a, false);
+  EXPECT_DOUBLE_EQ(b.t0, 4.0 + r.narrow.retarget_period_s);
+  EXPECT_GT(b.target_W.x(), a.target_W.x());
+}
+
+}  // namespace
+}  // namespace ptnav
