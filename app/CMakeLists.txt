@@ -36,6 +36,7 @@ target_sources(ptnav_app PRIVATE
   rerun/live_server.cpp
   rerun/sink_options.cpp
   nav/navigator.cpp
+  nav/nav_step.cpp
   nav/run_report.cpp
   backends/kinematic/kinematic_backend.cpp
   nav/control_adapter.cpp

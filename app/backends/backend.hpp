@@ -4,6 +4,10 @@
 // implement it today; a live A1 over the UDP high-level protocol (A1-FACTS §1) can implement it
 // later without touching the navigator.
 //
+// What only some backends offer is an optional capability: an interface of its own that a backend
+// hands out through a RobotBackend virtual (nullptr: not offered), so callers never cast. Today:
+// ArticulatedRobot (link poses and the robot model, for drawing the legs).
+//
 // Frames: W is the world frame (x forward, y left, z up), B the trunk (x forward, y left, z up).
 // X_WB is the trunk pose in W; v_WB_W its linear velocity in W; the body-frame planar twist is
 // what the locomotion controller takes (v_x, v_y in B, omega CCW about z).
@@ -14,6 +18,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+namespace ptnav::physics {
+struct RobotModel;  // physics/robot_model.hpp
+}  // namespace ptnav::physics
 
 namespace ptnav::app {
 
@@ -61,6 +69,23 @@ struct BackendState {
   Eigen::Vector2d position2() const { return p_WB.head<2>(); }  // (x, y) in W [m]
 };
 
+// The pose of one robot link in W (drawing the robot).
+struct LinkPose {
+  std::string name;                                        // the link's name (entity name under world/a1)
+  Eigen::Vector3d p_W{0, 0, 0};                            // link origin in W [m]
+  Eigen::Quaterniond R_W{Eigen::Quaterniond::Identity()};  // link orientation in W
+};
+
+// Capability: a robot whose links can be drawn (the simulated A1). Same thread rules as the backend.
+class ArticulatedRobot {
+ public:
+  virtual ~ArticulatedRobot() = default;
+  // The pose of every link of robot_model() in W at the backend's current state.
+  virtual std::vector<LinkPose> link_poses() const = 0;
+  // The robot's description (links and their visuals); lives as long as the backend.
+  virtual const physics::RobotModel& robot_model() const = 0;
+};
+
 // The interface. Not thread-safe: the navigator's control thread is its only user.
 class RobotBackend {
  public:
@@ -78,6 +103,10 @@ class RobotBackend {
   virtual void advance(double dt_s) = 0;
   // Brings the robot to a safe stop (zero command, stand). Called on every fault path.
   virtual void stop() { send(VelocityCommand{}); }
+
+  // Optional capabilities (nullptr: this backend does not offer it); owned by the backend.
+  // Link poses and the robot model for drawing the robot.
+  virtual const ArticulatedRobot* articulated() const { return nullptr; }
 };
 
 }  // namespace ptnav::app

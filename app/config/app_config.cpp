@@ -2,8 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+
 #include <fmt/format.h>
+
+#include "app/config/enum_names.hpp"
 
 namespace ptnav::app {
 namespace {
@@ -13,9 +17,11 @@ struct Reader {
   MapReader* map;
   template <class T> void field(const char* key, T* value, const char* /*doc*/) { map->read(key, value); }
   void field(const char* key, ReactiveController* value, const char*) {
-    std::string text = controller_name(*value);
+    std::string text(enum_name(*value));
     map->read(key, &text);
-    if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'");
+    const std::optional<ReactiveController> parsed = parse_enum<ReactiveController>(text);
+    if (!parsed) map->fail(key, "expected " + enum_expected<ReactiveController>() + ", got '" + text + "'");
+    *value = *parsed;
   }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
@@ -32,7 +38,7 @@ struct Writer {
   void field(const char* key, int* v, const char*) { *out << YAML::Key << key << YAML::Value << *v; }
   void field(const char* key, bool* v, const char*) { *out << YAML::Key << key << YAML::Value << (*v ? "true" : "false"); }
   void field(const char* key, std::string* v, const char*) { *out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *v; }
-  void field(const char* key, ReactiveController* v, const char*) { *out << YAML::Key << key << YAML::Value << controller_name(*v); }
+  void field(const char* key, ReactiveController* v, const char*) { *out << YAML::Key << key << YAML::Value << std::string(enum_name(*v)); }
   template <class S> void section(const char* key, S* sub) {
     *out << YAML::Key << key << YAML::Value << YAML::BeginMap;
     describe_fields(*this, sub);
@@ -57,7 +63,10 @@ struct Setter {
     if (done || depth + 1 != parts.size() || parts[depth] != key) return;
     std::string name;
     field(key, &name, doc);
-    if (!parse_controller(name, value)) throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'");
+    const std::optional<ReactiveController> parsed = parse_enum<ReactiveController>(name);
+    if (!parsed)
+      throw LoadError("--set", 0, join(depth + 1), "expected " + enum_expected<ReactiveController>() + ", got '" + name + "'");
+    *value = *parsed;
   }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;

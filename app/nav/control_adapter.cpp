@@ -1,7 +1,6 @@
 #include "app/nav/control_adapter.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "core/control/heading_hold.hpp"
 #include "core/control/reactive_controller.hpp"
@@ -51,11 +50,9 @@ class ReactiveLocalController final : public LocalController {
 
 }  // namespace
 
-std::unique_ptr<LocalController> make_local_controller(const std::string& kind, const ReactiveParams& params) {
+std::unique_ptr<LocalController> make_local_controller(ReactiveController kind, const ReactiveParams& params) {
   ReactiveParams p = params;
-  if (kind == "ptc") p.controller = ReactiveController::kPtc;
-  else if (kind == "clf") p.controller = ReactiveController::kClf;
-  else throw std::invalid_argument("controller '" + kind + "': expected ptc or clf");
+  p.controller = kind;
   return std::make_unique<ReactiveLocalController>(p);
 }
 

@@ -9,7 +9,7 @@
 
 namespace ptnav::app {
 
-// `kind` is "ptc" or "clf" (std::invalid_argument otherwise).
-std::unique_ptr<LocalController> make_local_controller(const std::string& kind, const ReactiveParams& params);
+// The controller `kind` (the PT law or the CLF baseline) over `params` (whose own `controller` is ignored).
+std::unique_ptr<LocalController> make_local_controller(ReactiveController kind, const ReactiveParams& params);
 
 }  // namespace ptnav::app

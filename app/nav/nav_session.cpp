@@ -10,8 +10,8 @@
 #include "app/backends/kinematic/kinematic_backend.hpp"
 #include "app/nav/planner_adapter.hpp"
 #include "app/nav/run_report.hpp"
+#include "app/config/enum_names.hpp"
 #include "app/config/scenario_io.hpp"
-// The parts land in main one by one; what has not landed yet is reported as unavailable.
 #include "app/backends/sim/sim_backend.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
 
@@ -33,12 +33,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
                          const std::function<void(const std::string&)>& on_viewer_ready,
                          const std::function<bool()>& stop_flag) {
   // options
-  if (req.map != "exact" && req.map != "sensed")
-    throw std::invalid_argument(fmt::format("--map '{}': expected exact or sensed", req.map));
-  if (req.controller != "ptc" && req.controller != "clf")
-    throw std::invalid_argument(fmt::format("--controller '{}': expected ptc or clf", req.controller));
-  if (req.backend != "sim" && req.backend != "kinematic")
-    throw std::invalid_argument(fmt::format("--backend '{}': expected sim or kinematic", req.backend));
+  const MapSource map_source = parse_enum_option<MapSource>(req.map, "--map");
+  const ReactiveController controller_kind = parse_enum_option<ReactiveController>(req.controller, "--controller");
+  const BackendKind backend_kind = parse_enum_option<BackendKind>(req.backend, "--backend");
   if (!(req.timeout_s > 0)) throw std::invalid_argument(fmt::format("--timeout {}: must be positive", req.timeout_s));
 
   const std::string path = resolve_scenario_path(req.scenario);
@@ -47,23 +44,23 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
 
   // backend
   std::unique_ptr<RobotBackend> backend;
-  if (req.backend == "sim") {
+  if (backend_kind == BackendKind::kSim) {
     backend = make_sim_backend(scenario, path, config, req.seed);
   } else {
     backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
   }
   const BackendCapabilities caps = backend->capabilities();
-  if (req.map == "sensed" && !caps.has_lidar)
+  if (map_source == MapSource::kSensed && !caps.has_lidar)
     throw std::invalid_argument(fmt::format("--map sensed needs a backend with a LiDAR; '{}' has none (use --map exact)",
                                             caps.name));
 
   // high level and controller
   PlannerSetup ps;
-  ps.sensed = req.map == "sensed";
+  ps.sensed = map_source == MapSource::kSensed;
   ps.fault_after_s = req.planner_fault_after_s;
   ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty();
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
-  std::unique_ptr<LocalController> controller = make_local_controller(req.controller, config.reactive);
+  std::unique_ptr<LocalController> controller = make_local_controller(controller_kind, config.reactive);
   const std::string planner_name = planner->name();
 
   // viewer: the recording session (file / stdout / live page) and what the run shows in it
@@ -75,9 +72,13 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   std::unique_ptr<RerunNavViewer> viewer;
   if (session) {
     if (session->server()) out.viewer_url = session->server()->url();
-    viewer = std::make_unique<RerunNavViewer>(&session->rec(), link_pose_source(backend.get()));
-    if (const auto* sim = dynamic_cast<const SimBackend*>(backend.get())) {
-      log_robot_visuals(&session->rec(), sim->simulation().model());
+    // The legs are drawn when the backend offers them (ArticulatedRobot), else the trunk box.
+    const ArticulatedRobot* articulated = backend->articulated();
+    LinkPoseSource links;
+    if (articulated) links = [articulated] { return articulated->link_poses(); };
+    viewer = std::make_unique<RerunNavViewer>(&session->rec(), std::move(links));
+    if (articulated) {
+      log_robot_visuals(&session->rec(), articulated->robot_model());
       viewer->set_articulated(true);
     }
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);

@@ -1,5 +1,7 @@
 #pragma once
-// The navigator: closes the loop of Section III of the paper.
+// The navigator: closes the loop of Section III of the paper. The loop's logic is one pure step
+// per control tick (NavStep, app/nav/nav_step.hpp); Navigator is the runner around it that owns
+// the clock, the sleeping, the planning worker thread and the backend calls.
 //
 //   every control tick (default 500 Hz, on the calling thread):
 //     state from the backend -> fault checks (fall, backend fault) -> goal reached? next goal
@@ -103,6 +105,12 @@ struct RunOptions {
 };
 
 class NavViewer;  // app/nav/nav_viewer.hpp
+class NavStep;    // app/nav/nav_step.hpp
+
+// Called by the runner at every control-tick boundary, before the tick, with the backend's sim
+// time [s] and the step: the place where external events (a scenario edit, an operator command)
+// enter a run between two ticks, on the control thread.
+using TickHook = std::function<void(double t, NavStep* step)>;
 
 // Runs one scenario on one backend. Owns nothing but its own loop state; the parts are passed in.
 class Navigator final {
@@ -115,7 +123,12 @@ class Navigator final {
   Navigator& operator=(const Navigator&) = delete;
 
   // Runs until every goal is reached, a fault, the timeout, or `stop_flag` (if given) turns true.
+  // Per tick: the hook (if set), hand a finished planning cycle to the step (fast mode: waits for
+  // it at its t + L), the step, post its planning job, send its command, advance the backend, and
+  // in real-time mode sleep to the next tick.
   RunResult run(const RunOptions& options, const std::function<bool()>& stop_flag = {});
+  // Sets the hook called at each control-tick boundary (empty: none).
+  void set_tick_hook(TickHook hook);
 
  private:
   struct Impl;

@@ -299,20 +299,6 @@ void log_trajectory(rr::RecordingStream* rec, const Trajectory& tr, double v_max
   rec->log(ent::kPlanTrajectory, rr::LineStrips3D(std::move(strips)).with_colors(std::move(colors)).with_radii({0.035f}));
 }
 
-std::vector<LinkPose> link_poses(const physics::Simulation& sim) {
-  const physics::RobotModel& model = sim.model();
-  const std::vector<Eigen::Isometry3d> X = sim.link_transforms();
-  std::vector<LinkPose> out;
-  for (std::size_t i = 0; i < model.links.size() && i < X.size(); ++i) {
-    LinkPose l;
-    l.name = model.links[i].name;
-    l.p_W = X[i].translation();
-    l.R_W = Eigen::Quaterniond(X[i].rotation());
-    out.push_back(l);
-  }
-  return out;
-}
-
 void log_link_poses(rr::RecordingStream* rec, const std::vector<LinkPose>& links) {
   for (const LinkPose& l : links) {
     const std::string path = ent::child(ent::kRobotLinks, l.name);

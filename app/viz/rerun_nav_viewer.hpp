@@ -24,16 +24,10 @@
 
 namespace ptnav::app {
 
-// Supplies the robot's link poses for the viewer (sim backend); may be empty.
-struct LinkPose {
-  std::string name;                 // entity name under world/a1
-  Eigen::Vector3d p_W{0, 0, 0};     // link origin in W [m]
-  Eigen::Quaterniond R_W{Eigen::Quaterniond::Identity()};
-};
+// Supplies the robot's link poses (LinkPose: app/backends/backend.hpp) for the viewer, e.g. from a
+// backend's ArticulatedRobot capability; may be empty.
 using LinkPoseSource = std::function<std::vector<LinkPose>()>;
 
-// Computes the link poses of the simulated robot (world frame) from its model and link transforms.
-std::vector<LinkPose> link_poses(const physics::Simulation& sim);
 // Logs the link poses as Transform3D at world/a1/<link> (at the stream's current time).
 void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& links);
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "app/config/enum_names.hpp"
 #include "app/config/yaml_io.hpp"
 
 namespace ptnav::app {
@@ -47,7 +48,7 @@ nlohmann::json study_summary_json(const PtcStudyResult& study) {
     if (fig4a.empty() || fig4a.back()["start"] != start_json(run.setup.start)) {
       fig4a.push_back({{"start", start_json(run.setup.start)}});
     }
-    fig4a.back()[controller_name(run.controller)] = metrics_json(run.metrics);
+    fig4a.back()[std::string(enum_name(run.controller))] = metrics_json(run.metrics);
   }
   root["fig4a"] = fig4a;
   root["fig4bc"] = {{"start", start_json(study.fig4bc_ptc.setup.start)},

@@ -1,5 +1,4 @@
 #pragma once
-#include <string_view>
 // Tunables of the reactive planner (Section III-B of the paper). Defaults are the paper's
 // (Section IV-A: T = 4 s, k_r = k_delta = 0.01, alpha = m = k_r1 = k_r2 = k_delta1 = k_delta2 = 1).
 // Velocity limits are the A1's (../shared/a1/A1-FACTS.md §1.7, §2.4): Unitree's reference
@@ -14,15 +13,7 @@ enum class ReactiveController {
   kClf,  // the CLF law (9) from the start (the paper's baseline, Section IV-A)
 };
 
-// "ptc" or "clf" (the YAML and CLI spelling).
-inline const char* controller_name(ReactiveController c) { return c == ReactiveController::kClf ? "clf" : "ptc"; }
-// Parses "ptc" / "clf"; false (and *out untouched) for anything else.
-inline bool parse_controller(std::string_view text, ReactiveController* out) {
-  if (text == "ptc") *out = ReactiveController::kPtc;
-  else if (text == "clf") *out = ReactiveController::kClf;
-  else return false;
-  return true;
-}
+// Spelled "ptc" / "clf" in YAML and on the command line (app/config/enum_names.hpp).
 
 // Gains of the prescribed-time law, eq. (7).
 struct PtLawParams {

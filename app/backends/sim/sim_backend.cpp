@@ -70,10 +70,20 @@ std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const s
   return std::make_unique<SimBackend>(scenario, scenario_file, config.sim, seed);
 }
 
-LinkPoseSource link_pose_source(RobotBackend* backend) {
-  auto* sim = dynamic_cast<SimBackend*>(backend);
-  if (!sim) return {};
-  return [sim] { return link_poses(sim->simulation()); };
+std::vector<LinkPose> SimBackend::link_poses() const { return app::link_poses(*sim_); }
+
+std::vector<LinkPose> link_poses(const physics::Simulation& sim) {
+  const physics::RobotModel& model = sim.model();
+  const std::vector<Eigen::Isometry3d> X = sim.link_transforms();
+  std::vector<LinkPose> out;
+  for (std::size_t i = 0; i < model.links.size() && i < X.size(); ++i) {
+    LinkPose l;
+    l.name = model.links[i].name;
+    l.p_W = X[i].translation();
+    l.R_W = Eigen::Quaterniond(X[i].rotation());
+    out.push_back(l);
+  }
+  return out;
 }
 
 std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::string& scenario_file) {

@@ -7,13 +7,12 @@
 
 #include "app/config/app_config.hpp"
 #include "app/backends/backend.hpp"
-#include "app/viz/rerun_nav_viewer.hpp"
 #include "core/navigation/clearance.hpp"
 #include "physics/simulation.hpp"
 
 namespace ptnav::app {
 
-class SimBackend final : public RobotBackend {
+class SimBackend final : public RobotBackend, public ArticulatedRobot {
  public:
   // Builds the world of `scenario` (loaded from `scenario_file`) with the A1 at its start.
   SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
@@ -22,7 +21,10 @@ class SimBackend final : public RobotBackend {
   const BackendState& state() const override { return state_; }
   void send(const VelocityCommand& command) override;
   void advance(double dt_s) override;
-  // The simulation, for the viewer (link poses, model).
+  const ArticulatedRobot* articulated() const override { return this; }
+  std::vector<LinkPose> link_poses() const override;
+  const physics::RobotModel& robot_model() const override { return sim_->model(); }
+  // The simulation.
   const physics::Simulation& simulation() const { return *sim_; }
 
  private:
@@ -36,8 +38,8 @@ class SimBackend final : public RobotBackend {
 std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const std::string& scenario_file,
                                                const AppConfig& config, std::uint64_t seed);
 
-// The link poses of the simulated A1 for the viewer (empty source for other backends).
-LinkPoseSource link_pose_source(RobotBackend* backend);
+// The link poses of a simulated robot in W (its model's links, in model order).
+std::vector<LinkPose> link_poses(const physics::Simulation& sim);
 
 // Footprint discs of the scenario's mesh obstacles (vertices below 0.6 m, i.e. what the body can
 // hit; scaled, rotated, placed), in scenario order; meshes that fail to load get radius 0.

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/enum_names.hpp"
 #include "app/nav/nav_session.hpp"
 
 namespace ptnav::app {
@@ -35,11 +36,11 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_flag("--fast", req->fast, "as fast as the machine allows (deterministic planner handoff), not real time");
   cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain");
   cmd->add_option("--map", req->map, "exact (scenario geometry) or sensed (LiDAR into the maps)")
-      ->check(CLI::IsMember({"exact", "sensed"}));
+      ->check(CLI::IsMember(enum_spellings<MapSource>()));
   cmd->add_option("--controller", req->controller, "ptc (prescribed-time law) or clf (the CLF baseline)")
-      ->check(CLI::IsMember({"ptc", "clf"}));
+      ->check(CLI::IsMember(enum_spellings<ReactiveController>()));
   cmd->add_option("--backend", req->backend, "sim (Bullet A1) or kinematic (ideal robot, exact map only)")
-      ->check(CLI::IsMember({"sim", "kinematic"}));
+      ->check(CLI::IsMember(enum_spellings<BackendKind>()));
   rerun::add_sink_options(cmd, &req->sinks);
   cmd->add_option("--report", req->report, "write the JSON report to FILE");
   cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");

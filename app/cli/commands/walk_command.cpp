@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "app/backends/sim/sim_backend.hpp"
 #include "app/cli/cli.hpp"
 #include "app/rerun/entities.hpp"
 #include "app/rerun/sink_options.hpp"
