@@ -70,9 +70,14 @@ add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav
 add_ptnav_test(elevation_map_test core/mapping/elevation_map_test.cpp LIBS ptnav_core)
 add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LIBS ptnav_core)
 
-# ---- core/navigation: run metrics, clearance ----
+# ---- core/navigation: run metrics, clearance, the narrow-terrain and local-target rules, start state, replanning ----
 add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
 add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
+add_ptnav_test(narrow_terrain_test core/navigation/narrow_terrain_test.cpp LIBS ptnav_core)
+add_ptnav_test(target_rule_test core/navigation/target_rule_test.cpp LIBS ptnav_core)
+add_ptnav_test(start_state_test core/navigation/start_state_test.cpp LIBS ptnav_core)
+add_ptnav_test(replan_policy_test core/navigation/replan_policy_test.cpp LIBS ptnav_core)
+add_ptnav_test(heading_hold_test core/control/heading_hold_test.cpp LIBS ptnav_core)
 
 # ---- physics: leg kinematics, the URDF model, the simulated A1 ----
 add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
@@ -167,6 +172,11 @@ set(PTNAV_ASAN_TESTS
   local_target_test
   run_metrics_test
   clearance_test
+  narrow_terrain_test
+  target_rule_test
+  start_state_test
+  replan_policy_test
+  heading_hold_test
 )
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})

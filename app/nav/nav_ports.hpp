@@ -12,8 +12,9 @@
 #include <Eigen/Core>
 
 #include "app/backends/backend.hpp"
-#include "app/nav/narrow_terrain_params.hpp"
 #include "core/mapping/terrain_snapshot.hpp"
+#include "core/navigation/nav_target.hpp"
+#include "core/navigation/narrow_terrain.hpp"
 #include "core/planning/trajectory.hpp"
 
 namespace ptnav::app {
@@ -52,19 +53,8 @@ struct HighLevelResult {
   std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
 };
 
-// The local target and its planned time, chosen from the trajectory by the local-target rule.
-struct NavTarget {
-  bool valid{false};
-  Eigen::Vector2d target_W{0, 0};  // [m]
-  double T{0.0};                   // planned time to reach it, counted from t0 [s]
-  double t0{0.0};                  // sim time the target was set [s]
-  bool final{false};               // the target is the goal itself
-  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
-  // drives r; the law's own omega is replaced (see app/nav/control_adapter.cpp).
-  bool has_heading{false};
-  double heading{0.0};             // [rad]
-  bool operator==(const NavTarget&) const = default;
-};
+// NavTarget (the local target) is core/navigation/nav_target.hpp; NarrowTerrainParams (the
+// narrow-terrain rule) core/navigation/narrow_terrain.hpp.
 
 // The high-level side. Runs on the planning worker thread only (never concurrently with itself).
 class HighLevelPlanner {
