@@ -46,6 +46,7 @@ target_sources(ptnav_app PRIVATE
   viz/terrain_layer.cpp
   config/scenario_meshes.cpp
   cli/commands/run_command.cpp
+  cli/commands/render_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
@@ -53,6 +54,8 @@ target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog:
 ptnav_warnings(ptnav_app)
 target_compile_definitions(ptnav_app PUBLIC PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PTNAV_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(render)
 
 add_executable(ptnav cli/main.cpp)
 target_link_libraries(ptnav PRIVATE ptnav_app)

@@ -22,6 +22,7 @@ enum ExitCode : int {
   kExitTimeout = 6,       // the run hit its timeout before every goal was reached
   kExitPortInUse = 7,     // cannot listen on the requested port (in use, no permission)
   kExitControllerFault = 8,  // the controller produced a non-finite command (never sent); the robot was stopped
+  kExitRenderError = 9,   // off-screen rendering unavailable: no EGL display or OpenGL 3.3 context (ptnav render)
 };
 
 // Options shared by every subcommand, filled before the subcommand's callback runs.
@@ -46,6 +47,7 @@ void add_plan_command(CLI::App* app, CliContext* ctx);
 void add_view_command(CLI::App* app, CliContext* ctx);
 void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
+void add_render_command(CLI::App* app, CliContext* ctx);
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -17,6 +17,31 @@
 
 namespace ptnav::app {
 
+namespace {
+
+// Feeds every call to two viewers (the recording's, then the observer), either may be null.
+class TeeViewer final : public NavViewer {
+ public:
+  TeeViewer(NavViewer* a, NavViewer* b) : a_(a), b_(b) {}
+  void begin(const Scenario& s) override { each([&](NavViewer* v) { v->begin(s); }); }
+  void frame(const NavFrame& f) override { each([&](NavViewer* v) { v->frame(f); }); }
+  void plan(double t, const HighLevelResult& r) override { each([&](NavViewer* v) { v->plan(t, r); }); }
+  void map(double t, const HighLevelResult& r) override { each([&](NavViewer* v) { v->map(t, r); }); }
+  void event(double t, const std::string& l, const std::string& x) override { each([&](NavViewer* v) { v->event(t, l, x); }); }
+  void finish() override { each([&](NavViewer* v) { v->finish(); }); }
+
+ private:
+  template <class F>
+  void each(F&& f) {
+    if (a_) f(a_);
+    if (b_) f(b_);
+  }
+  NavViewer* a_;
+  NavViewer* b_;
+};
+
+}  // namespace
+
 int exit_code_for(const RunResult& r) {
   switch (r.outcome) {
     case RunOutcome::kAllGoalsReached: return r.collisions > 0 ? kExitRobotFault : kExitOk;
@@ -61,7 +86,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   PlannerSetup ps;
   ps.sensed = req.map == "sensed";
   ps.fault_after_s = req.planner_fault_after_s;
-  ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty();
+  ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty() || static_cast<bool>(req.observer);
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
   std::unique_ptr<LocalController> controller = make_local_controller(req.controller, config.reactive);
   const std::string planner_name = planner->name();
@@ -83,6 +108,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
   NavViewer* viewer_ptr = viewer.get();
+  std::unique_ptr<NavViewer> observer = req.observer ? req.observer(backend.get()) : nullptr;
+  TeeViewer tee(viewer.get(), observer.get());
+  if (observer) viewer_ptr = &tee;
 
   // run
   NavigatorParams np = config.nav;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/config/app_config.hpp"
+#include "app/nav/nav_viewer.hpp"
 #include "app/nav/navigator.hpp"
 #include "app/rerun/sink_options.hpp"
 
@@ -29,6 +30,9 @@ struct RunRequest {
   double timeout_s{300.0};            // --timeout (sim time) [s]
   // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
   double planner_fault_after_s{-1.0}; // from this sim time on every planning cycle fails (< 0: never)
+  // An extra observer of the run (the renderer's snapshots), made once the backend exists and fed
+  // the same calls as the recording viewer (after it). Empty: none. It also turns on the map visuals.
+  std::function<std::unique_ptr<NavViewer>(RobotBackend*)> observer;
 };
 
 // What came out.
