@@ -150,3 +150,13 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+
+# Off-screen rendering and screenshot regression (issue 13): the comparison and PNG (unit, no GL),
+# `ptnav render` and the must-show checks (integration), the goldens (golden).
+add_ptnav_test(image_compare_test app/render/image_compare_test.cpp LIBS ptnav_app_render)
+add_ptnav_test(render_command_test app/render/render_command_test.cpp LABEL integration TIMEOUT 120)
+set_tests_properties(render_command_test PROPERTIES
+  ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>;PTNAV_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-failures")
+add_ptnav_test(render_golden_test app/render/render_golden_test.cpp LABEL golden TIMEOUT 300)
+set_tests_properties(render_golden_test PROPERTIES ENVIRONMENT "PTNAV_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-failures")
+add_ptnav_bench(render_bench bench/render_bench.cpp)
