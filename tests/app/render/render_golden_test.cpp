@@ -84,10 +84,10 @@ std::vector<Image> run_moments(const std::string& name, double t1, double t2) {
 }
 
 TEST(RenderGolden, TwoMomentsOfTheIndoorRun) {
-  const std::vector<Image> m = run_moments("indoor", 10.0, 30.0);
+  const std::vector<Image> m = run_moments("indoor", 6.0, 16.0);
   ASSERT_EQ(m.size(), 2u);
-  EXPECT_TRUE(matches_golden("run_indoor_t10", m[0], renderer()));
-  EXPECT_TRUE(matches_golden("run_indoor_t30", m[1], renderer()));
+  EXPECT_TRUE(matches_golden("run_indoor_t6", m[0], renderer()));
+  EXPECT_TRUE(matches_golden("run_indoor_t16", m[1], renderer()));
 }
 
 TEST(RenderGolden, TwoMomentsOfTheBridgeRun) {
