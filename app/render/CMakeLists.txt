@@ -11,9 +11,10 @@ target_sources(ptnav_app_render PRIVATE
   image.cpp
   image_compare.cpp
   offscreen_renderer.cpp
+  snapshot_writer.cpp
 )
 target_include_directories(ptnav_app_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ptnav_app_render PUBLIC ptnav_physics ptnav_core fmt::fmt
+target_link_libraries(ptnav_app_render PUBLIC ptnav_physics ptnav_core fmt::fmt Threads::Threads
   PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG)
 target_compile_definitions(ptnav_app_render PRIVATE PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(ptnav_app_render PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,10 +5,17 @@
 #include <csignal>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include <spdlog/spdlog.h>
 
+#include "app/backends/sim/sim_backend.hpp"
 #include "app/cli/cli.hpp"
+#include "app/config/scenario_io.hpp"
+#include "app/config/scenario_meshes.hpp"
 #include "app/nav/nav_session.hpp"
+#include "app/render/run_capture.hpp"
+#include "app/render/snapshot_writer.hpp"
 
 namespace ptnav::app {
 
@@ -45,6 +52,43 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");
 }
 
+// --snapshot-every S --snapshot-dir DIR
+struct SnapshotFlags {
+  double every_s{0.0};
+  std::string dir;
+};
+
+// Runs `r`, writing snapshots (off the control thread) when asked.
+int run_with_snapshots(CliContext* ctx, RunRequest r, const SnapshotFlags& snap) {
+  if ((snap.every_s > 0) != !snap.dir.empty())
+    throw std::invalid_argument("--snapshot-every S and --snapshot-dir DIR go together");
+  if (snap.every_s < 0) throw std::invalid_argument(fmt::format("--snapshot-every {}: must be positive", snap.every_s));
+  std::signal(SIGINT, on_sigint);
+  const auto viewer_ready = [](const std::string& url) { spdlog::info("viewer: open {}", url); };
+  if (snap.every_s <= 0) return print_summary(run_navigation(r, ctx->config(), viewer_ready, [] { return g_stop.load(); }));
+
+  const std::string path = resolve_scenario_path(r.scenario);
+  const Scenario scenario = load_scenario(path);
+  const std::vector<TriangleMesh> meshes = load_scenario_meshes(scenario, path);
+  render::SnapshotOptions so;
+  so.dir = snap.dir;
+  render::SnapshotWriter writer(scenario, meshes, &render::a1_model(), so);
+  r.observer = [&](RobotBackend* backend) -> std::unique_ptr<NavViewer> {
+    return std::make_unique<render::RunCapture>(
+        render::CaptureTimes{0.0, snap.every_s}, link_pose_source(backend),
+        [&](double t, const render::RunOverlay& overlay) { writer.push(t, overlay); });
+  };
+  const RunOutput out = run_navigation(r, ctx->config(), viewer_ready, [] { return g_stop.load(); });
+  writer.finish();
+  spdlog::info("snapshots: {} written to {}", writer.written(), snap.dir);
+  const int code = print_summary(out);
+  if (!writer.error().empty()) {
+    spdlog::error("snapshots: {}", writer.error());
+    if (code == kExitOk) return kExitRenderError;
+  }
+  return code;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App* app, CliContext* ctx) {
@@ -53,16 +97,11 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("SCENARIO", req.scenario, "built-in name (indoor, disturbances, bridge, bridge-detour, grassland) or file")
       ->required();
   add_run_options(cmd, &req);
-  cmd->callback([ctx] {
-    guarded(ctx, [&] {
-      RunRequest r = req;
-      std::signal(SIGINT, on_sigint);
-      const RunOutput out = run_navigation(
-          r, ctx->config(), [](const std::string& url) { spdlog::info("viewer: open {}", url); },
-          [] { return g_stop.load(); });
-      return print_summary(out);
-    });
-  });
+  static SnapshotFlags snap;
+  cmd->add_option("--snapshot-every", snap.every_s,
+                  "write a PNG snapshot (iso view, 640x480, off-screen) every S seconds of sim time, off the control thread");
+  cmd->add_option("--snapshot-dir", snap.dir, "folder for the snapshots (DIR/tSSSSS.SS.png)");
+  cmd->callback([ctx] { guarded(ctx, [&] { return run_with_snapshots(ctx, req, snap); }); });
 
   CLI::App* demo = app->add_subcommand("demo", "run `indoor` live in the viewer page and print its URL");
   static int demo_port = 9090;

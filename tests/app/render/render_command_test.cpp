@@ -144,6 +144,25 @@ TEST(RenderCommand, NoEglDisplayHasItsOwnExitStatusNamingTheError) {
   EXPECT_NE(r.output.find("EGL_"), std::string::npos) << r.output;
 }
 
+TEST(RenderCommand, RunWritesSnapshotsOffTheControlThread) {
+  const fs::path dir = tmp("snapshots");
+  fs::remove_all(dir);
+  const CommandResult r = run_command(bin() + " run bridge --headless --fast --timeout 4.5 --snapshot-every 2 --snapshot-dir " +
+                                      dir.string());
+  EXPECT_EQ(r.status, app::kExitTimeout) << r.output;  // the run times out; the snapshots are there
+  for (const char* f : {"t00000.00.png", "t00002.00.png", "t00004.00.png"}) {
+    ASSERT_TRUE(fs::exists(dir / f)) << f << "\n" << r.output;
+    EXPECT_EQ(read_png((dir / f).string()).width, 640);
+  }
+  EXPECT_NE(r.output.find("snapshots: 3 written"), std::string::npos) << r.output;
+  // a second run with the same seed gives the same pictures
+  const fs::path again = tmp("snapshots_again");
+  fs::remove_all(again);
+  ASSERT_EQ(run_command(bin() + " run bridge --headless --fast --timeout 4.5 --snapshot-every 2 --snapshot-dir " +
+                        again.string()).status, app::kExitTimeout);
+  EXPECT_EQ(read_png((dir / "t00004.00.png").string()), read_png((again / "t00004.00.png").string()));
+}
+
 TEST(RenderCommand, AMovedObstacleFailsTheComparisonWithThreePicturesSaved) {
   const std::string path = app::resolve_scenario_path("indoor");
   Scenario sc = app::load_scenario(path);
