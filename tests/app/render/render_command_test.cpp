@@ -144,6 +144,16 @@ TEST(RenderCommand, NoEglDisplayHasItsOwnExitStatusNamingTheError) {
   EXPECT_NE(r.output.find("EGL_"), std::string::npos) << r.output;
 }
 
+TEST(RenderCommand, AMomentOfARunIsTheSameForTheSameSeed) {
+  const fs::path a = tmp("run_a.png"), b = tmp("run_b.png");
+  for (const fs::path& p : {a, b}) {
+    const CommandResult r = run_command(bin() + " render bridge --run --fast --time 3 --camera chase --size 320x240 --out " + p.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("t = 3.00 s"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(read_png(a.string()), read_png(b.string()));
+}
+
 TEST(RenderCommand, RunWritesSnapshotsOffTheControlThread) {
   const fs::path dir = tmp("snapshots");
   fs::remove_all(dir);
