@@ -20,7 +20,7 @@ add_subdirectory(backends)
 add_subdirectory(nav)
 add_subdirectory(viz)
 # add_subdirectory(editor)
-# add_subdirectory(render)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 # What tests and benchmarks link: the whole application library (tests/CMakeLists.txt).

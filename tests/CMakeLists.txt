@@ -118,6 +118,17 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/cli/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 
+# ---- app/render: off-screen rendering and screenshot regression: the comparison and PNG (unit, no GL),
+# `ptnav render` and the must-show checks (integration), the goldens (golden; tests/golden/README.md) ----
+add_ptnav_test(image_compare_test app/render/image_compare_test.cpp LIBS ptnav_app_render)
+add_ptnav_test(render_command_test app/render/render_command_test.cpp LABEL integration TIMEOUT 120)
+set_tests_properties(render_command_test PROPERTIES
+  ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>;PTNAV_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-failures")
+add_ptnav_test(render_golden_test app/render/render_golden_test.cpp LABEL golden TIMEOUT 300)
+set_tests_properties(render_golden_test PROPERTIES ENVIRONMENT "PTNAV_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-failures")
+target_compile_definitions(render_golden_test PRIVATE PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(render_command_test PRIVATE PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # ---- tests/web: the real viewer in a real browser ----
 # Real-viewer tests (Debian chromium + playwright-core + @rerun-io/web-viewer 0.33.0 from assets/web):
 # the recording of `ptnav study ptc` opened by URL (`ptnav view`) and through the live server
@@ -149,6 +160,7 @@ add_ptnav_bench(planner_bench bench/planner_bench.cpp)
 add_ptnav_bench(physics_bench bench/physics_bench.cpp)
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+add_ptnav_bench(render_bench bench/render_bench.cpp)
 
 # ---- ASan ----
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
