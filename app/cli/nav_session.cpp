@@ -99,9 +99,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     if (session->server()) out.viewer_url = session->server()->url();
     // The legs are drawn when the backend offers them (ArticulatedRobot), else the trunk box.
     const ArticulatedRobot* articulated = backend->articulated();
-    LinkPoseSource links;
-    if (articulated) links = [articulated] { return articulated->link_poses(); };
-    viewer = std::make_unique<RerunNavViewer>(&session->rec(), std::move(links));
+    viewer = std::make_unique<RerunNavViewer>(&session->rec(), link_pose_source(backend.get()));
     viewer->set_scenario_file(path);
     if (articulated) {
       log_robot_visuals(&session->rec(), articulated->robot_model());

@@ -13,6 +13,12 @@
 
 namespace ptnav::app {
 
+LinkPoseSource link_pose_source(const RobotBackend* backend) {
+  const ArticulatedRobot* articulated = backend ? backend->articulated() : nullptr;
+  if (!articulated) return {};
+  return [articulated] { return articulated->link_poses(); };
+}
+
 namespace rr = ptnav::app::rerun;
 namespace ent = ptnav::app::rerun::entities;
 namespace col = ptnav::app::rerun::colors;

@@ -28,6 +28,10 @@ namespace ptnav::app {
 // backend's ArticulatedRobot capability; may be empty.
 using LinkPoseSource = std::function<std::vector<LinkPose>()>;
 
+// The link poses of a backend that offers them (RobotBackend::articulated()); an empty source
+// otherwise (the viewer then draws the trunk box). The backend must outlive the source.
+LinkPoseSource link_pose_source(const RobotBackend* backend);
+
 // Logs the link poses as Transform3D at world/a1/<link> (at the stream's current time).
 void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& links);
 
