@@ -3,6 +3,8 @@
 #   bash app/setup.sh demo   -> builds the release preset and runs `ptnav demo` (simulation, built-in scenario, viewer page)
 #   bash app/setup.sh test   -> builds release + asan presets and runs the whole test suite (what CI runs)
 #   bash app/setup.sh deps   -> only installs dependencies
+#   bash app/setup.sh link   -> only puts the built `ptnav` on the PATH
+# demo and test also put `ptnav` on the PATH (symlink /usr/local/bin/ptnav, see link_ptnav; PTNAV_LINK overrides the path).
 # Idempotent: when everything is present it only checks (dpkg-query) and rebuilds incrementally.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -45,6 +47,22 @@ install_deps() {
   fi
 }
 
+# Puts `ptnav` on the PATH: a symlink /usr/local/bin/ptnav -> build/release/app/ptnav. The binary finds
+# its assets, configuration and web page through the source directory compiled into it, so the link
+# works from any directory. A link or file there that is not ours is left alone (and said so).
+link_ptnav() {
+  local bin="$here/build/release/app/ptnav" link="${PTNAV_LINK:-/usr/local/bin/ptnav}"
+  if [ -L "$link" ] || [ ! -e "$link" ]; then
+    if ln -sfn "$bin" "$link" 2>/dev/null; then
+      echo "[setup] ptnav is on the PATH: $link -> $bin"
+    else
+      echo "[setup] could not write $link; run ptnav as $bin"
+    fi
+  else
+    echo "[setup] $link exists and is not a symlink, left alone; run ptnav as $bin"
+  fi
+}
+
 build() {  # build PRESET [targets...]
   local preset="$1"; shift
   cmake --preset "$preset" >/dev/null
@@ -53,19 +71,22 @@ build() {  # build PRESET [targets...]
 
 case "$mode" in
   deps) install_deps ;;
+  link) link_ptnav ;;
   demo)
     install_deps
     build release --target ptnav
+    link_ptnav
     exec ./build/release/app/ptnav demo "$@"
     ;;
   test)
     install_deps
     build release
+    link_ptnav
     echo "[setup] running the test suite (release)"
     ctest --preset release "$@"
     echo "[setup] building and running the unit tests under ASan+UBSan (label 'asan': the unit tests listed in tests/CMakeLists.txt PTNAV_ASAN_TESTS)"
     build asan --target asan_unit_tests
     ctest --preset asan -L asan "$@"
     ;;
-  *) echo "usage: bash app/setup.sh demo|test|deps" >&2; exit 2 ;;
+  *) echo "usage: bash app/setup.sh demo|test|deps|link" >&2; exit 2 ;;
 esac

@@ -195,7 +195,7 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
   res = RunResult{};
   res.arrival.arrival_tolerance = m.params.arrival_tolerance;
   res.disturbances = static_cast<std::int64_t>(m.scenario.disturbances.size());
-  for (const Goal& g : m.scenario.goals) res.goals.push_back(GoalResult{g.position, false, 0.0, 0.0});
+  for (const Goal& g : m.scenario.goals) res.goals.push_back(GoalResult{.position = g.position, .yaw = g.yaw});
   const double dt = 1.0 / m.params.control_rate_hz;
   const double plan_period = 1.0 / m.params.planning_rate_hz;
   const double viewer_period = 1.0 / m.params.viewer_rate_hz;
@@ -239,7 +239,7 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
     res.path_length += (p - last_p).norm();
     last_p = p;
     if (t >= next_sample_t) {
-      res.trajectory.push_back(s.p_WB);
+      res.trajectory.push_back(PoseSample{t, s.p_WB, s.yaw()});
       res.min_clearance = std::min(res.min_clearance, m.planner->true_clearance(p));
       next_sample_t += 0.05;
     }
@@ -281,6 +281,8 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
       g.reached = true;
       g.time = t;
       g.leg_time = t - m.goal_start_t;
+      g.attempted = true;
+      g.final_pose = pose;
       m.log_event(t, "info", fmt::format("goal {} of {} reached at ({:.2f}, {:.2f}) after {:.1f} s", m.goal_index + 1,
                                          m.scenario.goals.size(), goal.x(), goal.y(), g.leg_time));
       ++m.goal_index;
@@ -405,7 +407,13 @@ RunResult Navigator::run(const RunOptions& options, const std::function<bool()>&
     }
   }
   res.final_speed = m.backend->state().v_WB_W.head<2>().norm();
-  res.trajectory.push_back(m.backend->state().p_WB);
+  const BackendState& end = m.backend->state();
+  res.trajectory.push_back(PoseSample{end.time, end.p_WB, end.yaw()});
+  if (res.outcome != RunOutcome::kAllGoalsReached && m.goal_index < static_cast<int>(res.goals.size())) {
+    GoalResult& g = res.goals[static_cast<std::size_t>(m.goal_index)];  // the goal the run ended pursuing
+    g.attempted = true;
+    g.final_pose = Eigen::Vector3d(end.position2().x(), end.position2().y(), end.yaw());
+  }
   // Let a job still running finish before the worker is destroyed with the navigator.
   if (m.in_flight) m.worker->wait(*m.in_flight);
   res.wall_time = std::chrono::duration<double>(Clock::now() - wall0).count();

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,9 +56,19 @@ enum class RunOutcome { kAllGoalsReached, kRobotFault, kPlannerFault, kControlle
 // One goal's result.
 struct GoalResult {
   Eigen::Vector2d position{0, 0};  // [m]
+  std::optional<double> yaw;       // desired heading at arrival, if the scenario gives one [rad]
   bool reached{false};
   double time{0.0};                // sim time of arrival since the run started [s] (0 if not reached)
   double leg_time{0.0};            // since the previous goal [s]
+  bool attempted{false};           // the robot pursued it (reached, or the goal when the run ended)
+  Eigen::Vector3d final_pose{0, 0, 0};  // robot (x [m], y [m], yaw [rad]) on arrival, or at the end of the run
+};
+
+// One sample of the trunk's path.
+struct PoseSample {
+  double t{0.0};                  // sim time [s]
+  Eigen::Vector3d p_W{0, 0, 0};   // trunk position in W [m]
+  double yaw{0.0};                // trunk heading [rad]
 };
 
 // Everything the report holds.
@@ -87,7 +98,7 @@ struct RunResult {
   SampleStats loop_period_s;               // wall period between ticks (real-time mode) [s]
   SampleStats tick_compute_s;              // wall compute time of one tick [s]
   std::int64_t loop_misses{0};             // real-time ticks later than 1.5 periods
-  std::vector<Eigen::Vector3d> trajectory; // trunk (x, y, z) every 0.05 s of sim time [m]
+  std::vector<PoseSample> trajectory;      // trunk pose every 0.05 s of sim time, and at the end
   std::int64_t disturbances{0};            // kicks and drags in the scenario
   bool recovered{true};                    // no fall and no collision during or after any disturbance
   bool stop_commanded{false};              // the run ended with the robot commanded to stop (every non-success end)

@@ -1,26 +1,51 @@
 #include "app/nav/run_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "core/control/polar_model.hpp"
+
 namespace ptnav::app {
 
 namespace {
 
-// A finite number or null (JSON has no inf/NaN).
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+using nlohmann::json;
 
-nlohmann::json stats(const SampleStats& s) {
-  return {{"count", s.count}, {"mean", num(s.mean())}, {"max", s.count ? num(s.max) : nlohmann::json(nullptr)},
-          {"min", s.count ? num(s.min) : nlohmann::json(nullptr)}, {"stddev", num(s.stddev())}};
+// A finite number or null (JSON has no inf/NaN).
+json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+// {count, mean, min, max, stddev}; every statistic is null when there were no samples.
+json stats(const SampleStats& s) {
+  if (s.count == 0) return {{"count", 0}, {"mean", nullptr}, {"min", nullptr}, {"max", nullptr}, {"stddev", nullptr}};
+  return {{"count", s.count}, {"mean", num(s.mean())}, {"min", num(s.min)}, {"max", num(s.max)}, {"stddev", num(s.stddev())}};
+}
+
+json goal_json(const GoalResult& g) {
+  json j{{"position_m", {g.position.x(), g.position.y()}},
+         {"yaw_rad", g.yaw ? num(*g.yaw) : json(nullptr)},
+         {"reached", g.reached},
+         {"time_s", g.reached ? num(g.time) : json(nullptr)},
+         {"leg_time_s", g.reached ? num(g.leg_time) : json(nullptr)},
+         {"final_pose", nullptr},
+         {"position_error_m", nullptr},
+         {"heading_error_rad", nullptr}};
+  if (g.attempted) {
+    const Eigen::Vector3d& p = g.final_pose;
+    j["final_pose"] = {{"x_m", num(p.x())}, {"y_m", num(p.y())}, {"yaw_rad", num(p.z())}};
+    j["position_error_m"] = num((p.head<2>() - g.position).norm());
+    if (g.yaw) j["heading_error_rad"] = num(wrap_angle(p.z() - *g.yaw));
+  }
+  return j;
 }
 
 }  // namespace
 
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit_code) {
-  nlohmann::json j;
+  json j;
+  j["schema_version"] = kRunReportSchemaVersion;
   j["scenario"] = info.scenario;
   j["backend"] = info.backend;
   j["controller"] = info.controller;
@@ -29,24 +54,19 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
   j["fast"] = info.fast;
   j["seed"] = info.seed;
   j["outcome"] = to_string(r.outcome);
-  j["reason"] = r.reason;
+  j["reason"] = r.outcome == RunOutcome::kAllGoalsReached ? json(nullptr) : json(r.reason);
   j["exit_code"] = exit_code;
-  nlohmann::json goals = nlohmann::json::array();
-  for (const GoalResult& g : r.goals) {
-    goals.push_back({{"position", {g.position.x(), g.position.y()}},
-                     {"reached", g.reached},
-                     {"time", g.reached ? num(g.time) : nlohmann::json(nullptr)},
-                     {"leg_time", g.reached ? num(g.leg_time) : nlohmann::json(nullptr)}});
-  }
+  json goals = json::array();
+  for (const GoalResult& g : r.goals) goals.push_back(goal_json(g));
   j["goals"] = goals;
   j["goals_reached"] = std::count_if(r.goals.begin(), r.goals.end(), [](const GoalResult& g) { return g.reached; });
-  j["sim_time"] = num(r.sim_time);
-  j["wall_time"] = num(r.wall_time);
+  j["sim_time_s"] = num(r.sim_time);
+  j["wall_time_s"] = num(r.wall_time);
   j["real_time_factor"] = num(r.real_time_factor());
   j["collisions"] = r.collisions;
   j["falls"] = r.falls;
-  j["min_clearance"] = num(r.min_clearance);
-  j["path_length"] = num(r.path_length);
+  j["min_clearance_m"] = r.min_clearance < 1e9 ? num(r.min_clearance) : json(nullptr);  // null: never sampled
+  j["path_length_m"] = num(r.path_length);
   j["replans"] = r.replans;
   j["plan_failures"] = r.plan_failures;
   j["planning_cycles"] = r.planning_cycles;
@@ -56,21 +76,23 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
   j["disturbances"] = r.disturbances;
   j["recovered"] = r.recovered;
   j["stop_commanded"] = r.stop_commanded;
-  j["final_speed"] = num(r.final_speed);
-  j["arrival_time_error"] = {{"mean", num(r.arrival.error.mean())},
-                             {"mean_abs", num(r.arrival.abs_error.mean())},
-                             {"max_abs", r.arrival.abs_error.count ? num(r.arrival.abs_error.max) : nlohmann::json(nullptr)},
-                             {"arrived", r.arrival.arrived},
-                             {"superseded", r.arrival.superseded},
-                             {"r_at_T", stats(r.arrival.r_at_T)},
-                             {"tolerance", r.arrival.arrival_tolerance}};
-  j["planner_time"] = {{"total", stats(r.planner_total_s)}, {"search", stats(r.planner_search_s)},
-                       {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)}};
-  j["control_loop"] = {{"ticks", r.ticks}, {"period", stats(r.loop_period_s)}, {"misses", r.loop_misses},
-                       {"tick_compute", stats(r.tick_compute_s)}};
+  j["final_speed_m_s"] = num(r.final_speed);
+  const ArrivalTracker& a = r.arrival;
+  j["arrival_time_error"] = {{"tolerance_m", a.arrival_tolerance},
+                             {"arrived", a.arrived},
+                             {"superseded", a.superseded},
+                             {"mean_s", a.error.count ? num(a.error.mean()) : json(nullptr)},
+                             {"mean_abs_s", a.abs_error.count ? num(a.abs_error.mean()) : json(nullptr)},
+                             {"max_abs_s", a.abs_error.count ? num(a.abs_error.max) : json(nullptr)},
+                             {"r_at_T", stats(a.r_at_T)}};
+  j["planner_time_s"] = {{"total", stats(r.planner_total_s)}, {"search", stats(r.planner_search_s)},
+                         {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)}};
+  j["control_loop"] = {{"ticks", r.ticks}, {"period_s", stats(r.loop_period_s)}, {"misses", r.loop_misses},
+                       {"tick_compute_s", stats(r.tick_compute_s)}};
   j["events"] = r.events;
-  nlohmann::json traj = nlohmann::json::array();
-  for (const Eigen::Vector3d& p : r.trajectory) traj.push_back({p.x(), p.y(), p.z()});
+  j["trajectory_columns"] = {"t_s", "x_m", "y_m", "z_m", "yaw_rad"};
+  json traj = json::array();
+  for (const PoseSample& p : r.trajectory) traj.push_back({p.t, p.p_W.x(), p.p_W.y(), p.p_W.z(), p.yaw});
   j["trajectory"] = traj;
   return j;
 }

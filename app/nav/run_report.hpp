@@ -1,5 +1,6 @@
 #pragma once
-// The JSON report of `ptnav run --report FILE` (schema in README.md, "ptnav run").
+// The JSON report of `ptnav run --report FILE`. Its format is app/nav/run_report.schema.json (JSON
+// Schema, every field explained); a change of a key or its meaning bumps kRunReportSchemaVersion.
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,9 @@
 #include "app/nav/navigator.hpp"
 
 namespace ptnav::app {
+
+// Version of the report format (`schema_version`; the schema's `const`).
+inline constexpr int kRunReportSchemaVersion = 1;
 
 // What the run was (echoed into the report).
 struct RunInfo {

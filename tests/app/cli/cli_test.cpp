@@ -1,5 +1,9 @@
 // Tests the ptnav executable's command line (app/cli/cli.hpp): help, version, exit codes, errors.
 #include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +22,29 @@ TEST(Cli, HelpListsTheSubcommands) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("scenario"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("config"), std::string::npos) << r.output;
+}
+
+// The set-up's link (app/setup.sh link, also done by demo and test) makes `ptnav` work as the
+// README writes it, from any directory: the binary finds its assets through the compiled-in source dir.
+TEST(Cli, SetupPutsPtnavOnThePathAndItWorksFromAnyDirectory) {
+  const std::string dir = "/tmp/ptnav_cli_path_" + std::to_string(::getpid());
+  ASSERT_EQ(run_command("rm -rf " + dir + " && mkdir -p " + dir).status, 0);
+  const CommandResult link = run_command("PTNAV_LINK=" + dir + "/ptnav bash app/setup.sh link");
+  ASSERT_EQ(link.status, 0) << link.output;
+  EXPECT_NE(link.output.find("ptnav is on the PATH: " + dir + "/ptnav -> "), std::string::npos) << link.output;
+  const std::string path = "cd /tmp && PATH=" + dir + ":\"$PATH\" ";
+  const CommandResult help = run_command(path + "ptnav --help");
+  EXPECT_EQ(help.status, 0) << help.output;
+  EXPECT_NE(help.output.find("scenario"), std::string::npos) << help.output;
+  const CommandResult list = run_command(path + "ptnav scenario list");
+  EXPECT_EQ(list.status, 0) << list.output;
+  EXPECT_NE(list.output.find("indoor"), std::string::npos) << list.output;
+  // The machine's own link, when the set-up made one.
+  if (std::filesystem::exists("/usr/local/bin/ptnav")) {
+    const CommandResult installed = run_command("cd /tmp && /usr/local/bin/ptnav --help");
+    EXPECT_EQ(installed.status, 0) << installed.output;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, VersionNamesTheEngine) {

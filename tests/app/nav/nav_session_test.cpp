@@ -86,7 +86,7 @@ bool on_detour(const Eigen::Vector3d& p) { return std::abs(p.x()) < 1.4 && p.y()
 // How many of the run's trajectory samples satisfy `where`.
 int samples_where(const RunOutput& out, bool (*where)(const Eigen::Vector3d&)) {
   int n = 0;
-  for (const auto& p : out.result.trajectory) n += where(p) ? 1 : 0;
+  for (const auto& p : out.result.trajectory) n += where(p.p_W) ? 1 : 0;
   return n;
 }
 
