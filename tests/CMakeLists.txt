@@ -145,6 +145,7 @@ add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 # Navigation (issue 6): metrics, clearance, the handoff, the navigator loop, `ptnav run`, end to end.
 add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
+add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
 add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.

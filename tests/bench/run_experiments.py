@@ -7,6 +7,7 @@ Usage: python3 tests/bench/run_experiments.py [--ptnav build/release/app/ptnav] 
                                               [--map sensed|exact] [--seed N] [--only NAME ...]
 Progress goes to stderr, the tables to stdout; the reports stay in DIR (default out/experiments).
 A failed run is a row that says how it ended; the script then exits 1.
+The report format is app/nav/run_report.schema.json.
 """
 import argparse
 import json
@@ -42,7 +43,7 @@ def arrival(r):
     a = r.get("arrival_time_error", {})
     if not a.get("arrived"):
         return "none arrived"
-    return f"{a['mean']:+.2f} ({a['max_abs']:.2f})"
+    return f"{a['mean_s']:+.2f} ({a['max_abs_s']:.2f})"
 
 
 def r_at_t(r):
@@ -52,7 +53,7 @@ def r_at_t(r):
 
 def time_to_goals(r):
     goals = r.get("goals", [])
-    return fmt(r["sim_time"] if goals and all(g.get("reached") for g in goals) else None)
+    return fmt(r["sim_time_s"] if goals and all(g.get("reached") for g in goals) else None)
 
 
 def main():

@@ -24,6 +24,9 @@
 namespace ptnav::app {
 namespace {
 
+// Version of the `plan --json` format, app/cli/commands/plan.schema.json (every field explained there).
+constexpr int kPlanReportSchemaVersion = 1;
+
 struct PlanOptions {
   std::string scenario;
   std::string planner{"ptnav"};
@@ -96,19 +99,17 @@ nlohmann::json measure(const Trajectory& traj, const GridPlanningMap& map, const
     for (int c = 2; c <= 5; ++c) acc_end += c * (c - 1) * a.coeffs.col(c) * std::pow(a.duration, c - 2);
     jump = std::max(jump, (acc_end - 2.0 * b.coeffs.col(2)).norm());
   }
-  j["duration"] = T;
-  j["length"] = length;
-  j["min_clearance"] = clear;
-  j["max_speed"] = vmax;
-  j["max_acceleration"] = amax;
-  j["max_jerk"] = jmax;
-  j["max_acceleration_jump"] = jump;
-  j["limits"] = {{"v_max", limits.v_max}, {"a_max", limits.a_max}, {"j_max", limits.j_max}};
+  j["duration_s"] = T;
+  j["length_m"] = length;
+  j["min_clearance_m"] = clear;
+  j["max_speed_m_s"] = vmax;
+  j["max_acceleration_m_s2"] = amax;
+  j["max_jerk_m_s3"] = jmax;
+  j["max_acceleration_jump_m_s2"] = jump;
   const double tol = 1.0 + tolerance;  // the optimiser's limit_tolerance
-  j["limit_tolerance"] = tolerance;
   j["within_limits"] = {{"speed", vmax <= limits.v_max * tol}, {"acceleration", amax <= limits.a_max * tol},
                         {"jerk", jmax <= limits.j_max * tol && jump < 1e-9}};
-  j["terrain_cost_integral"] = terrain;
+  j["terrain_cost_integral_m"] = terrain;
   return j;
 }
 
@@ -151,19 +152,30 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
   nlohmann::json j;
+  j["schema_version"] = kPlanReportSchemaVersion;
   j["scenario"] = scenario.name;
   j["planner"] = to_string(kind);
   j["status"] = to_string(result.status);
   j["success"] = result.status == PlanStatus::kSuccess;
   j["detail"] = result.detail;
-  j["start"] = {request.start.x(), request.start.y()};
-  j["goal"] = {request.goal.x(), request.goal.y()};
+  j["start_m"] = {request.start.x(), request.start.y()};
+  j["start_velocity_m_s"] = {request.start_velocity.x(), request.start_velocity.y()};
+  j["goal_m"] = {request.goal.x(), request.goal.y()};
   j["budget_s"] = budget.seconds;
+  const PlanningLimits& limits = config.planner.limits;
+  j["limits"] = {{"v_max_m_s", limits.v_max}, {"a_max_m_s2", limits.a_max}, {"j_max_m_s3", limits.j_max}};
+  j["limit_tolerance"] = config.planner.optimizer.limit_tolerance;
   j["compute_time"] = {{"map_s", map_s}, {"search_s", result.stats.search_time_s},
                        {"optimisation_s", result.stats.optimisation_time_s}, {"total_s", total_s}};
   j["search"] = {{"expansions", result.stats.expansions}, {"nodes", result.stats.nodes}, {"cost", result.stats.search_cost}};
   j["optimised"] = result.stats.optimised;
   j["optimiser"] = {{"iterations", result.stats.optimiser_iterations}, {"detail", result.stats.optimiser_detail}};
+  // The measurements exist only for a plan; without one they are null and the trajectory has no rows.
+  for (const char* key : {"duration_s", "length_m", "min_clearance_m", "max_speed_m_s", "max_acceleration_m_s2",
+                          "max_jerk_m_s3", "max_acceleration_jump_m_s2", "within_limits", "terrain_cost_integral_m"})
+    j[key] = nullptr;
+  j["trajectory_columns"] = {"t_s", "x_m", "y_m", "vx_m_s", "vy_m_s"};
+  j["trajectory"] = nlohmann::json::array();
   if (result.status == PlanStatus::kSuccess) {
     j.update(measure(result.trajectory, map, config.planner.limits, config.planner.optimizer.limit_tolerance, 0.01));
     nlohmann::json rows = nlohmann::json::array();
@@ -184,8 +196,8 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
                                       result.stats.optimised ? "optimised" : "not optimised: " + result.stats.optimiser_detail);
     if (result.status == PlanStatus::kSuccess) {
       summary += fmt::format("; duration {:.2f} s, length {:.2f} m, min clearance {:.2f} m, max speed {:.3f} m/s",
-                             j["duration"].get<double>(), j["length"].get<double>(), j["min_clearance"].get<double>(),
-                             j["max_speed"].get<double>());
+                             j["duration_s"].get<double>(), j["length_m"].get<double>(), j["min_clearance_m"].get<double>(),
+                             j["max_speed_m_s"].get<double>());
     }
     log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, map, summary);
     session->finish();
@@ -201,8 +213,8 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
     spdlog::info("{} on {}: {} in {:.1f} ms (search {:.1f} ms, optimisation {:.1f} ms): duration {:.2f} s, length {:.2f} m, "
                  "min clearance {:.2f} m, max speed {:.3f} m/s",
                  to_string(kind), scenario.name, result.detail, 1e3 * total_s, 1e3 * result.stats.search_time_s,
-                 1e3 * result.stats.optimisation_time_s, j["duration"].get<double>(), j["length"].get<double>(),
-                 j["min_clearance"].get<double>(), j["max_speed"].get<double>());
+                 1e3 * result.stats.optimisation_time_s, j["duration_s"].get<double>(), j["length_m"].get<double>(),
+                 j["min_clearance_m"].get<double>(), j["max_speed_m_s"].get<double>());
     if (!result.stats.optimised && kind == PlannerKind::kPtnav) spdlog::info("not optimised: {}", result.stats.optimiser_detail);
     return kExitOk;
   }

@@ -23,6 +23,9 @@
 namespace ptnav::app {
 namespace {
 
+// Version of the `walk --json` format, app/cli/commands/walk.schema.json.
+constexpr int kWalkReportSchemaVersion = 1;
+
 // One timed command: from time t on, walk with (vx, vy, wz).
 struct TimedCommand {
   double t{0.0};
@@ -228,28 +231,37 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       const physics::WalkMetrics& m = recorder.metrics();
       const physics::RobotState& s = sim.state();
+      // The report: app/cli/commands/walk.schema.json explains every field.
+      auto twist = [](const Eigen::Vector3d& v) {
+        return nlohmann::json{{"v_x_m_s", v.x()}, {"v_y_m_s", v.y()}, {"omega_rad_s", v.z()}};
+      };
       nlohmann::json j;
+      j["schema_version"] = kWalkReportSchemaVersion;
       j["scenario"] = scenario.name;
-      j["duration"] = m.duration;
-      j["mean_velocity"] = vec(m.mean_velocity);
+      j["duration_s"] = m.duration;
+      j["mean_velocity"] = twist(m.mean_velocity);
       j["commands"] = nlohmann::json::array();
-      for (const TimedCommand& c : schedule) j["commands"].push_back({{"t", c.t}, {"cmd", vec(c.cmd)}});
-      j["max_roll"] = m.max_roll;
-      j["max_pitch"] = m.max_pitch;
+      for (const TimedCommand& c : schedule) {
+        nlohmann::json row = twist(c.cmd);
+        row["t_s"] = c.t;
+        j["commands"].push_back(row);
+      }
+      j["max_roll_rad"] = m.max_roll;
+      j["max_pitch_rad"] = m.max_pitch;
       j["max_roll_deg"] = m.max_roll * 180.0 / M_PI;
       j["max_pitch_deg"] = m.max_pitch * 180.0 / M_PI;
-      j["min_height"] = m.min_height;
-      j["max_height"] = m.max_height;
+      j["min_height_m"] = m.min_height;
+      j["max_height_m"] = m.max_height;
       j["fallen"] = m.fallen;
-      j["distance"] = m.distance;
-      j["final_position"] = vec(s.p_WB);
-      j["final_yaw"] = s.yaw;
+      j["distance_m"] = m.distance;
+      j["final_position_m"] = vec(s.p_WB);
+      j["final_yaw_rad"] = s.yaw;
       j["collisions"] = s.collisions;
       j["commands_clamped"] = s.commands_clamped;
       j["commands_rejected"] = s.commands_rejected;
       j["torque_saturations"] = s.torque_saturations;
       j["lidar"] = config.sim.lidar.enabled;
-      j["wall_time"] = wall;
+      j["wall_time_s"] = wall;
       j["real_time_factor"] = wall > 0.0 ? m.duration / wall : 0.0;
       const std::string text = j.dump(2) + "\n";
       if (o.json == "-") {

@@ -13,10 +13,14 @@
 
 #include "app/cli/cli.hpp"
 #include "tests/app/rerun/independent_decode.hpp"
+#include "tests/json_schema.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::testing {
 namespace {
+
+// The format of `plan --json` (every report the tests write is checked against it).
+constexpr const char* kPlanSchema = "app/cli/commands/plan.schema.json";
 
 std::string bin() {
   const char* b = std::getenv("PTNAV_BIN");
@@ -30,22 +34,19 @@ TEST(PlanCommand, WritesTheReportForTheBridge) {
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_TRUE(j["success"].get<bool>());
-  for (const char* key : {"duration", "length", "min_clearance", "max_speed", "max_acceleration", "max_jerk",
-                          "terrain_cost_integral", "limits", "compute_time", "trajectory"}) {
-    EXPECT_TRUE(j.contains(key)) << key;
-  }
+  EXPECT_EQ(schema_report(load_schema(kPlanSchema), j), "");
   EXPECT_TRUE(j["compute_time"].contains("search_s"));
   EXPECT_TRUE(j["compute_time"].contains("optimisation_s"));
-  EXPECT_GT(j["terrain_cost_integral"].get<double>(), 0.0);  // it climbs
+  EXPECT_GT(j["terrain_cost_integral_m"].get<double>(), 0.0);  // it climbs
   // Rows [t, x, y, vx, vy] every 0.05 s, ending at the goal at rest.
   const auto& rows = j["trajectory"];
   ASSERT_GT(rows.size(), 10u);
   EXPECT_NEAR(rows[1][0].get<double>() - rows[0][0].get<double>(), 0.05, 1e-12);
   const auto& last = rows.back();
-  EXPECT_NEAR(last[0].get<double>(), j["duration"].get<double>(), 1e-9);
+  EXPECT_NEAR(last[0].get<double>(), j["duration_s"].get<double>(), 1e-9);
   EXPECT_NEAR(last[1].get<double>(), 6.0, 1e-6);
   EXPECT_NEAR(last[2].get<double>(), 2.0, 1e-6);
-  EXPECT_LE(j["max_speed"].get<double>(), j["limits"]["v_max"].get<double>() * 1.05);  // optimiser tolerance 5 %
+  EXPECT_LE(j["max_speed_m_s"].get<double>(), j["limits"]["v_max_m_s"].get<double>() * 1.05);  // optimiser tolerance 5 %
   EXPECT_TRUE(j["within_limits"]["speed"].get<bool>());
 }
 
@@ -76,6 +77,17 @@ TEST(PlanCommand, BadInputsExitNonZeroSayingWhy) {
     EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.words), std::string::npos) << c.args << "\n" << r.output;
   }
+  // A failed plan still writes its report, in the same format: the measurements null, no rows.
+  const std::string out = "/tmp/ptnav_plan_test_ring.json";
+  std::filesystem::remove(out);
+  ASSERT_EQ(run_command(bin() + " plan " + ring + " --json " + out).status, 1);
+  std::ifstream in(out);
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(schema_report(load_schema(kPlanSchema), j), "");
+  EXPECT_EQ(j["status"], "unreachable");
+  EXPECT_TRUE(j["duration_s"].is_null());
+  EXPECT_TRUE(j["trajectory"].empty());
 }
 
 TEST(PlanCommand, RrdRecordsWorldPathsMarkersAndStatus) {
@@ -90,6 +102,7 @@ TEST(PlanCommand, RrdRecordsWorldPathsMarkersAndStatus) {
   text << in.rdbuf();
   const nlohmann::json result = nlohmann::json::parse(text.str());
   ASSERT_TRUE(result["success"].get<bool>());
+  EXPECT_EQ(schema_report(load_schema(kPlanSchema), result), "");
 
   const nlohmann::json doc = rrd::independent_decode(rrd);
   ASSERT_TRUE(doc.contains("messages"));
@@ -149,6 +162,7 @@ TEST(PlanCommand, PlansAroundMeshObstaclesLikeTheSameBox) {
     std::ifstream in(json);
     result[k] = nlohmann::json::parse(in);
     ASSERT_TRUE(result[k]["success"].get<bool>());
+    EXPECT_EQ(schema_report(load_schema(kPlanSchema), result[k]), "");
   }
   // The path keeps the robot's radius (0.3 m) from the cube at every sample (straight through
   // would touch it), and it is about as long as around the box.
@@ -157,7 +171,7 @@ TEST(PlanCommand, PlansAroundMeshObstaclesLikeTheSameBox) {
     closest = std::min(closest, distance_to_square({row[1].get<double>(), row[2].get<double>()}, {5, 0}, 0.4, 0.3));
   }
   EXPECT_GE(closest, 0.3);
-  const double lm = result[0]["length"].get<double>(), lb = result[1]["length"].get<double>();
+  const double lm = result[0]["length_m"].get<double>(), lb = result[1]["length_m"].get<double>();
   EXPECT_GT(lm, 8.0 + 0.05);  // not the straight 8 m
   EXPECT_NEAR(lm, lb, 0.1 * lb);
   // A mesh file that does not exist is an input error naming the obstacle's field.

@@ -12,6 +12,7 @@
 
 #include "app/cli/cli.hpp"
 #include "tests/app/rerun/independent_decode.hpp"
+#include "tests/json_schema.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::testing {
@@ -22,11 +23,14 @@ std::string bin() {
   return b ? b : "build/release/app/ptnav";
 }
 
+// Reads a `walk --json` report and checks it against its format, app/cli/commands/walk.schema.json.
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  return nlohmann::json::parse(text.str());
+  const nlohmann::json j = nlohmann::json::parse(text.str());
+  EXPECT_EQ(schema_report(load_schema("app/cli/commands/walk.schema.json"), j), "") << path;
+  return j;
 }
 
 TEST(WalkCommand, WritesTheReport) {
@@ -34,12 +38,10 @@ TEST(WalkCommand, WritesTheReport) {
   const CommandResult r = run_command(bin() + " walk --cmd 0.5,0,0 --duration 3 --json " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = read_json(out);
-  for (const char* key : {"mean_velocity", "max_roll", "max_pitch", "fallen", "distance", "real_time_factor", "collisions"}) {
-    EXPECT_TRUE(j.contains(key)) << key;
-  }
-  EXPECT_NEAR(j["mean_velocity"][0].get<double>(), 0.5, 0.05);
+  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_NEAR(j["mean_velocity"]["v_x_m_s"].get<double>(), 0.5, 0.05);
   EXPECT_FALSE(j["fallen"].get<bool>());
-  EXPECT_GT(j["distance"].get<double>(), 1.0);
+  EXPECT_GT(j["distance_m"].get<double>(), 1.0);
   EXPECT_GT(j["real_time_factor"].get<double>(), 0.0);
 }
 
@@ -49,7 +51,9 @@ TEST(WalkCommand, FollowsTimedCommands) {
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = read_json(out);
   EXPECT_EQ(j["commands"].size(), 2u);
-  EXPECT_GT(j["final_yaw"].get<double>(), 1.0) << "turned for 3 s at 0.8 rad/s";
+  EXPECT_EQ(j["commands"][1]["t_s"], 2.0);
+  EXPECT_EQ(j["commands"][1]["omega_rad_s"], 0.8);
+  EXPECT_GT(j["final_yaw_rad"].get<double>(), 1.0) << "turned for 3 s at 0.8 rad/s";
 }
 
 TEST(WalkCommand, NanCommandIsAnErrorNamingTheOption) {
