@@ -11,13 +11,14 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 mode="${1:-demo}"; shift || true
 
-# The Debian package set of ../shared/DEPENDENCIES.md that ptnav uses, plus the browser and plotting tools.
+# The Debian package set of ../shared/DEPENDENCIES.md that ptnav uses, plus the browser, the plotting tool and
+# python3-jsonschema (tests/readme/first_scenario_test.py validates the walk-through's report with it).
 PKGS=(build-essential cmake ninja-build pkg-config libeigen3-dev liboctomap-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libbullet-dev libbullet-extras-dev
   libassimp-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libprotobuf-dev protobuf-compiler
   libflatbuffers-dev flatbuffers-compiler liblz4-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libspdlog-dev libfmt-dev libpng-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
-  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox)
+  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox python3-jsonschema)
 
 install_deps() {
   local missing=()

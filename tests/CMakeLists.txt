@@ -146,6 +146,10 @@ add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
 add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
+# README.md's "Your first scenario", run as written (tests/readme/first_scenario_test.py).
+add_test(NAME readme_first_scenario_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/first_scenario_test.py)
+set_tests_properties(readme_first_scenario_test PROPERTIES LABELS integration TIMEOUT 300
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.

@@ -1,5 +1,6 @@
 #include "app/viz/study_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "app/config/yaml_io.hpp"
+#include "core/control/polar_model.hpp"
 
 namespace ptnav::app {
 namespace {
@@ -35,6 +37,27 @@ std::string quoted(const std::string& s) {
 
 std::string csv_path(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / (name + ".csv")).string();
+}
+
+// An angle as a multiple of pi the way a reader writes it: "0", "π/6", "-3π/4", "0.9π".
+std::string pi_multiple(double a) {
+  for (int q = 1; q <= 6; ++q) {
+    const long p = std::lround(a * q / M_PI);
+    if (std::abs(static_cast<double>(p) * M_PI / q - a) > 1e-6) continue;
+    if (p == 0) return "0";
+    const std::string sign = p < 0 ? "-" : "";
+    const std::string num = std::labs(p) == 1 ? "π" : fmt::format("{}π", std::labs(p));
+    return q == 1 ? sign + num : fmt::format("{}{}/{}", sign, num, q);
+  }
+  return fmt::format("{:.3g}π", a / M_PI);
+}
+
+// The legend entry of a Fig. 4(a) run: its initial delta and distance to the target (the origin).
+std::string fig4a_title(const StudyRun& run, bool with_controller) {
+  const PolarState p = polar_state(run.setup.start, Eigen::Vector2d::Zero());
+  std::string t = fmt::format("δ0 = {} ({:.0f}°), r0 = {:.3g} m", pi_multiple(p.delta), p.delta * 180.0 / M_PI, p.r);
+  if (with_controller) t += run.controller == ReactiveController::kPtc ? ", PT" : ", CLF";
+  return t;
 }
 
 }  // namespace
@@ -102,39 +125,61 @@ PlotResult plot_study(const PtcStudyResult& study, const std::string& dir, const
   std::string gp;
   gp += "set terminal pngcairo noenhanced size 900,750 font 'Sans,11'\nset datafile separator ','\nset grid\n";
   gp += "set label 1 'target' at 0,0 point pt 2 ps 2 lw 2 lc rgb 'black' offset 0.6,0.6\n";
-  // Fig. 4(a): the paths of the PT runs (or whatever ran).
+  // Fig. 4(a): the paths of the PT runs (or whatever ran), one legend entry per initial delta.
   gp += fmt::format("set output {}\nset title 'Fig. 4(a): closed-loop paths from eight starts, T = {} s (model (3), 500 Hz)'\n",
                     png("fig4a.png"), T);
-  gp += "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset key outside right\nplot ";
+  gp += "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
+        "set key outside right title \"initial δ (heading to target)\\nand distance to it\"\nplot ";
+  bool both = false;
+  for (const StudyRun& run : study.fig4a) both = both || run.controller != study.fig4a.front().controller;
   for (const StudyRun& run : study.fig4a) {
-    gp += fmt::format("{} using 2:3 with lines lw 2 title '{}', ", csv(run.name), run.name);
+    gp += fmt::format("{} using 2:3 with lines lw 2{} title '{}', ", csv(run.name),
+                      run.controller == ReactiveController::kClf ? " dt 2" : "", fig4a_title(run, both));
   }
-  gp += fmt::format("{} using 1:2:3:4 with vectors head filled lw 2 lc rgb 'red' notitle, "
-                    "'' using 1:2 with points pt 7 ps 1.2 lc rgb 'red' title 'start, heading'\n",
+  gp += fmt::format("{} using 1:2:3:4 with vectors head filled lw 2 lc rgb 'red' title 'start, arrow = heading', "
+                    "'' using 1:2 with points pt 7 ps 1.2 lc rgb 'red' notitle\n",
                     quoted((std::filesystem::path(abs_dir) / "fig4a_starts.csv").string()));
-  // Fig. 4(b): PT vs CLF paths with the disturbance.
+  gp += "set key title ''\n";
+  // Fig. 4(b): PT vs CLF paths with the disturbance. The axes hug the paths (equal scale) and the
+  // picture's size follows their aspect, so the plot fills the image.
+  const double h = study.fig4bc_ptc.result.h;
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;  // the target is in view too
+  for (const StudyRun* run : {&study.fig4bc_ptc, &study.fig4bc_clf}) {
+    for (const auto& k : run->result.samples) {
+      x0 = std::min(x0, k.pose.x), x1 = std::max(x1, k.pose.x);
+      y0 = std::min(y0, k.pose.y), y1 = std::max(y1, k.pose.y);
+    }
+  }
+  const double pad = 0.08 * std::max(x1 - x0, y1 - y0);
+  x0 -= pad, x1 += pad, y0 -= pad, y1 += 2.5 * pad;  // room above for the legend
+  const int plot_w = 760, plot_h = static_cast<int>(std::clamp(plot_w * (y1 - y0) / (x1 - x0), 250.0, 900.0));
+  gp += fmt::format("set terminal pngcairo noenhanced size 900,{} font 'Sans,11'\n", plot_h + 130);
   gp += fmt::format("set output {}\nset title 'Fig. 4(b): PT vs CLF from ({:.3f}, {:.3f}), pose jump at t = {} s'\n",
                     png("fig4b.png"), s_bc.x, s_bc.y, t_dist);
+  gp += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\nset offsets 0, 0, 0, 0\nset key inside top right box opaque\n",
+                    x0, x1, y0, y1);
   gp += fmt::format("set label 3 'start' at {},{} point pt 7 ps 1.5 lc rgb 'red' offset 0.6,0.6\n", s_bc.x, s_bc.y);
-  // The disturbance: break each path at the jump and draw the jump as a dashed arrow.
-  const double h = study.fig4bc_ptc.result.h;
-  int arrow = 10;
+  // The disturbance: break each path at the jump and draw the jump as a dashed grey arrow (in the legend).
+  std::string jumps = "$jumps << EOD\n";
   for (const StudyRun* run : {&study.fig4bc_ptc, &study.fig4bc_clf}) {
     const auto& s = run->result.samples;
     for (std::size_t k = 1; t_dist >= 0 && k < s.size(); ++k) {
       if (s[k].t >= t_dist - 0.5 * h) {
-        gp += fmt::format("set arrow {} from {},{} to {},{} head filled dt 2 lw 1.5 lc rgb 'gray40'\n", arrow++,
-                          s[k - 1].pose.x, s[k - 1].pose.y, s[k].pose.x, s[k].pose.y);
+        jumps += fmt::format("{} {} {} {}\n", s[k - 1].pose.x, s[k - 1].pose.y, s[k].pose.x - s[k - 1].pose.x,
+                             s[k].pose.y - s[k - 1].pose.y);
         break;
       }
     }
   }
-  gp += fmt::format("set label 4 'pose jump at t = {} s' at graph 0.02,0.04\n", t_dist);
+  gp += jumps + "EOD\n";
   const std::string jump_gap = fmt::format("(abs($1 - {}) < {} ? 1/0 : $3)", t_dist, 0.5 * h);
-  gp += fmt::format("plot {} using 2:{} with lines lw 2 lc rgb '#1f77b4' title 'PT law (7), then (9)', "
-                    "{} using 2:{} with lines lw 2 dt 2 lc rgb '#d62728' title 'CLF baseline (9)'\n",
-                    csv("fig4bc_ptc"), jump_gap, csv("fig4bc_clf"), jump_gap);
-  gp += "unset arrow\nunset label 4\n";
+  gp += fmt::format("plot {} using 2:{} with lines lw 2 lc rgb '#1f77b4' title 'PT law (7), then (9) after T', "
+                    "{} using 2:{} with lines lw 2 dt 2 lc rgb '#d62728' title 'CLF baseline (9)'{}\n",
+                    csv("fig4bc_ptc"), jump_gap, csv("fig4bc_clf"), jump_gap,
+                    t_dist < 0 ? std::string()
+                               : fmt::format(", $jumps using 1:2:3:4 with vectors head filled dt 2 lw 1.5 lc rgb 'gray40' "
+                                             "title 'disturbance: pose jump at t = {} s'", t_dist));
+  gp += "set terminal pngcairo noenhanced size 900,750 font 'Sans,11'\nset autoscale xy\nset key default\n";
   gp += "unset label 1\nunset label 3\nset size noratio\nset offsets 0, 0, 0, 0\nset key inside top right\n";
   // Fig. 4(c): r and delta over time.
   auto time_marks = [&]() {
