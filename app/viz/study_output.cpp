@@ -126,7 +126,8 @@ PlotResult plot_study(const PtcStudyResult& study, const std::string& dir, const
   gp += "set terminal pngcairo noenhanced size 900,750 font 'Sans,11'\nset datafile separator ','\nset grid\n";
   gp += "set label 1 'target' at 0,0 point pt 2 ps 2 lw 2 lc rgb 'black' offset 0.6,0.6\n";
   // Fig. 4(a): the paths of the PT runs (or whatever ran), one legend entry per initial delta.
-  gp += fmt::format("set output {}\nset title 'Fig. 4(a): closed-loop paths from eight starts, T = {} s (model (3), 500 Hz)'\n",
+  gp += fmt::format("set terminal pngcairo noenhanced size 1040,680 font 'Sans,11'\n"
+                    "set output {}\nset title 'Fig. 4(a): closed-loop paths from eight starts, T = {} s (model (3), 500 Hz)'\n",
                     png("fig4a.png"), T);
   gp += "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
         "set key outside right title \"initial δ (heading to target)\\nand distance to it\"\nplot ";
@@ -165,7 +166,7 @@ PlotResult plot_study(const PtcStudyResult& study, const std::string& dir, const
     const auto& s = run->result.samples;
     for (std::size_t k = 1; t_dist >= 0 && k < s.size(); ++k) {
       if (s[k].t >= t_dist - 0.5 * h) {
-        jumps += fmt::format("{} {} {} {}\n", s[k - 1].pose.x, s[k - 1].pose.y, s[k].pose.x - s[k - 1].pose.x,
+        jumps += fmt::format("{},{},{},{}\n", s[k - 1].pose.x, s[k - 1].pose.y, s[k].pose.x - s[k - 1].pose.x,
                              s[k].pose.y - s[k - 1].pose.y);
         break;
       }

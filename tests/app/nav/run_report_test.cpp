@@ -27,7 +27,7 @@ RunInfo info() { return RunInfo{"unit", "kinematic", "ptc", "exact", "ptnav", tr
 RunResult reached() {
   RunResult r;
   r.outcome = RunOutcome::kAllGoalsReached;
-  r.goals = {GoalResult{.position = {1, 0}, .reached = true, .time = 2.0, .leg_time = 2.0, .attempted = true,
+  r.goals = {GoalResult{.position = {1, 0}, .yaw = std::nullopt, .reached = true, .time = 2.0, .leg_time = 2.0, .attempted = true,
                         .final_pose = {0.8, 0.05, 0.1}},
              GoalResult{.position = {1, 1}, .yaw = 3.0, .reached = true, .time = 4.5, .leg_time = 2.5,
                         .attempted = true, .final_pose = {0.9, 0.8, -3.0}}};
@@ -70,7 +70,7 @@ TEST(RunReport, EmptyStatisticsAreNullNeverZero) {
   RunResult r;  // nothing happened: no samples anywhere
   r.outcome = RunOutcome::kPlannerFault;
   r.reason = "the planner failed";
-  r.goals = {GoalResult{.position = {1, 0}}};
+  r.goals = {GoalResult{.position = {1, 0}, .yaw = std::nullopt}};
   const json j = run_report_json(info(), r, 5);
   EXPECT_EQ(testing::schema_report(schema(), j), "");
   for (const char* k : {"mean", "min", "max", "stddev"}) {
@@ -88,12 +88,13 @@ TEST(RunReport, EmptyStatisticsAreNullNeverZero) {
 // Every property the schema names says what it is (and, through its key, its unit).
 TEST(RunReport, TheSchemaDescribesEveryField) {
   std::function<void(const json&, const std::string&)> walk = [&](const json& s, const std::string& at) {
-    for (const auto& [k, p] : s.value("properties", json::object()).items()) {
+    const json props = s.value("properties", json::object()), defs = s.value("$defs", json::object());
+    for (const auto& [k, p] : props.items()) {
       EXPECT_TRUE(p.contains("description")) << at << "/" << k;
       walk(p, at + "/" + k);
     }
     if (s.contains("items") && s["items"].is_object()) walk(s["items"], at + "[]");
-    for (const auto& [k, d] : s.value("$defs", json::object()).items()) {
+    for (const auto& [k, d] : defs.items()) {
       EXPECT_TRUE(d.contains("description")) << "$defs/" << k;
       walk(d, "$defs/" + k);
     }
