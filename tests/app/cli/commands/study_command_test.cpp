@@ -99,6 +99,18 @@ TEST(StudyCommand, PtcWritesSummaryCsvsAndFigures) {
   for (const char* f : {"fig4a.png", "fig4b.png", "fig4c.png", "fig4_commands.png"}) {
     EXPECT_TRUE(is_png(dir / f)) << f;
   }
+  // What a reader sees: Fig. 4(a)'s legend names each start by its initial delta and distance (not
+  // a file), Fig. 4(b)'s disturbance arrows have a legend entry, and its axes are fitted to the paths.
+  std::ifstream gp_in(dir / "plots.gp");
+  std::stringstream gp;
+  gp << gp_in.rdbuf();
+  const std::string plots = gp.str();
+  for (const char* title : {"title 'δ0 = 0 (0°), r0 = 2 m'", "title 'δ0 = π/6 (30°), r0 = 2 m'",
+                            "title 'δ0 = -3π/4 (-135°), r0 = 2 m'", "title 'δ0 = 0.9π (162°), r0 = 2 m'",
+                            "title 'disturbance: pose jump at t = 2 s'", "title 'start, arrow = heading'"})
+    EXPECT_NE(plots.find(title), std::string::npos) << title;
+  EXPECT_EQ(plots.find("title 'fig4a_"), std::string::npos) << "a legend names a file";
+  EXPECT_NE(plots.find("set xrange [-0."), std::string::npos) << "Fig. 4(b) axes not fitted to the paths";
   fs::remove_all(dir);
 }
 
