@@ -14,6 +14,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/config/scenario_io.hpp"
+#include "tests/json_schema.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::app {
@@ -39,6 +40,8 @@ RunOutput run(const std::string& scenario, const std::string& map = "sensed", co
               out.result.arrival.abs_error.mean(),
               out.result.arrival.abs_error.count ? out.result.arrival.abs_error.max : 0.0);
   for (const std::string& e : out.result.events) std::printf("        %s\n", e.c_str());
+  // Every report is in the documented format.
+  EXPECT_EQ(testing::schema_report(testing::load_schema("app/nav/run_report.schema.json"), out.report), "") << scenario;
   return out;
 }
 
