@@ -11,8 +11,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 mode="${1:-demo}"; shift || true
 
-# The Debian package set of ../shared/DEPENDENCIES.md that ptnav uses, plus the browser, the plotting tool and
-# python3-jsonschema (tests/readme/first_scenario_test.py validates the walk-through's report with it).
+# The Debian packages ptnav builds and runs with, plus the browser, the plotting tool and python3-jsonschema
+# (tests/readme/first_scenario_test.py validates the walk-through's report with it).
 PKGS=(build-essential cmake ninja-build pkg-config libeigen3-dev liboctomap-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libbullet-dev libbullet-extras-dev
   libassimp-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libprotobuf-dev protobuf-compiler
