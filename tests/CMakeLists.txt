@@ -100,6 +100,8 @@ set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TAR
 # ---- app/nav: the latest-value handoff, the navigator loop ----
 add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
+# The run report against its format (app/nav/run_report.schema.json; validator tests/json_schema.hpp).
+add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
 
 # ---- app/viz: the terrain cost layer ----
 add_ptnav_test(terrain_layer_test app/viz/terrain_layer_test.cpp)
@@ -128,6 +130,10 @@ add_ptnav_test(render_golden_test app/render/render_golden_test.cpp LABEL golden
 set_tests_properties(render_golden_test PROPERTIES ENVIRONMENT "PTNAV_GOLDEN_OUT=${CMAKE_BINARY_DIR}/golden-failures")
 target_compile_definitions(render_golden_test PRIVATE PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(render_command_test PRIVATE PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- README.md: "Your first scenario", run as written (tests/readme/first_scenario_test.py) ----
+add_test(NAME readme_first_scenario_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/first_scenario_test.py)
+set_tests_properties(readme_first_scenario_test PROPERTIES LABELS integration TIMEOUT 300
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
 # ---- tests/web: the real viewer in a real browser ----
 # Real-viewer tests (Debian chromium + playwright-core + @rerun-io/web-viewer 0.33.0 from assets/web):
@@ -189,6 +195,7 @@ set(PTNAV_ASAN_TESTS
   start_state_test
   replan_policy_test
   heading_hold_test
+  run_report_test
 )
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})

@@ -44,7 +44,7 @@ void NavStep::begin(const BackendState& s, const std::string& backend_name, cons
   res_ = RunResult{};
   res_.arrival.arrival_tolerance = params_.arrival_tolerance;
   res_.disturbances = static_cast<std::int64_t>(scenario_.disturbances.size());
-  for (const Goal& g : scenario_.goals) res_.goals.push_back(GoalResult{g.position, false, 0.0, 0.0});
+  for (const Goal& g : scenario_.goals) res_.goals.push_back(GoalResult{.position = g.position, .yaw = g.yaw});
   goal_index_ = 0;
   goal_changed_ = true;
   trajectory_ = Trajectory{};
@@ -178,7 +178,7 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
   res_.path_length += (p - last_p_).norm();
   last_p_ = p;
   if (t >= next_sample_t_) {
-    res_.trajectory.push_back(s.p_WB);
+    res_.trajectory.push_back(PoseSample{t, s.p_WB, s.yaw()});
     res_.min_clearance = std::min(res_.min_clearance, planner_->true_clearance(p));
     next_sample_t_ += 0.05;
   }
@@ -220,6 +220,8 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
     g.reached = true;
     g.time = t;
     g.leg_time = t - goal_start_t_;
+    g.attempted = true;
+    g.final_pose = pose;
     log_event(t, "info", fmt::format("goal {} of {} reached at ({:.2f}, {:.2f}) after {:.1f} s", goal_index_ + 1,
                                      scenario_.goals.size(), goal.x(), goal.y(), g.leg_time));
     ++goal_index_;
@@ -322,7 +324,12 @@ void NavStep::after_advance(const BackendState& s) { res_.arrival.update(s.posit
 void NavStep::finish(const BackendState& s) {
   res_.stop_commanded = true;
   res_.final_speed = s.v_WB_W.head<2>().norm();
-  res_.trajectory.push_back(s.p_WB);
+  res_.trajectory.push_back(PoseSample{s.time, s.p_WB, s.yaw()});
+  if (res_.outcome != RunOutcome::kAllGoalsReached && goal_index_ < static_cast<int>(res_.goals.size())) {
+    GoalResult& g = res_.goals[static_cast<std::size_t>(goal_index_)];  // the goal the run ended pursuing
+    g.attempted = true;
+    g.final_pose = Eigen::Vector3d(s.position2().x(), s.position2().y(), s.yaw());
+  }
   if (res_.outcome == RunOutcome::kAllGoalsReached)
     log_event(res_.sim_time, "info",
               fmt::format("all {} goals reached in {:.1f} s ({} replans, {} collisions, {} falls)",
