@@ -150,3 +150,4 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+add_ptnav_bench(map_bench bench/map_bench.cpp)

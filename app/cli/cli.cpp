@@ -69,6 +69,7 @@ int run_cli(int argc, char** argv) {
   add_view_command(&app, &ctx);
   add_rrd_demo_command(&app, &ctx);
   add_run_command(&app, &ctx);
+  add_experiments_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

@@ -172,6 +172,7 @@ template <class V> void describe_fields(V& v, MappingParams* p) {
   v.field("footprint_radius", &p->footprint_radius, "disc averaged into the terrain cost h [m]");
   v.field("body_height", &p->body_height, "obstacles higher above the ground are overhangs [m]");
   v.field("sensor_max_range", &p->sensor_max_range, "LiDAR ray insertion range [m]");
+  v.field("incremental", &p->incremental, "live map updates only where a sweep changed something (false: full rebuild)");
 }
 template <class V> void describe_fields(V& v, PlanningLimits* p) {
   v.field("v_max", &p->v_max, "speed limit (norm) [m/s]");

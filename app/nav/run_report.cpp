@@ -62,7 +62,11 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
                              {"max_abs", r.arrival.abs_error.count ? num(r.arrival.abs_error.max) : nlohmann::json(nullptr)},
                              {"arrived", r.arrival.arrived},
                              {"superseded", r.arrival.superseded},
+                             {"targets", r.arrival.targets},
+                             {"reached_by_T", r.arrival.reached_by_T},
+                             {"reached_by_T_fraction", r.arrival.targets ? num(static_cast<double>(r.arrival.reached_by_T) / static_cast<double>(r.arrival.targets)) : nlohmann::json(nullptr)},
                              {"r_at_T", stats(r.arrival.r_at_T)},
+                             {"r_at_T_all", stats(r.arrival.r_at_T_all)},
                              {"tolerance", r.arrival.arrival_tolerance}};
   j["planner_time"] = {{"total", stats(r.planner_total_s)}, {"search", stats(r.planner_search_s)},
                        {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)}};

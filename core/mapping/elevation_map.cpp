@@ -118,20 +118,15 @@ void ElevationMap::fill_from_scenario(const Scenario& scenario, const std::vecto
   update_layers(all());
 }
 
-CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points) {
+CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points, std::vector<CellBox>* regions) {
   // Pass 1: lowest point per hit cell; pass 2: highest point within body_height of it.
   std::unordered_map<int, std::pair<double, double>> hits;  // cell index -> (min z, surface)
-  CellBox box{nx_, ny_, -1, -1};
   for (const Eigen::Vector3d& p : points) {
     if (!p.allFinite()) continue;
     const Eigen::Vector2i c = cell_of(p.head<2>());
     if (!contains(c.x(), c.y())) continue;
     auto [it, inserted] = hits.try_emplace(index(c.x(), c.y()), p.z(), -std::numeric_limits<double>::infinity());
     if (!inserted) it->second.first = std::min(it->second.first, p.z());
-    box.i0 = std::min(box.i0, c.x());
-    box.j0 = std::min(box.j0, c.y());
-    box.i1 = std::max(box.i1, c.x());
-    box.j1 = std::max(box.j1, c.y());
   }
   for (const Eigen::Vector3d& p : points) {
     if (!p.allFinite()) continue;
@@ -140,16 +135,39 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     auto& cell = hits[index(c.x(), c.y())];
     if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
   }
+  // Fuse; a cell is dirty only when something the layers read (ground, surface, span, known) changed.
+  const int tx = (nx_ + kTile - 1) / kTile, ty = (ny_ + kTile - 1) / kTile;
+  std::vector<std::uint8_t> dirty(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
+  bool any = false;
   for (const auto& [k, v] : hits) {
     const auto u = static_cast<std::size_t>(k);
     const double z = known_[u] ? std::max(ground_[u], v.second) : v.second;
+    const double span = std::max(span_[u], v.second - v.first);
+    if (known_[u] && surface_[u] == z && ground_[u] == z && span_[u] == span) continue;
     surface_[u] = z;
     ground_[u] = z;
     known_[u] = 1;
-    span_[u] = std::max(span_[u], v.second - v.first);
+    span_[u] = span;
+    dirty[static_cast<std::size_t>((k / nx_) / kTile * tx + (k % nx_) / kTile)] = 1;
+    any = true;
   }
-  if (box.empty()) return box;
-  return update_layers(box);
+  CellBox box{nx_, ny_, -1, -1};
+  if (!any) return box;
+  // Layers over each run of dirty tiles along a tile row (every input is fused above, so the
+  // order does not matter; overlapping dilations only recompute a cell twice).
+  for (int b = 0; b < ty; ++b) {
+    for (int a = 0; a < tx; ++a) {
+      if (!dirty[static_cast<std::size_t>(b * tx + a)]) continue;
+      int a1 = a;
+      while (a1 + 1 < tx && dirty[static_cast<std::size_t>(b * tx + a1 + 1)]) ++a1;
+      const CellBox r = update_layers({a * kTile, b * kTile, std::min(nx_ - 1, (a1 + 1) * kTile - 1),
+                                       std::min(ny_ - 1, (b + 1) * kTile - 1)});
+      a = a1;
+      if (regions) regions->push_back(r);
+      box = {std::min(box.i0, r.i0), std::min(box.j0, r.j0), std::max(box.i1, r.i1), std::max(box.j1, r.j1)};
+    }
+  }
+  return box;
 }
 
 CellBox ElevationMap::update_layers(const CellBox& region) {

@@ -61,9 +61,15 @@ class ElevationMap final {
   // Live update from one scan (points in W [m]): each cell hit by points takes the highest point not
   // more than body_height above the lowest point of that cell in this scan (ground = surface), or
   // keeps its earlier height when that was higher; hit cells become known.
-  // Recomputes the layers around the hit cells and returns the cells whose layers changed.
-  CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points);
-  // Recomputes slope/step/roughness/traversability in `region` (dilated by one cell) and h in
+  // Incremental: only the cells whose heights, span or known flag actually changed are dirty; the
+  // layers are recomputed in the kTile x kTile tiles holding them (each dilated as update_layers
+  // does), which gives the same layers as update_layers(all()) (tests/core/mapping). Returns the
+  // bounding box of the recomputed regions (empty when the scan changed nothing) and, when
+  // `regions` is given, appends each recomputed (dilated) region to it.
+  CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points, std::vector<CellBox>* regions = nullptr);
+  // Side of the dirty tiles of insert_point_cloud [cells].
+  static constexpr int kTile = 16;
+  // Recomputes slope/step/roughness/traversability in `region` (dilated by two cells) and h in
   // `region` dilated by the footprint; returns the dilated region.
   CellBox update_layers(const CellBox& region);
 

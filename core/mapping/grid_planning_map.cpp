@@ -50,36 +50,6 @@ void distance_transform_1d(const double* f, int n, double* d, int* arg, int* v, 
   }
 }
 
-// For every cell, the index of the nearest cell with site[] != 0 (or -1 when there is none).
-void nearest_sites(const std::vector<std::uint8_t>& site, bool value, int nx, int ny, std::vector<int>* out) {
-  const int n = std::max(nx, ny);
-  std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
-  std::vector<int> arg(static_cast<std::size_t>(n)), v(static_cast<std::size_t>(n));
-  std::vector<double> g(site.size());
-  std::vector<int> argj(site.size());
-  // Columns (along y).
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) f[static_cast<std::size_t>(j)] = ((site[static_cast<std::size_t>(j * nx + i)] != 0) == value) ? 0.0 : kNone;
-    distance_transform_1d(f.data(), ny, d.data(), arg.data(), v.data(), z.data());
-    for (int j = 0; j < ny; ++j) {
-      g[static_cast<std::size_t>(j * nx + i)] = d[static_cast<std::size_t>(j)];
-      argj[static_cast<std::size_t>(j * nx + i)] = arg[static_cast<std::size_t>(j)];
-    }
-  }
-  // Rows (along x).
-  out->assign(site.size(), -1);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) f[static_cast<std::size_t>(i)] = g[static_cast<std::size_t>(j * nx + i)];
-    distance_transform_1d(f.data(), nx, d.data(), arg.data(), v.data(), z.data());
-    for (int i = 0; i < nx; ++i) {
-      if (d[static_cast<std::size_t>(i)] >= 0.5 * kNone) continue;
-      const int si = arg[static_cast<std::size_t>(i)];
-      const int sj = argj[static_cast<std::size_t>(j * nx + si)];
-      (*out)[static_cast<std::size_t>(j * nx + i)] = sj * nx + si;
-    }
-  }
-}
-
 }  // namespace
 
 GridPlanningMap::GridPlanningMap(ElevationMap elevation)
@@ -101,8 +71,8 @@ GridPlanningMap::GridPlanningMap(ElevationMap elevation)
   const std::size_t n = static_cast<std::size_t>(elevation_.nx()) * static_cast<std::size_t>(elevation_.ny());
   blocked_.assign(n, 0);
   obstacle_.assign(n, 0);
-  update_collision(elevation_.all());
-  update_distances();
+  update_collision(elevation_.all(), nullptr);
+  rebuild_distances();
 }
 
 GridPlanningMap GridPlanningMap::from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes,
@@ -113,15 +83,30 @@ GridPlanningMap GridPlanningMap::from_scenario(const Scenario& scenario, const s
 }
 
 void GridPlanningMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points) {
-  const CellBox changed = elevation_.insert_point_cloud(points);
+  std::vector<CellBox> regions;
+  const CellBox changed = elevation_.insert_point_cloud(points, &regions);
+  if (!elevation_.params().incremental) {
+    rebuild();
+    return;
+  }
   if (changed.empty()) return;
+  // The collision grid around each region whose layers changed (unknown cells read known ones
+  // within the inflation radius), then the distance fields only where O changed.
   const int r = static_cast<int>(std::ceil(inflation_ / elevation_.resolution()));
-  update_collision({std::max(0, changed.i0 - r), std::max(0, changed.j0 - r), std::min(elevation_.nx() - 1, changed.i1 + r),
-                    std::min(elevation_.ny() - 1, changed.j1 + r)});
-  update_distances();
+  std::vector<int> flipped;
+  for (const CellBox& c : regions)
+    update_collision({std::max(0, c.i0 - r), std::max(0, c.j0 - r), std::min(nx_ - 1, c.i1 + r), std::min(ny_ - 1, c.j1 + r)},
+                     &flipped);
+  update_distances(flipped);
 }
 
-void GridPlanningMap::update_collision(const CellBox& region) {
+void GridPlanningMap::rebuild() {
+  (void)elevation_.update_layers(elevation_.all());
+  update_collision(elevation_.all(), nullptr);
+  rebuild_distances();
+}
+
+void GridPlanningMap::update_collision(const CellBox& region, std::vector<int>* flipped) {
   const double step = elevation_.params().step_critical;
   for (int j = region.j0; j <= region.j1; ++j) {
     for (int i = region.i0; i <= region.i1; ++i) {
@@ -139,7 +124,10 @@ void GridPlanningMap::update_collision(const CellBox& region) {
           any = true;
         }
       }
-      obstacle_[k] = elevation_.known(i, j) && (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
+      const std::uint8_t o =
+          elevation_.known(i, j) && (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
+      if (flipped && o != obstacle_[k]) flipped->push_back(static_cast<int>(k));
+      obstacle_[k] = o;
       bool b = !elevation_.traversable(i, j);
       for (std::size_t q = 0; !b && q < disc_.size(); ++q) {
         const int ii = i + disc_[q].x(), jj = j + disc_[q].y();
@@ -150,27 +138,60 @@ void GridPlanningMap::update_collision(const CellBox& region) {
   }
 }
 
-void GridPlanningMap::update_distances() {
-  const int nx = elevation_.nx(), ny = elevation_.ny();
-  nearest_sites(obstacle_, true, nx, ny, &nearest_obstacle_);
-  nearest_sites(obstacle_, false, nx, ny, &nearest_free_);
+void GridPlanningMap::column_pass(bool value, int i, DistanceTransform* t, std::vector<std::uint8_t>* rows_changed) {
+  const int nx = nx_, ny = ny_;
+  Scratch& w = scratch_;
+  for (int j = 0; j < ny; ++j)
+    w.f[static_cast<std::size_t>(j)] = ((obstacle_[static_cast<std::size_t>(j * nx + i)] != 0) == value) ? 0.0 : kNone;
+  distance_transform_1d(w.f.data(), ny, w.d.data(), w.arg.data(), w.v.data(), w.z.data());
+  for (int j = 0; j < ny; ++j) {
+    const auto k = static_cast<std::size_t>(j * nx + i);
+    const double g = w.d[static_cast<std::size_t>(j)];
+    const int a = w.arg[static_cast<std::size_t>(j)];
+    if (rows_changed && (g != t->g[k] || a != t->argj[k])) (*rows_changed)[static_cast<std::size_t>(j)] = 1;
+    t->g[k] = g;
+    t->argj[k] = a;
+  }
+}
+
+void GridPlanningMap::row_pass(int j, DistanceTransform* t) {
+  const int nx = nx_;
+  Scratch& w = scratch_;
+  for (int i = 0; i < nx; ++i) w.f[static_cast<std::size_t>(i)] = t->g[static_cast<std::size_t>(j * nx + i)];
+  distance_transform_1d(w.f.data(), nx, w.d.data(), w.arg.data(), w.v.data(), w.z.data());
+  for (int i = 0; i < nx; ++i) {
+    int site = -1;
+    if (w.d[static_cast<std::size_t>(i)] < 0.5 * kNone) {
+      const int si = w.arg[static_cast<std::size_t>(i)];
+      site = t->argj[static_cast<std::size_t>(j * nx + si)] * nx + si;
+    }
+    t->nearest[static_cast<std::size_t>(j * nx + i)] = site;
+  }
+}
+
+void GridPlanningMap::sdf_row(int j) {
   // Signed distance at each cell centre: to the nearest O cell square outside O, minus the
   // distance to the nearest free cell square inside it (the transforms' sites, centre to square).
+  const int nx = nx_;
   const double res = elevation_.resolution();
   const auto centre_to_square = [&](int k, int site) {
     const double dx = std::max(0.0, std::abs(site % nx - k % nx) * res - 0.5 * res);
     const double dy = std::max(0.0, std::abs(site / nx - k / nx) * res - 0.5 * res);
     return std::sqrt(dx * dx + dy * dy);
   };
-  sdf_.assign(obstacle_.size(), static_cast<float>(kMaxClearance));
-  for (int k = 0; k < nx * ny; ++k) {
+  for (int k = j * nx; k < (j + 1) * nx; ++k) {
     const auto ks = static_cast<std::size_t>(k);
+    const int to_free = to_free_.nearest[ks], to_obstacle = to_obstacle_.nearest[ks];
     if (obstacle_[ks] != 0) {
-      sdf_[ks] = nearest_free_[ks] < 0 ? static_cast<float>(-kMaxClearance) : static_cast<float>(-centre_to_square(k, nearest_free_[ks]));
-    } else if (nearest_obstacle_[ks] >= 0) {
-      sdf_[ks] = static_cast<float>(centre_to_square(k, nearest_obstacle_[ks]));
+      sdf_[ks] = to_free < 0 ? static_cast<float>(-kMaxClearance) : static_cast<float>(-centre_to_square(k, to_free));
+    } else {
+      sdf_[ks] = to_obstacle < 0 ? static_cast<float>(kMaxClearance) : static_cast<float>(centre_to_square(k, to_obstacle));
     }
   }
+}
+
+void GridPlanningMap::update_summaries() {
+  const int nx = nx_, ny = ny_;
   any_terrain_cost_ = false;
   for (int j = 0; j < ny && !any_terrain_cost_; ++j)
     for (int i = 0; i < nx && !any_terrain_cost_; ++i) any_terrain_cost_ = elevation_.terrain_cost(i, j) != 0.0;
@@ -182,6 +203,55 @@ void GridPlanningMap::update_distances() {
       sat_[static_cast<std::size_t>((j + 1) * (nx + 1) + i + 1)] = sat_[static_cast<std::size_t>(j * (nx + 1) + i + 1)] + row;
     }
   }
+}
+
+void GridPlanningMap::rebuild_distances() {
+  const std::size_t n = obstacle_.size(), m = static_cast<std::size_t>(std::max(nx_, ny_));
+  scratch_.f.assign(m, 0.0);
+  scratch_.d.assign(m, 0.0);
+  scratch_.z.assign(m + 1, 0.0);
+  scratch_.arg.assign(m, 0);
+  scratch_.v.assign(m, 0);
+  for (DistanceTransform* t : {&to_obstacle_, &to_free_}) {
+    t->g.assign(n, kNone);
+    t->argj.assign(n, 0);
+    t->nearest.assign(n, -1);
+  }
+  sdf_.assign(n, static_cast<float>(kMaxClearance));
+  for (int i = 0; i < nx_; ++i) {
+    column_pass(true, i, &to_obstacle_, nullptr);
+    column_pass(false, i, &to_free_, nullptr);
+  }
+  for (int j = 0; j < ny_; ++j) {
+    row_pass(j, &to_obstacle_);
+    row_pass(j, &to_free_);
+    sdf_row(j);
+  }
+  update_summaries();
+}
+
+void GridPlanningMap::update_distances(const std::vector<int>& flipped) {
+  // The separable transform redone only where its input changed: the column pass of each column
+  // holding a flipped cell, then the row pass of each row whose column-pass result (value or
+  // site) changed; every other row's inputs are as before, so its result is too. Exactly the
+  // full transform's output (same passes on the same inputs), at a cost proportional to the change.
+  if (!flipped.empty()) {
+    std::vector<std::uint8_t> cols(static_cast<std::size_t>(nx_), 0);
+    for (const int k : flipped) cols[static_cast<std::size_t>(k % nx_)] = 1;
+    std::vector<std::uint8_t> rows_o(static_cast<std::size_t>(ny_), 0), rows_f(static_cast<std::size_t>(ny_), 0);
+    for (int i = 0; i < nx_; ++i) {
+      if (!cols[static_cast<std::size_t>(i)]) continue;
+      column_pass(true, i, &to_obstacle_, &rows_o);
+      column_pass(false, i, &to_free_, &rows_f);
+    }
+    for (const int k : flipped) rows_o[static_cast<std::size_t>(k / nx_)] = 1;  // its own sign flipped
+    for (int j = 0; j < ny_; ++j) {
+      if (rows_o[static_cast<std::size_t>(j)]) row_pass(j, &to_obstacle_);
+      if (rows_f[static_cast<std::size_t>(j)]) row_pass(j, &to_free_);
+      if (rows_o[static_cast<std::size_t>(j)] || rows_f[static_cast<std::size_t>(j)]) sdf_row(j);
+    }
+  }
+  update_summaries();
 }
 
 bool GridPlanningMap::inside(const Eigen::Vector2d& p) const {
@@ -225,7 +295,7 @@ bool GridPlanningMap::nearest_obstacle(const Eigen::Vector2d& p, double max_rang
   const Eigen::Vector2i c = elevation_.cell_of(q);
   const double res = elevation_.resolution();
   const bool in_obstacle = obstacle(c.x(), c.y());
-  const std::vector<int>& sites = in_obstacle ? nearest_free_ : nearest_obstacle_;
+  const std::vector<int>& sites = in_obstacle ? to_free_.nearest : to_obstacle_.nearest;
   // The transform is exact for cell centres; p sits anywhere in its cell, so the sites of the
   // 3 x 3 neighbourhood are candidates and the closest cell square wins.
   double best = std::numeric_limits<double>::infinity();

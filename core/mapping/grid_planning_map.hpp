@@ -52,9 +52,16 @@ class GridPlanningMap final : public PlanningMap {
   static GridPlanningMap from_scenario(const Scenario& scenario, const std::vector<TriangleMesh>& meshes,
                                        const MappingParams& params);
 
-  // Live update: one LiDAR scan (points in W). Updates the elevation layers around the hit cells,
-  // then the collision grid there and the distance transform / summed-area table (global, O(cells)).
+  // Live update: one LiDAR scan (points in W). Incremental (a dirty-region update, as the local
+  // ESDFs of Fast-Planner / EGO-Planner): the elevation layers only in the tiles holding cells the
+  // scan changed, the collision grid around those, the distance transforms only in the columns
+  // where an obstacle cell O appeared or vanished and the rows whose column result changed. The
+  // result equals a rebuild() from the same elevation map (tests/core/mapping); a scan that
+  // changes nothing costs only the fusion of its points.
   void insert_point_cloud(const std::vector<Eigen::Vector3d>& points);
+  // Recomputes the elevation map's terrain layers, the collision grid and every distance layer
+  // over the whole map (the reference for the incremental update; what every sweep cost before).
+  void rebuild();
 
   // PlanningMap
   Eigen::Vector2d min_corner() const override { return elevation_.origin(); }
@@ -83,8 +90,24 @@ class GridPlanningMap final : public PlanningMap {
   bool shadow_edge(int i, int j) const;
 
  private:
-  void update_collision(const CellBox& region);
-  void update_distances();
+  // The exact Euclidean transform of O (value true) or its complement, kept between updates.
+  struct DistanceTransform {
+    std::vector<double> g;        // column pass: squared distance [cells^2] to the nearest site in the column
+    std::vector<int> argj;        // column pass: row of that site
+    std::vector<int> nearest;     // index of the nearest site cell (-1: none)
+  };
+  struct Scratch {                // buffers of the 1-D transform (max(nx, ny) long)
+    std::vector<double> f, d, z;
+    std::vector<int> arg, v;
+  };
+  // Collision grid and O in `region`; appends the cells whose O flag changed to `flipped` (if given).
+  void update_collision(const CellBox& region, std::vector<int>* flipped);
+  void column_pass(bool value, int i, DistanceTransform* t, std::vector<std::uint8_t>* rows_changed);
+  void row_pass(int j, DistanceTransform* t);
+  void sdf_row(int j);
+  void update_summaries();                           // summed-area table and any_terrain_cost_
+  void rebuild_distances();
+  void update_distances(const std::vector<int>& flipped);
   // Cell column / row of a coordinate, as ElevationMap::cell_of but inline (the hot queries).
   int column(double x) const { return static_cast<int>(std::floor((x - origin_.x()) * inv_res_)); }
   int row(double y) const { return static_cast<int>(std::floor((y - origin_.y()) * inv_res_)); }
@@ -98,8 +121,9 @@ class GridPlanningMap final : public PlanningMap {
   std::vector<Eigen::Vector2i> disc_;           // cell offsets within the inflation radius
   std::vector<std::uint8_t> blocked_;            // robot centre may not be here
   std::vector<std::uint8_t> obstacle_;           // O
-  std::vector<int> nearest_obstacle_;            // index of the nearest O cell (-1: none)
-  std::vector<int> nearest_free_;                // index of the nearest non-O cell (-1: none)
+  DistanceTransform to_obstacle_;                // nearest O cell
+  DistanceTransform to_free_;                    // nearest non-O cell
+  Scratch scratch_;                              // (updates only; const queries never touch it)
   std::vector<std::int32_t> sat_;                // summed-area table of O, (nx+1) x (ny+1)
   std::vector<float> sdf_;                       // signed distance to O at the cell centres [m]
   bool any_terrain_cost_{false};                 // some cell has terrain cost > 0

@@ -15,6 +15,10 @@ struct MappingParams {
   double body_height{0.45};         // obstacles whose bottom is higher than this above the ground are
                                     // overhangs the A1 walks under (trunk top ~0.4 m when standing) [m]
   double sensor_max_range{10.0};    // LiDAR ray length used for ray insertion [m]
+  // Live updates touch only what a sweep changed (dirty tiles, column/row-limited distance
+  // transforms; same result). false: every sweep rebuilds every layer over the whole map (the
+  // reference, kept for side-by-side measurements).
+  bool incremental{true};
   bool operator==(const MappingParams&) const = default;
 };
 

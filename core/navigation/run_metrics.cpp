@@ -22,6 +22,7 @@ double SampleStats::stddev() const {
 void ArrivalTracker::set_target(const Eigen::Vector2d& target_W, double t, double T_planned) {
   if (active && target_W == target && t == t0) return;
   if (active && !arrived_now) ++superseded;
+  ++targets;
   active = true;
   arrived_now = false;
   target = target_W;
@@ -34,8 +35,10 @@ void ArrivalTracker::update(const Eigen::Vector2d& p_W, double t) {
   if (!active) return;
   const double r = (target - p_W).norm();
   // r at the planned time (the first tick at or after t0 + T)
+  const bool by_T = !r_at_T_recorded;  // this tick is at or before the first one at/after t0 + T
   if (!r_at_T_recorded && t >= t0 + T) {
     r_at_T.add(r);
+    if (!arrived_now) r_at_T_all.add(r);
     r_at_T_recorded = true;
   }
   if (!arrived_now && r <= arrival_tolerance) {
@@ -43,6 +46,8 @@ void ArrivalTracker::update(const Eigen::Vector2d& p_W, double t) {
     error.add(e);
     abs_error.add(std::abs(e));
     ++arrived;
+    if (by_T) ++reached_by_T;
+    if (by_T && !r_at_T_recorded) r_at_T_all.add(r);
     arrived_now = true;
   }
   if (arrived_now && r_at_T_recorded) active = false;  // nothing left to measure

@@ -43,9 +43,14 @@ struct ArrivalTracker {
   // Results.
   SampleStats error;               // (t_arrive - t0) - T [s], arrived targets only
   SampleStats abs_error;           // |error| [s]
-  SampleStats r_at_T;              // distance to the target at t0 + T [m]
+  SampleStats r_at_T;              // distance to the target at t0 + T, targets still active then [m]
+  // Every target not superseded first: r at t0 + T, or r at its arrival when that came earlier
+  // (the navigator moves on at arrival, so r(T) itself is not observed then; r <= tolerance) [m].
+  SampleStats r_at_T_all;
   std::int64_t arrived{0};         // targets reached
   std::int64_t superseded{0};      // targets replaced before they were reached
+  std::int64_t targets{0};         // targets set (each counted once)
+  std::int64_t reached_by_T{0};    // targets reached (r <= arrival_tolerance) by the first tick at or after t0 + T
 
   // A new target at time t with planned time T; an active one that has not arrived is superseded.
   // A target equal to the active one (same point, same t0) is ignored.

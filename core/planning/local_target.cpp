@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/control/reactive_controller.hpp"
+
 namespace ptnav {
 
 double feasible_prescribed_time(double r0, double v_max, double k_r, int m, double t_min) {
@@ -26,6 +28,19 @@ LocalTarget choose_local_target(const LocalTargetParams& params, const PlanningL
   out.feasible = out.T > 0.0;
   if (!out.feasible) out.T = 0.0;
   return out;
+}
+
+double body_prescribed_time(const ReactiveParams& params, double margin, const Pose2& pose,
+                            const Eigen::Vector2d& target_W, double t_min) {
+  const PolarState s0 = polar_state(pose, target_W);
+  if (!params.limits.enabled || !(s0.r > 1e-9)) return t_min;
+  ReactiveParams p = params;
+  const double k = std::clamp(margin, 1e-3, 1.0);
+  p.limits.vx_max *= k;
+  p.limits.vy_max *= k;
+  p.limits.wz_max *= k;
+  const PrescribedTimeChoice c = choose_prescribed_time(p, s0, t_min);
+  return c.status == PrescribedTimeStatus::kOk ? std::max(t_min, c.T) : t_min;
 }
 
 const char* to_string(ReplanReason reason) {

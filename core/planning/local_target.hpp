@@ -7,9 +7,10 @@
 //   T = max(t_target − t_now, (1 + m)·r0 / (v_max − k_r·r0), T_min),  r0 = ‖target − robot‖,
 // because the law (7) commands its peak speed (k_r + (1 + m)/T)·r0 at t = 0 (§5), so this T is the
 // smallest that keeps the initial command within v_max, and the trajectory's own timing is kept when
-// it is slower. (core/control's choose_prescribed_time() refines T for the body-frame limits after
-// the allocation (6); pass this T as its t_min. It was not in main when this was written, so the
-// isotropic bound is implemented here.) Infeasible when k_r·r0 >= v_max.
+// it is slower. Infeasible when k_r·r0 >= v_max. body_prescribed_time() then refines T for the
+// body-frame limits after the allocation (6) (core/control's choose_prescribed_time() with this T as
+// its t_min): the isotropic bound knows only v_x, while (6) turns part of v_r into v_y and omega
+// when the target is not straight ahead, and the A1's v_y and omega limits are the tighter ones.
 // The target and clock stay fixed until the robot reaches it (t >= T or r <= reach_radius) or the
 // planner replans; the caller then asks for the next one.
 //
@@ -21,6 +22,8 @@
 // trajectory by more than max_deviation. Otherwise keep the plan (stability, no needless changes).
 #include <Eigen/Core>
 
+#include "core/control/reactive_params.hpp"
+#include "core/control/polar_model.hpp"
 #include "core/planning/planning_limits.hpp"
 #include "core/planning/planning_map.hpp"
 #include "core/planning/trajectory.hpp"
@@ -54,6 +57,14 @@ LocalTarget choose_local_target(const LocalTargetParams& params, const PlanningL
 
 // T = max(t_min, (1 + m)·r0/(v_max − k_r·r0)); negative when infeasible (k_r·r0 >= v_max).
 double feasible_prescribed_time(double r0, double v_max, double k_r, int m, double t_min);
+
+// The smallest T >= t_min for which the PT law's command from `pose` toward `target_W`, allocated
+// through (6), stays within `margin` times each of params.limits (v_x, v_y, omega) along the law's
+// nominal solution (choose_prescribed_time()). margin in (0, 1] leaves room for the feedback on a
+// body that lags its command. t_min when the limits are disabled, the robot is on the target, or no
+// T fits (the controller's common scale factor then degrades gracefully). Precondition t_min > 0.
+double body_prescribed_time(const ReactiveParams& params, double margin, const Pose2& pose,
+                            const Eigen::Vector2d& target_W, double t_min);
 
 enum class ReplanReason {
   kNone,           // keep the plan

@@ -157,6 +157,7 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
     std::string json;
     std::uint64_t seed{1};
     std::string urdf;
+    std::string trace;
   };
   static Options o;
   static rerun::SinkOptions sinks;
@@ -168,6 +169,9 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--json", o.json, "write the report as JSON to FILE ('-' for stdout)");
   cmd->add_option("--seed", o.seed, "seed of the noise model");
   cmd->add_option("--urdf", o.urdf, "robot URDF (default: assets/a1/a1.urdf)");
+  cmd->add_option("--trace", o.trace,
+                  "write a step-response trace to FILE (CSV every 10 ms: t, command vx vy wz, body velocity vx vy, "
+                  "yaw rate, x, y, yaw)");
   rerun::add_sink_options(cmd, &sinks);
   cmd->callback([ctx] {
     guarded(ctx, [ctx] {
@@ -200,6 +204,13 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
       const double h = config.sim.physics.step_s;
       const long steps = std::lround(o.duration / h);
       std::size_t next = 0;
+      std::ofstream trace;
+      if (!o.trace.empty()) {
+        trace.open(o.trace);
+        if (!trace) throw LoadError("--trace", 0, o.trace, "cannot open the file for writing");
+        trace << "t,cmd_vx,cmd_vy,cmd_wz,vx,vy,wz,x,y,yaw\n";
+      }
+      double next_trace_t = 0.0;
       const auto wall0 = std::chrono::steady_clock::now();
       for (long i = 0; i < steps; ++i) {
         while (next < schedule.size() && schedule[next].t <= sim.time() + 0.5 * h) {
@@ -214,6 +225,12 @@ void add_walk_command(CLI::App* app, CliContext* ctx) {
         (void)sim.lidar_scan();
         const physics::RobotState& s = sim.state();
         recorder.add(s, terrain_height(scenario, s.p_WB.x(), s.p_WB.y()));
+        if (trace.is_open() && s.time + 0.5 * h >= next_trace_t) {
+          trace << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", s.time,
+                               s.command.x(), s.command.y(), s.command.z(), s.v_B.x(), s.v_B.y(), s.w_WB.z(),
+                               s.p_WB.x(), s.p_WB.y(), s.yaw);
+          next_trace_t += 0.01;
+        }
         if (rec && s.time + 0.5 * h >= next_log_t) {
           log_walk_frame(rec, sim, i + 1);
           next_log_t += kWalkLogPeriodS;

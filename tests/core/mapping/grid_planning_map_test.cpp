@@ -220,5 +220,64 @@ TEST(GridPlanningMap, ShadowEdgeBesideARaisedStrip) {
   EXPECT_FALSE(flat.in_collision({0.0, 0.15}));
 }
 
+// The incremental update (dirty tiles, column/row-limited distance transforms) must give exactly
+// what a rebuild over the whole map gives, after every one of a sequence of random scans: random
+// patches of floor, boxes and planks at random heights, seen partly, higher later, with gaps.
+TEST(GridPlanningMap, IncrementalUpdateEqualsFullRebuild) {
+  const MappingParams p;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    GridPlanningMap map(ElevationMap({-4, -3}, {5, 4}, p));
+    for (int scan = 0; scan < 12; ++scan) {
+      std::vector<Eigen::Vector3d> pts;
+      const int patches = 1 + static_cast<int>(u(rng) * 4);
+      for (int q = 0; q < patches; ++q) {
+        const double x0 = -4.0 + 9.0 * u(rng), y0 = -3.0 + 7.0 * u(rng);
+        const double w = 0.1 + 2.5 * u(rng), h = 0.1 + 2.5 * u(rng);
+        const double z = u(rng) < 0.4 ? 0.0 : 0.6 * u(rng);
+        const double density = u(rng) < 0.5 ? 0.05 : 0.17;  // 0.17 m spacing leaves unseen cells
+        for (double x = x0; x < x0 + w; x += density)
+          for (double y = y0; y < y0 + h; y += density) pts.emplace_back(x, y, z + 0.01 * u(rng));
+      }
+      map.insert_point_cloud(pts);
+      // Reference: the same elevation inputs, every layer and field recomputed over the whole map.
+      ElevationMap e = map.elevation();
+      e.update_layers(e.all());
+      const GridPlanningMap ref(e);
+      const ElevationMap& a = map.elevation();
+      for (int j = 0; j < e.ny(); ++j) {
+        for (int i = 0; i < e.nx(); ++i) {
+          ASSERT_EQ(a.slope(i, j), e.slope(i, j)) << seed << "/" << scan << " (" << i << ", " << j << ")";
+          ASSERT_EQ(a.step(i, j), e.step(i, j));
+          ASSERT_EQ(a.roughness(i, j), e.roughness(i, j));
+          ASSERT_EQ(a.traversability(i, j), e.traversability(i, j));
+          ASSERT_EQ(a.terrain_cost(i, j), e.terrain_cost(i, j));
+          ASSERT_EQ(a.traversable(i, j), e.traversable(i, j));
+          ASSERT_EQ(map.blocked(i, j), ref.blocked(i, j)) << seed << "/" << scan << " (" << i << ", " << j << ")";
+          ASSERT_EQ(map.obstacle(i, j), ref.obstacle(i, j));
+          const Eigen::Vector2d c = e.center(i, j);
+          double d1 = 0, d2 = 0;
+          Eigen::Vector2d g1, g2;
+          ASSERT_EQ(map.obstacle_distance(c, 1e9, &d1, &g1), ref.obstacle_distance(c, 1e9, &d2, &g2));
+          ASSERT_EQ(d1, d2) << seed << "/" << scan << " (" << i << ", " << j << ")";
+          ASSERT_EQ(map.clearance(c), ref.clearance(c));
+          ASSERT_EQ(map.obstacle_density(c, 0.4), ref.obstacle_density(c, 0.4));
+        }
+      }
+      for (int k = 0; k < 200; ++k) {
+        const Eigen::Vector2d q(-4.0 + 9.0 * u(rng), -3.0 + 7.0 * u(rng));
+        ObstaclePair pa, pb;
+        ASSERT_EQ(map.nearest_obstacle(q, 50.0, &pa), ref.nearest_obstacle(q, 50.0, &pb));
+        if (map.nearest_obstacle(q, 50.0, &pa)) {
+          ASSERT_EQ(pa.distance, pb.distance);
+          ASSERT_EQ(pa.surface, pb.surface);
+        }
+        ASSERT_EQ(map.terrain_cost(q), ref.terrain_cost(q));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ptnav

@@ -57,5 +57,29 @@ TEST(ArrivalTracker, SupersededTargetIsNotASample) {
   EXPECT_EQ(a.error.count, 0);
 }
 
+// The fraction reached by T and r(T) over every target (issue 14): a target reached early counts
+// as reached by T with its arrival distance; one still short at T counts with r(T); a superseded
+// one in neither.
+TEST(ArrivalTracker, ReachedByTAndRAtTOverAllTargets) {
+  ArrivalTracker a;
+  a.arrival_tolerance = 0.05;
+  a.set_target({1.0, 0.0}, 0.0, 4.0);
+  int k = 0;
+  for (; 0.005 * k < 3.0; ++k) a.update({std::min(1.0, 0.5 * 0.005 * k), 0.0}, 0.005 * k);  // within 5 cm at 1.9 s
+  EXPECT_EQ(a.reached_by_T, 1);
+  ASSERT_EQ(a.r_at_T_all.count, 1);
+  EXPECT_LE(a.r_at_T_all.max, 0.05);
+  a.set_target({2.0, 0.0}, 3.0, 1.0);  // walks at 0.5 m/s: 0.5 m short at T
+  for (; 0.005 * k < 4.5; ++k) a.update({1.0 + 0.5 * (0.005 * k - 3.0), 0.0}, 0.005 * k);
+  EXPECT_EQ(a.reached_by_T, 1);
+  ASSERT_EQ(a.r_at_T_all.count, 2);
+  EXPECT_NEAR(a.r_at_T_all.max, 0.5, 0.003);
+  a.set_target({3.0, 0.0}, 4.5, 1.0);
+  a.set_target({4.0, 0.0}, 4.6, 1.0);  // the previous one superseded: no sample
+  EXPECT_EQ(a.targets, 4);
+  EXPECT_EQ(a.superseded, 2);
+  EXPECT_EQ(a.r_at_T_all.count, 2);
+}
+
 }  // namespace
 }  // namespace ptnav

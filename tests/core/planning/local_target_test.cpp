@@ -2,7 +2,12 @@
 // stays within v_max, the trajectory's timing is kept when slower), and each replanning reason.
 #include "core/planning/local_target.hpp"
 
+#include <cmath>
+#include <random>
+
 #include <gtest/gtest.h>
+
+#include "core/control/reactive_controller.hpp"
 
 #include "core/mapping/grid_planning_map.hpp"
 
@@ -80,6 +85,34 @@ TEST(LocalTarget, ReplanOnlyWhenThePlanTurnsInfeasibleOrTheRobotIsTooClose) {
   EXPECT_EQ(should_replan(p, boxed, straight({1, 8}, {19, 8}, 1.0), 11.0, {12.0, 5.8}, {19, 8}), ReplanReason::kTooClose);
   EXPECT_EQ(should_replan(p, empty, traj, 2.0, traj.position(2.0) + Eigen::Vector2d(0, 0.5), goal), ReplanReason::kDeviated);
   EXPECT_STREQ(to_string(ReplanReason::kPlanBlocked), "plan_blocked");
+}
+
+// Issue 17 item 4: with T from body_prescribed_time, the law's first command (a real controller
+// tick at t0) stays within every body-frame limit, for random targets and headings, with and
+// without a margin, and T never drops below the isotropic rule's T.
+TEST(LocalTarget, BodyPrescribedTimeKeepsTheFirstCommandWithinEveryLimit) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ReactiveParams rp;
+  rp.limits = VelocityLimits{true, 1.0, 0.4, 1.0};
+  for (int k = 0; k < 2000; ++k) {
+    const Pose2 pose{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), M_PI * (2.0 * u(rng) - 1.0)};
+    const double r0 = 0.1 + 2.9 * u(rng), bearing = M_PI * (2.0 * u(rng) - 1.0);
+    const Eigen::Vector2d target(pose.x + r0 * std::cos(bearing), pose.y + r0 * std::sin(bearing));
+    const double margin = k % 2 == 0 ? 1.0 : 0.8;
+    const double t_iso = feasible_prescribed_time(r0, rp.limits.vx_max, rp.pt.k_r, rp.pt.m, 0.5);
+    ASSERT_GT(t_iso, 0.0);
+    const double T = body_prescribed_time(rp, margin, pose, target, t_iso);
+    ASSERT_GE(T, t_iso);
+    ReactiveState st;
+    set_reactive_target(target, 0.0, T, &st);
+    const ReactiveOutput o = step_reactive(rp, pose, 0.0, &st);
+    const double tol = 1e-9;
+    EXPECT_LE(std::abs(o.twist.v_x), margin * rp.limits.vx_max + tol) << k;
+    EXPECT_LE(std::abs(o.twist.v_y), margin * rp.limits.vy_max + tol) << k;
+    EXPECT_LE(std::abs(o.twist.omega), margin * rp.limits.wz_max + tol) << k;
+    EXPECT_FALSE(o.saturated) << k << " r0 " << r0 << " delta " << o.polar.delta << " T " << T;
+  }
 }
 
 }  // namespace
