@@ -222,6 +222,8 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("check_dt", &p->check_dt, "replanning check spacing [s]");
   v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
+  v.field("body_limits", &p->body_limits, "T keeps the law's command within every body-frame limit after (6)");
+  v.field("limit_margin", &p->limit_margin, "fraction of each body-frame limit the law's first command may use");
 }
 template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
@@ -229,7 +231,9 @@ template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
   v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
   v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
-  v.field("retarget_period_s", &p->retarget_period_s, "new narrow-terrain target this often [s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "with periodic_retarget: new narrow-terrain target this often [s]");
+  v.field("periodic_retarget", &p->periodic_retarget,
+          "renew narrow-terrain targets every retarget_period_s (false: at arrival, at T or on a new plan)");
   v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
 }
 template <class V> void describe_fields(V& v, AppConfig* c) {

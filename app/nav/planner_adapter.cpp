@@ -250,7 +250,7 @@ void PtnavHighLevel::read_params(const AppConfig& config) {
   // the law can follow on schedule (planning-anchors §5, §10.5; config/ptnav.yaml sets it).
   law_limits_ = limits_;
   law_limits_.v_max = config.reactive.limits.vx_max;
-  rule_ = TargetRuleParams{local_, law_limits_, k_r_, m_, narrow_};
+  rule_ = TargetRuleParams{local_, law_limits_, k_r_, m_, narrow_, config.reactive};
 }
 
 }  // namespace

@@ -198,6 +198,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
   out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.speed);
   out->t0 = t;
   out->final = k + 1 == c.size();
+  out->narrow = true;
   Eigen::Vector2d dir = axis;
   if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
   if (dir.norm() > 1e-6) {

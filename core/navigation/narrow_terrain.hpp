@@ -29,7 +29,11 @@ struct NarrowTerrainParams {
   double search_half_width{0.5};   // how far along the normal the interval is searched [m]
   double look_ahead{0.35};         // target distance along the centre line (about the trunk's half length + 0.1) [m]
   double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
-  double retarget_period_s{0.2};   // a new target this often [s]
+  double retarget_period_s{0.2};   // with periodic_retarget: a new target this often [s]
+  // true: a new narrow-terrain target every retarget_period_s (before issue 14). false: only when the
+  // current one is reached (within reach_radius or at t0 + T), on a new plan, or on entering narrow
+  // terrain from a look-ahead target, so the law (7) runs each target to its T as the paper has it.
+  bool periodic_retarget{false};
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;

@@ -13,6 +13,7 @@ struct NavTarget {
   double T{0.0};                   // planned time to reach it, counted from t0 [s]
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
+  bool narrow{false};              // chosen by the narrow-terrain rule (core/navigation/narrow_terrain.hpp)
   // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
   // drives r; the law's own omega is replaced (core/control/heading_hold.hpp).
   bool has_heading{false};

@@ -2,19 +2,35 @@
 
 namespace ptnav {
 
+namespace {
+
+// T refined for the body-frame limits after the allocation (6) (issue 17 item 4): never shorter
+// than the rule's own T.
+void fit_body_limits(const TargetRuleParams& params, const Eigen::Vector3d& pose, NavTarget* target) {
+  if (!params.local.body_limits || !target->valid) return;
+  target->T = body_prescribed_time(params.law, params.local.limit_margin, Pose2{pose.x(), pose.y(), pose.z()},
+                                   target->target_W, target->T);
+}
+
+}  // namespace
+
 NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<CorridorSample>* corridor,
                           const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
                           bool new_plan) {
   const Eigen::Vector2d p = pose.head<2>();
   const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= params.local.reach_radius);
-  // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line,
-  // renewed every narrow.retarget_period_s, at a walking speed of narrow.speed.
+  // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line at a
+  // walking speed of narrow.speed, renewed when reached, on a new plan or when the robot enters
+  // narrow terrain with a look-ahead target (or every retarget_period_s with periodic_retarget).
   NavTarget narrow;
   const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
   const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
   if (is_narrow) {
-    const bool stale = !cur.valid || new_plan || reached || t >= cur.t0 + params.narrow.retarget_period_s;
-    return stale ? narrow : cur;
+    const bool periodic = params.narrow.periodic_retarget && t >= cur.t0 + params.narrow.retarget_period_s;
+    const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic;
+    if (!stale) return cur;
+    fit_body_limits(params, pose, &narrow);
+    return narrow;
   }
   // Elsewhere: keep the target until it is reached or a new plan comes; hold the goal itself.
   if (cur.valid && !new_plan && !reached) return cur;
@@ -28,6 +44,7 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   out.T = lt.T;
   out.t0 = t;
   out.final = lt.is_goal;
+  fit_body_limits(params, pose, &out);
   return out;
 }
 

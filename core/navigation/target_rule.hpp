@@ -2,7 +2,7 @@
 // The local-target rule of the navigator: which NavTarget the PT law drives to at sim time t,
 // given the trajectory being followed, the robot pose and the target now active. On narrow terrain
 // (core/navigation/narrow_terrain.hpp) a near target on the corridor's centre line, renewed every
-// retarget_period_s; elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
+// retarget_period_s or at arrival (narrow.periodic_retarget); elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
 // it is reached (t >= t0 + T or within reach_radius) or a new plan is adopted; the goal itself,
 // once it is the target, is held (the law's extension (9) after T). Pure.
 #include <vector>
@@ -24,6 +24,7 @@ struct TargetRuleParams {
   double k_r{0.01};              // k_r of the PT law (7a) [1/s]
   int m{1};                      // m of the PT law (7)
   NarrowTerrainParams narrow;    // the narrow-terrain rule
+  ReactiveParams law;            // the law and its body-frame limits (local.body_limits: T fits them)
   bool operator==(const TargetRuleParams&) const = default;
 };
 

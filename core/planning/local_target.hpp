@@ -38,6 +38,11 @@ struct LocalTargetParams {
   double check_dt{0.05};       // spacing of that check [s] (§10.17: every 50–100 ms of trajectory)
   double max_deviation{0.3};   // tracking deviation that forces a replan [m] (§10.17)
   double goal_tolerance{0.05}; // a goal moved by more than this is a new goal [m]
+  // T also keeps the law's command, allocated through (6), within limit_margin times every body-frame
+  // limit (v_x, v_y, omega) along its nominal solution (body_prescribed_time(); issue 17 item 4).
+  // false: the isotropic v_x bound only (before issue 14).
+  bool body_limits{true};
+  double limit_margin{0.8};    // fraction of each limit the first command may use (room for the body's lag) [-]
   bool operator==(const LocalTargetParams&) const = default;
 };
 

@@ -1,6 +1,6 @@
 // Tests core/navigation/target_rule.hpp: the target is kept until reached, renewed on a new plan,
-// the goal held once it is the target; on narrow terrain renewed every retarget period with the
-// corridor's heading.
+// the goal held once it is the target; on narrow terrain renewed at arrival (or every retarget
+// period in the periodic mode) with the corridor's heading.
 #include "core/navigation/target_rule.hpp"
 
 #include <gtest/gtest.h>
@@ -76,7 +76,8 @@ class Corridor final : public PlanningMap {
 };
 
 TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
-  const TargetRuleParams r = rule();
+  TargetRuleParams r = rule();
+  r.narrow.periodic_retarget = true;  // the rule before issue 14, still available
   const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
   const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
@@ -89,6 +90,30 @@ TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
   EXPECT_EQ(next_nav_target(r, &c, tr, 4.1, Eigen::Vector3d(2.05, 0, 0), a, false), a);
   const NavTarget b = next_nav_target(r, &c, tr, 4.0 + r.narrow.retarget_period_s, Eigen::Vector3d(2.1, 0, 0), a, false);
   EXPECT_DOUBLE_EQ(b.t0, 4.0 + r.narrow.retarget_period_s);
+  EXPECT_GT(b.target_W.x(), a.target_W.x());
+}
+
+// Issue 14/17: by default a narrow-terrain target is kept past the retarget period until it is
+// reached (or its T passes, or a new plan comes), so the law runs each target to its T; a
+// look-ahead target is replaced by the centre-line target as soon as the terrain turns narrow.
+TEST(TargetRule, NarrowTerrainRenewsAtArrivalOnly) {
+  const TargetRuleParams r = rule();
+  ASSERT_FALSE(r.narrow.periodic_retarget);
+  const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
+  NavTarget look_ahead;
+  look_ahead.valid = true;
+  look_ahead.target_W = Eigen::Vector2d(3.0, 0.0);
+  look_ahead.t0 = 3.9;
+  look_ahead.T = 4.0;
+  const NavTarget a = next_nav_target(r, &c, tr, 4.0, Eigen::Vector3d(2, 0, 0), look_ahead, false);
+  ASSERT_TRUE(a.valid);
+  EXPECT_TRUE(a.narrow);
+  EXPECT_DOUBLE_EQ(a.t0, 4.0);
+  EXPECT_EQ(next_nav_target(r, &c, tr, 4.0 + 2 * r.narrow.retarget_period_s, Eigen::Vector3d(2.1, 0, 0), a, false), a);
+  const NavTarget b = next_nav_target(r, &c, tr, 4.6, Eigen::Vector3d(a.target_W.x() - 0.03, 0, 0), a, false);
+  EXPECT_DOUBLE_EQ(b.t0, 4.6);
   EXPECT_GT(b.target_W.x(), a.target_W.x());
 }
 
