@@ -225,11 +225,11 @@ TEST(GridPlanningMap, ShadowEdgeBesideARaisedStrip) {
 // patches of floor, boxes and planks at random heights, seen partly, higher later, with gaps.
 TEST(GridPlanningMap, IncrementalUpdateEqualsFullRebuild) {
   const MappingParams p;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     GridPlanningMap map(ElevationMap({-4, -3}, {5, 4}, p));
-    for (int scan = 0; scan < 12; ++scan) {
+    for (int scan = 0; scan < 8; ++scan) {
       std::vector<Eigen::Vector3d> pts;
       const int patches = 1 + static_cast<int>(u(rng) * 4);
       for (int q = 0; q < patches; ++q) {

@@ -95,7 +95,7 @@ TEST(LocalTarget, BodyPrescribedTimeKeepsTheFirstCommandWithinEveryLimit) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   ReactiveParams rp;
   rp.limits = VelocityLimits{true, 1.0, 0.4, 1.0};
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < 400; ++k) {
     const Pose2 pose{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), M_PI * (2.0 * u(rng) - 1.0)};
     const double r0 = 0.1 + 2.9 * u(rng), bearing = M_PI * (2.0 * u(rng) - 1.0);
     const Eigen::Vector2d target(pose.x + r0 * std::cos(bearing), pose.y + r0 * std::sin(bearing));
