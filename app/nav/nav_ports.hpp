@@ -14,11 +14,10 @@
 #include "app/backends/backend.hpp"
 #include "core/navigation/nav_target.hpp"
 #include "core/navigation/narrow_terrain.hpp"
+#include "core/mapping/terrain_snapshot.hpp"
 #include "core/planning/trajectory.hpp"
 
 namespace ptnav::app {
-
-struct TerrainSnapshot;  // app/viz/terrain_layer.hpp
 
 // What the control thread hands to the high-level side once per planning cycle.
 struct HighLevelJob {

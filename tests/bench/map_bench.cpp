@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/config/app_config.hpp"
+#include "app/config/asset_paths.hpp"
 #include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "physics/simulation.hpp"
@@ -30,10 +31,10 @@ const Recorded& sweeps(const std::string& name) {
   if (it != cache.end()) return it->second;
   Recorded r;
   physics::SimPaths paths;
-  paths.source_root = PTNAV_SOURCE_DIR;
-  paths.urdf_file = std::string(PTNAV_SOURCE_DIR) + "/assets/a1/a1.urdf";
+  paths.urdf_file = source_path("assets/a1/a1.urdf");
   paths.scenario_file = resolve_scenario_path(name);
   r.scenario = load_scenario(paths.scenario_file);
+  paths.resolve_mesh = scenario_file_resolver(paths.scenario_file);
   const AppConfig config = load_app_config(default_config_path());
   physics::Simulation sim(r.scenario, config.sim, 1, paths);
   (void)sim.set_command(0.4, 0.0, 0.1);
