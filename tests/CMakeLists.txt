@@ -51,6 +51,7 @@ add_ptnav_test(reactive_laws_test core/control/reactive_laws_test.cpp LIBS ptnav
 add_ptnav_test(reactive_controller_test core/control/reactive_controller_test.cpp LIBS ptnav_core)
 add_ptnav_test(closed_loop_sim_test core/control/closed_loop_sim_test.cpp LIBS ptnav_core)
 add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
+add_ptnav_test(heading_hold_test core/control/heading_hold_test.cpp LIBS ptnav_core)
 
 # ---- core/planning: MINCO, L-BFGS, the optimiser, kinodynamic A*, OBVP, local target, facade ----
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
@@ -167,6 +168,7 @@ add_ptnav_bench(physics_bench bench/physics_bench.cpp)
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
 add_ptnav_bench(render_bench bench/render_bench.cpp)
+add_ptnav_bench(map_bench bench/map_bench.cpp)
 
 # ---- ASan ----
 # The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).

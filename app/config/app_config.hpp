@@ -180,6 +180,7 @@ template <class V> void describe_fields(V& v, MappingParams* p) {
   v.field("footprint_radius", &p->footprint_radius, "disc averaged into the terrain cost h [m]");
   v.field("body_height", &p->body_height, "obstacles higher above the ground are overhangs [m]");
   v.field("sensor_max_range", &p->sensor_max_range, "LiDAR ray insertion range [m]");
+  v.field("incremental", &p->incremental, "live map updates only where a sweep changed something (false: full rebuild)");
 }
 template <class V> void describe_fields(V& v, PlanningLimits* p) {
   v.field("v_max", &p->v_max, "speed limit (norm) [m/s]");
@@ -229,6 +230,8 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("check_dt", &p->check_dt, "replanning check spacing [s]");
   v.field("max_deviation", &p->max_deviation, "tracking deviation forcing a replan [m]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
+  v.field("body_limits", &p->body_limits, "T keeps the law's command within every body-frame limit after (6)");
+  v.field("limit_margin", &p->limit_margin, "fraction of each body-frame limit the law's first command may use");
 }
 template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
@@ -236,7 +239,9 @@ template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
   v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
   v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
-  v.field("retarget_period_s", &p->retarget_period_s, "new narrow-terrain target this often [s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "with periodic_retarget: new narrow-terrain target this often [s]");
+  v.field("periodic_retarget", &p->periodic_retarget,
+          "renew narrow-terrain targets every retarget_period_s (false: at arrival, at T or on a new plan)");
   v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
 }
 template <class V> void describe_fields(V& v, AppConfig* c) {

@@ -84,7 +84,12 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
                              {"mean_s", a.error.count ? num(a.error.mean()) : json(nullptr)},
                              {"mean_abs_s", a.abs_error.count ? num(a.abs_error.mean()) : json(nullptr)},
                              {"max_abs_s", a.abs_error.count ? num(a.abs_error.max) : json(nullptr)},
-                             {"r_at_T", stats(a.r_at_T)}};
+                             {"targets", a.targets},
+                             {"reached_by_T", a.reached_by_T},
+                             {"reached_by_T_fraction",
+                              a.targets ? num(static_cast<double>(a.reached_by_T) / static_cast<double>(a.targets)) : json(nullptr)},
+                             {"r_at_T", stats(a.r_at_T)},
+                             {"r_at_T_all", stats(a.r_at_T_all)}};
   j["planner_time_s"] = {{"total", stats(r.planner_total_s)}, {"search", stats(r.planner_search_s)},
                          {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)}};
   j["control_loop"] = {{"ticks", r.ticks}, {"period_s", stats(r.loop_period_s)}, {"misses", r.loop_misses},
