@@ -11,6 +11,8 @@ endif()
 
 option(PTNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PTNAV_BUILD_BENCH "Build the Google Benchmark binaries under tests/bench" ON)
+option(PTNAV_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
+option(PTNAV_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 
 # One warning set for every target of ours (STYLE.md §1). Dependencies come in as SYSTEM.
 function(ptnav_warnings target)
@@ -20,6 +22,16 @@ endfunction()
 
 if(PTNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PTNAV_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(PTNAV_FUZZ)
+  # Coverage instrumentation everywhere; the fuzz binaries add -fsanitize=fuzzer (libFuzzer's main).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -58,6 +70,11 @@ target_link_libraries(ptnav_octomap INTERFACE ${OCTOMAP_LIBRARIES})
 
 add_subdirectory(core)
 add_subdirectory(physics)
+if(PTNAV_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(app)
 
 enable_testing()

@@ -45,6 +45,7 @@ target_sources(ptnav_app PRIVATE
   viz/rerun_nav_viewer.cpp
   viz/terrain_layer.cpp
   config/scenario_meshes.cpp
+  config/scenario_checks.cpp
   cli/commands/run_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt

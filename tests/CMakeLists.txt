@@ -43,6 +43,8 @@ add_ptnav_test(closed_loop_sim_test core/control/closed_loop_sim_test.cpp LIBS p
 add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
 add_ptnav_test(scenario_io_test app/config/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/config/app_config_test.cpp)
+add_ptnav_test(yaml_io_test app/config/yaml_io_test.cpp)
+add_ptnav_test(scenario_checks_test app/config/scenario_checks_test.cpp)
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
 add_ptnav_test(trajectory_test core/planning/trajectory_test.cpp LIBS ptnav_core)
 add_ptnav_test(lbfgs_test core/planning/lbfgs_test.cpp LIBS ptnav_core)
@@ -119,6 +121,8 @@ set(PTNAV_ASAN_TESTS
   scenario_test
   scenario_io_test
   app_config_test
+  yaml_io_test
+  scenario_checks_test
   polar_model_test
   reactive_laws_test
   reactive_controller_test
@@ -150,3 +154,6 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+
+# Fuzz targets: replayed over their corpus and regression inputs here; fuzzed by the fuzz preset.
+add_subdirectory(fuzz)

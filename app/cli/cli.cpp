@@ -44,6 +44,10 @@ void guarded(CliContext* ctx, const std::function<int()>& body) {
   }
 }
 
+std::string plural(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 int run_cli(int argc, char** argv) {
   // Logs go to stderr so that stdout stays free for data (e.g. `--rrd -`).
   auto logger = spdlog::stderr_color_mt("ptnav");
@@ -54,6 +58,8 @@ int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", version_string());
   app.require_subcommand(1);
   app.fallthrough();
+  // Every option's help shows its default (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
   CliContext ctx;
   app.add_option("--config", ctx.config_path, "parameter file (default: config/ptnav.yaml)");
   app.add_option("--set", ctx.overrides, "override one parameter, KEY=VALUE (e.g. reactive.pt.k_r=0.05)");

@@ -47,6 +47,11 @@ void add_view_command(CLI::App* app, CliContext* ctx);
 void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
 
+// "1 goal", "3 goals": a count with its noun pluralised (noun + "s").
+std::string plural(std::size_t n, const std::string& noun);
+// True when an output option's argument means standard output ("-"), for every output option.
+inline bool is_stdout(const std::string& path) { return path == "-"; }
+
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);
 

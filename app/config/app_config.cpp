@@ -15,13 +15,24 @@ struct Reader {
   void field(const char* key, ReactiveController* value, const char*) {
     std::string text = controller_name(*value);
     map->read(key, &text);
-    if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'");
+    if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'" + did_you_mean(text, {"ptc", "clf"}));
   }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
     Reader r{&child};
     describe_fields(r, sub);
     child.finish();
+  }
+};
+
+// Lists every dotted key ("reactive.pt.k_r"), for "did you mean" on --set.
+struct KeyLister {
+  std::vector<std::string>* keys;
+  std::string prefix;
+  template <class T> void field(const char* key, T*, const char*) { keys->push_back(prefix + key); }
+  template <class S> void section(const char* key, S* sub) {
+    KeyLister inner{keys, prefix + key + "."};
+    describe_fields(inner, sub);
   }
 };
 
@@ -51,13 +62,16 @@ struct Setter {
     const YAML::Node node = load_yaml_string(fmt::format("{{{}: {}}}", key, text), "--set");
     MapReader r(node, "--set", join(depth));
     r.read(key, value, true);
+    r.finish();
     done = true;
   }
   void field(const char* key, ReactiveController* value, const char* doc) {
     if (done || depth + 1 != parts.size() || parts[depth] != key) return;
     std::string name;
     field(key, &name, doc);
-    if (!parse_controller(name, value)) throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'");
+    if (!parse_controller(name, value)) {
+      throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'" + did_you_mean(name, {"ptc", "clf"}));
+    }
   }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
@@ -73,6 +87,8 @@ struct Setter {
 };
 
 }  // namespace
+
+void apply_override_checked(AppConfig* config, const std::string& key, const std::string& text);
 
 std::string validate(const AppConfig& c) {
   const ReactiveParams& r = c.reactive;
@@ -231,14 +247,31 @@ std::string app_config_to_yaml(const AppConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::vector<std::string> config_keys() {
+  std::vector<std::string> keys;
+  KeyLister lister{&keys, ""};
+  AppConfig config;
+  describe_fields(lister, &config);
+  return keys;
+}
+
 void apply_override(AppConfig* config, const std::string& assignment) {
+  // Errors name "--set" and the key, never a line: the override is not in a file.
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw LoadError("--set", 0, assignment, "expected KEY=VALUE, e.g. reactive.pt.k_r=0.05");
   }
+  try {
+    apply_override_checked(config, assignment.substr(0, eq), assignment.substr(eq + 1));
+  } catch (const LoadError& e) {
+    if (e.line() == 0) throw;
+    throw LoadError("--set", 0, e.key().empty() ? assignment.substr(0, eq) : e.key(), e.reason());
+  }
+}
+
+void apply_override_checked(AppConfig* config, const std::string& key, const std::string& text) {
   Setter s;
-  const std::string key = assignment.substr(0, eq);
-  s.text = assignment.substr(eq + 1);
+  s.text = text;
   std::size_t pos = 0;
   while (true) {
     const std::size_t dot = key.find('.', pos);
@@ -249,7 +282,7 @@ void apply_override(AppConfig* config, const std::string& assignment) {
   // Apply to a copy, so a rejected override leaves the config as it was.
   AppConfig updated = *config;
   describe_fields(s, &updated);
-  if (!s.done) throw LoadError("--set", 0, key, "unknown key");
+  if (!s.done) throw LoadError("--set", 0, key, "unknown key" + did_you_mean(key, config_keys()));
   const std::string problem = validate(updated);
   if (!problem.empty()) throw LoadError("--set", 0, key, problem.substr(problem.find(':') + 2));
   *config = updated;

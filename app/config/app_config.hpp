@@ -253,6 +253,8 @@ AppConfig parse_app_config(const std::string& text, const std::string& file);
 std::string app_config_to_yaml(const AppConfig& config);
 // Applies one override "reactive.pt.k_r=0.05" (from --set); throws LoadError with file "--set".
 void apply_override(AppConfig* config, const std::string& assignment);
+// Every dotted key of AppConfig ("reactive.pt.k_r", ...), in describe_fields() order.
+std::vector<std::string> config_keys();
 // Default config file: <source>/config/ptnav.yaml.
 std::string default_config_path();
 

@@ -1,5 +1,6 @@
 #include "app/config/scenario_io.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,10 +12,10 @@ namespace {
 // Reads a one-key mapping such as `{box: {...}}` and returns the key; `allowed` lists the kinds.
 std::string kind_of(const YAML::Node& item, const std::string& file, const std::string& where,
                     const std::string& allowed) {
-  if (!item.IsMap() || item.size() != 1) {
+  if (!item.IsMap() || item.size() != 1 || !item.begin()->first.IsScalar()) {
     throw LoadError(file, line_of(item), where, fmt::format("expected one of {{{}}} with its fields", allowed));
   }
-  return item.begin()->first.as<std::string>();
+  return item.begin()->first.Scalar();
 }
 
 Goal read_goal(const YAML::Node& node, const std::string& file, const std::string& where) {
@@ -27,6 +28,9 @@ Goal read_goal(const YAML::Node& node, const std::string& file, const std::strin
 
 Obstacle read_obstacle(const YAML::Node& item, const std::string& file, const std::string& where) {
   const std::string kind = kind_of(item, file, where, "box, cylinder, mesh");
+  if (const std::vector<std::string> kinds{"box", "cylinder", "mesh"}; std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+    throw LoadError(file, line_of(item), where, fmt::format("unknown obstacle kind '{}' (expected box, cylinder or mesh){}", kind, did_you_mean(kind, kinds)));
+  }
   MapReader r(item[kind], file, where + "." + kind);
   Obstacle result;
   if (kind == "box") {
@@ -49,7 +53,7 @@ Obstacle read_obstacle(const YAML::Node& item, const std::string& file, const st
     r.read("scale", &m.scale);
     result = m;
   } else {
-    throw LoadError(file, line_of(item), where, fmt::format("unknown obstacle kind '{}' (expected box, cylinder or mesh)", kind));
+    throw LoadError(file, line_of(item), where, fmt::format("unknown obstacle kind '{}' (expected box, cylinder or mesh){}", kind, did_you_mean(kind, {"box", "cylinder", "mesh"})));
   }
   r.finish();
   return result;
@@ -57,6 +61,9 @@ Obstacle read_obstacle(const YAML::Node& item, const std::string& file, const st
 
 TerrainFeature read_terrain(const YAML::Node& item, const std::string& file, const std::string& where) {
   const std::string kind = kind_of(item, file, where, "ramp, plank, rough");
+  if (const std::vector<std::string> kinds{"ramp", "plank", "rough"}; std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+    throw LoadError(file, line_of(item), where, fmt::format("unknown terrain kind '{}' (expected ramp, plank or rough){}", kind, did_you_mean(kind, kinds)));
+  }
   MapReader r(item[kind], file, where + "." + kind);
   TerrainFeature result;
   if (kind == "ramp" || kind == "plank") {
@@ -77,7 +84,7 @@ TerrainFeature read_terrain(const YAML::Node& item, const std::string& file, con
     r.read("seed", &g.seed);
     result = g;
   } else {
-    throw LoadError(file, line_of(item), where, fmt::format("unknown terrain kind '{}' (expected ramp, plank or rough)", kind));
+    throw LoadError(file, line_of(item), where, fmt::format("unknown terrain kind '{}' (expected ramp, plank or rough){}", kind, did_you_mean(kind, {"ramp", "plank", "rough"})));
   }
   r.finish();
   return result;
@@ -85,6 +92,9 @@ TerrainFeature read_terrain(const YAML::Node& item, const std::string& file, con
 
 Disturbance read_disturbance(const YAML::Node& item, const std::string& file, const std::string& where) {
   const std::string kind = kind_of(item, file, where, "kick, drag");
+  if (const std::vector<std::string> kinds{"kick", "drag"}; std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+    throw LoadError(file, line_of(item), where, fmt::format("unknown disturbance kind '{}' (expected kick or drag){}", kind, did_you_mean(kind, kinds)));
+  }
   MapReader r(item[kind], file, where + "." + kind);
   Disturbance result;
   if (kind == "kick") {
@@ -99,7 +109,7 @@ Disturbance read_disturbance(const YAML::Node& item, const std::string& file, co
     r.read("force", &d.force, true);
     result = d;
   } else {
-    throw LoadError(file, line_of(item), where, fmt::format("unknown disturbance kind '{}' (expected kick or drag)", kind));
+    throw LoadError(file, line_of(item), where, fmt::format("unknown disturbance kind '{}' (expected kick or drag){}", kind, did_you_mean(kind, {"kick", "drag"})));
   }
   r.finish();
   return result;
@@ -183,7 +193,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
+int scenario_field_line(const std::string& path, const std::string& field) {
+  try {
+    return line_of_field(load_yaml_file(path), field);
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 Scenario load_scenario(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw LoadError(path, 0, "", "is a directory, not a scenario file");
   std::ifstream probe(path);
   if (!probe) throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
   std::ostringstream text;
@@ -294,13 +313,17 @@ std::string resolve_scenario_path(const std::string& name_or_path) {
   const fs::path dir = fs::path(PTNAV_SOURCE_DIR) / "config" / "scenarios";
   const fs::path builtin = dir / (name_or_path + ".yaml");
   if (name_or_path.find('/') == std::string::npos && fs::exists(builtin)) return builtin.string();
-  std::string names;
+  std::vector<std::string> list;
   if (fs::exists(dir)) {
     for (const auto& e : fs::directory_iterator(dir)) {
-      if (e.path().extension() == ".yaml") names += (names.empty() ? "" : ", ") + e.path().stem().string();
+      if (e.path().extension() == ".yaml") list.push_back(e.path().stem().string());
     }
   }
-  throw LoadError(name_or_path, 0, "", fmt::format("no such file or built-in scenario (built-ins: {})", names));
+  std::sort(list.begin(), list.end());
+  std::string names;
+  for (const std::string& n : list) names += (names.empty() ? "" : ", ") + n;
+  throw LoadError(name_or_path, 0, "", fmt::format("no such file or built-in scenario{} (built-ins: {})",
+                                                   did_you_mean(name_or_path, list), names));
 }
 
 }  // namespace ptnav::app

@@ -18,6 +18,9 @@ std::string scenario_to_yaml(const Scenario& scenario);
 // Writes a scenario atomically: on failure the previous file is untouched.
 void save_scenario(const Scenario& scenario, const std::string& path);
 
+// 1-based line of a field path ("obstacles[2].mesh.file") in a scenario file, 0 if not found.
+int scenario_field_line(const std::string& path, const std::string& field);
+
 // Resolves a scenario argument: an existing path, or a built-in name from config/scenarios/
 // ("indoor" -> <source>/config/scenarios/indoor.yaml). Throws LoadError listing the built-ins.
 std::string resolve_scenario_path(const std::string& name_or_path);

@@ -11,8 +11,8 @@ namespace ptnav::app {
 
 // One TriangleMesh per MeshObstacle of `scenario`, in its order: vertices scaled, rotated by yaw
 // and moved to the obstacle's position. A relative file is looked up under the repository root
-// first, then next to `scenario_file`. Throws physics::InputError naming the file and the
-// obstacle's field (obstacles[i].mesh.file) when a mesh is missing, unreadable or empty.
+// first, then next to `scenario_file`. Throws LoadError naming `scenario_file`, the line and the
+// obstacle's field (obstacles[i].mesh.file) when a mesh is missing, a directory, not a mesh, or empty.
 std::vector<TriangleMesh> load_scenario_meshes(const Scenario& scenario, const std::string& scenario_file);
 
 }  // namespace ptnav::app

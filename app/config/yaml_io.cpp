@@ -1,5 +1,6 @@
 #include "app/config/yaml_io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,8 @@
 namespace ptnav::app {
 
 LoadError::LoadError(std::string file, int line, std::string key, std::string reason)
-    : std::runtime_error(fmt::format("{}:{}: {}{}{}", file, line, key, key.empty() ? "" : ": ", reason)),
+    : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}{}{}", file, line, key, key.empty() ? "" : ": ", reason)
+                                  : fmt::format("{}: {}{}{}", file, key, key.empty() ? "" : ": ", reason)),
       file_(std::move(file)), line_(line), key_(std::move(key)), reason_(std::move(reason)) {}
 
 int line_of(const YAML::Node& node) {
@@ -46,6 +48,22 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
   } else if (!node_.IsMap()) {
     throw LoadError(file_, ptnav::app::line_of(node), path_.empty() ? "(top level)" : path_, "expected a mapping");
   }
+  // Keys must be scalars and given once (YAML forbids duplicates; yaml-cpp would keep the first).
+  std::vector<std::pair<std::string, int>> seen;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw LoadError(file_, ptnav::app::line_of(kv.first), path_.empty() ? "(top level)" : path_,
+                      "keys must be plain names, not lists or mappings");
+    }
+    const std::string key = kv.first.Scalar();
+    for (const auto& [name, line] : seen) {
+      if (name == key) {
+        throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key),
+                        line > 0 ? fmt::format("duplicate key (first given on line {})", line) : "duplicate key");
+      }
+    }
+    seen.emplace_back(key, ptnav::app::line_of(kv.first));
+  }
 }
 
 bool MapReader::has(const std::string& key) const {
@@ -73,11 +91,56 @@ void MapReader::fail(const std::string& key, const std::string& reason) const {
 
 void MapReader::finish() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     if (!read_.count(key)) {
-      throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key), "unknown key");
+      const std::vector<std::string> known(read_.begin(), read_.end());
+      throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key), "unknown key" + did_you_mean(key, known));
     }
   }
+  if (!missing_.empty()) throw LoadError(file_, ptnav::app::line_of(node_), key_path(missing_), "missing");
+}
+
+namespace {
+
+// Optimal string alignment distance: insertions, deletions, substitutions and adjacent swaps.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+}  // namespace
+
+std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  if (name.size() > 200) return {};  // not a typo of any key; keeps the distance cheap
+  std::string best;
+  std::size_t best_d = 0;
+  for (const std::string& c : candidates) {
+    if (c.size() > 200) continue;
+    const std::size_t d = edit_distance(name, c);
+    if (best.empty() || d < best_d) {
+      best = c;
+      best_d = d;
+    }
+  }
+  // Close enough: at most a third of the longer name, and at most 3 edits.
+  const std::size_t longer = std::max(name.size(), best.size());
+  if (best.empty() || best_d == 0 || best_d > 3 || best_d * 3 > longer) return {};
+  return best;
+}
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  const std::string n = nearest_name(name, candidates);
+  return n.empty() ? "" : fmt::format(" (did you mean `{}`?)", n);
 }
 
 double as_double(const YAML::Node& node, const std::string& file, const std::string& where) {
@@ -118,7 +181,7 @@ std::vector<double> as_doubles(const YAML::Node& node, const std::string& file, 
 void MapReader::read(const std::string& key, double* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   *out = as_double(v, file_, key_path(key));
@@ -136,7 +199,7 @@ void MapReader::read(const std::string& key, int* out, bool required) {
 void MapReader::read(const std::string& key, std::uint64_t* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   if (!v.IsScalar()) fail(key, "expected a non-negative integer");
@@ -150,7 +213,7 @@ void MapReader::read(const std::string& key, std::uint64_t* out, bool required) 
 void MapReader::read(const std::string& key, bool* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) {
@@ -162,7 +225,7 @@ void MapReader::read(const std::string& key, bool* out, bool required) {
 void MapReader::read(const std::string& key, std::string* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   if (!v.IsScalar()) fail(key, "expected a string");
@@ -172,7 +235,7 @@ void MapReader::read(const std::string& key, std::string* out, bool required) {
 void MapReader::read(const std::string& key, Eigen::Vector2d* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   const auto d = as_doubles(v, file_, key_path(key), {2});
@@ -182,7 +245,7 @@ void MapReader::read(const std::string& key, Eigen::Vector2d* out, bool required
 void MapReader::read(const std::string& key, Eigen::Vector3d* out, bool required) {
   const YAML::Node v = child(key);
   if (!v.IsDefined() || v.IsNull()) {
-    if (required) fail(key, "missing");
+    if (required && missing_.empty()) missing_ = key;
     return;
   }
   const auto d = as_doubles(v, file_, key_path(key), {3});

@@ -12,7 +12,8 @@
 
 namespace ptnav::app {
 
-// A load failure, with where it happened. what() is "file:line: key: reason".
+// A load failure, with where it happened. what() is "file:line: key: reason", or "file: key: reason"
+// when the line is unknown (a missing file, a --set override): never a made-up line 0.
 class LoadError : public std::runtime_error {
  public:
   LoadError(std::string file, int line, std::string key, std::string reason);
@@ -33,7 +34,10 @@ YAML::Node load_yaml_file(const std::string& path);
 YAML::Node load_yaml_string(const std::string& text, const std::string& file);
 
 // A cursor on one YAML mapping: reads its keys by name and, at finish(), rejects any key that was
-// never read. Keeps the file name and key path for error messages.
+// never read (suggesting the nearest key that was), then reports the first missing required key:
+// so a misspelt `centre:` is reported as unknown (did you mean `center`?) rather than `center`
+// missing. A key given twice in the mapping is an error at construction. Keeps the file name and
+// key path for error messages.
 class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string file, std::string path);
@@ -42,7 +46,7 @@ class MapReader {
   std::string key_path(const std::string& key) const;    // "path.key"
   int line_of(const std::string& key) const;             // 1-based line of the key's value, or of the map
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
-  void finish() const;                                   // throws on the first unknown key
+  void finish() const;                                   // throws on the first unknown key, then the first missing one
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
@@ -61,7 +65,14 @@ class MapReader {
   std::string file_;
   std::string path_;
   mutable std::set<std::string> read_;
+  std::string missing_;  // first required key found missing, reported by finish()
 };
+
+// The candidate nearest to `name` by edit distance (letters swapped count once), if it is close
+// enough to be a likely typo ("centre" -> "center", "obstacle" -> "obstacles"); "" otherwise.
+std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
+// " (did you mean `x`?)" for the nearest candidate, or "" when none is close.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
 
 // Converts one scalar node to a finite double; `where` is the key path for the error.
 double as_double(const YAML::Node& node, const std::string& file, const std::string& where);

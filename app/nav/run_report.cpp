@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 namespace ptnav::app {
@@ -76,16 +77,30 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
 }
 
 void write_run_report(const std::string& path, const nlohmann::json& report) {
+  if (path == "-") {  // `--report -`: standard output
+    std::cout << report.dump(2) << "\n" << std::flush;
+    if (!std::cout) throw std::runtime_error("cannot write the report to stdout");
+    return;
+  }
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error("cannot write the report '" + path + "'");
     out << report.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write the report '" + path + "'");
+    out.flush();  // a full disk shows here, not in the buffered write
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write the report '" + path + "'");
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write the report '" + path + "': " + ec.message());
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write the report '" + path + "': " + ec.message());
+  }
 }
 
 }  // namespace ptnav::app

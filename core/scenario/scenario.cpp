@@ -84,67 +84,132 @@ double terrain_height(const Scenario& scenario, double x, double y) {
   return base + rough;
 }
 
+namespace {
+
+// The sane range of every physical quantity in a scenario (listed in scenario.hpp at validate()).
+// Generous for a quadruped the size of an A1, tight enough that no value makes a map allocation,
+// a simulation step or a plan unbounded (e.g. a rough amplitude of 1e30 m).
+struct ScenarioLimits {
+  double coordinate{1.0e4};      // |x|, |y|, |z| of any position [m]
+  double bounds_extent{200.0};   // each side of the planning area [m] (maps are allocated over it)
+  double yaw{6.283185307179586}; // |yaw| of the start, goals and obstacles [rad] (2 pi)
+  double size{100.0};            // box sides, cylinder height, ramp/plank width, rough wavelength [m]; cylinder radius: half
+  double mesh_scale{1000.0};     // mesh scale factor
+  double terrain_height{10.0};   // ramp and plank heights [m]
+  double rough_amplitude{2.0};   // rough-ground amplitude [m]
+  double time{1.0e5};            // disturbance times [s]
+  double impulse{500.0};         // kick impulse magnitude [N*s]
+  double force{5000.0};          // drag force magnitude [N]
+};
+constexpr ScenarioLimits kScenarioLimits{};
+
+// "must be in [lo, hi] unit, got v" (or "(lo, hi]" for an open lower end).
+std::string fmt_range(double v, double lo, double hi, const char* unit, bool open_lo) {
+  std::ostringstream o;
+  o << "must be in " << (open_lo ? "(" : "[") << lo << ", " << hi << "]" << (*unit ? " " : "") << unit << ", got " << v;
+  return o.str();
+}
+std::string fmt_limit(const char* what, double limit, const char* unit) {
+  std::ostringstream o;
+  o << what << " " << limit << " " << unit;
+  return o.str();
+}
+
+}  // namespace
+
 std::string validate(const Scenario& s) {
+  const ScenarioLimits& L = kScenarioLimits;
   std::ostringstream out;
   auto fail = [&](const std::string& field, const std::string& why) {
     out << field << ": " << why;
     return out.str();
   };
+  // "must be in [lo, hi] unit, got v" for a scalar; for vectors every component is checked.
+  auto range = [&](const std::string& field, double v, double lo, double hi, const char* unit, bool open_lo = false) {
+    if (std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi) return std::string();
+    return fail(field, fmt_range(v, lo, hi, unit, open_lo));
+  };
+  auto coords = [&](const std::string& field, const auto& v) {
+    for (int k = 0; k < v.size(); ++k) {
+      if (!std::isfinite(v[k])) return fail(field, "must be finite");
+      if (std::abs(v[k]) > L.coordinate) return fail(field, fmt_range(v[k], -L.coordinate, L.coordinate, "m", false));
+    }
+    return std::string();
+  };
+#define PTNAV_CHECK(expr) do { std::string e_ = (expr); if (!e_.empty()) return e_; } while (0)
   if (s.name.empty()) return fail("name", "must not be empty");
-  if (!finite(s.bounds.min) || !finite(s.bounds.max)) return fail("bounds", "must be finite");
+  PTNAV_CHECK(coords("bounds.min", s.bounds.min));
+  PTNAV_CHECK(coords("bounds.max", s.bounds.max));
   if (!(s.bounds.max.array() > s.bounds.min.array()).all()) return fail("bounds", "max must exceed min on both axes");
-  if (!finite(s.robot.start)) return fail("robot.start", "must be finite");
+  if (((s.bounds.max - s.bounds.min).array() > L.bounds_extent).any()) {
+    return fail("bounds", fmt_limit("each side must be at most", L.bounds_extent, "m"));
+  }
+  PTNAV_CHECK(coords("robot.start", s.robot.start.head<2>()));
+  PTNAV_CHECK(range("robot.start", s.robot.start.z(), -L.yaw, L.yaw, "rad (yaw)"));
   auto inside = [&](const Eigen::Vector2d& p) {
     return (p.array() >= s.bounds.min.array()).all() && (p.array() <= s.bounds.max.array()).all();
   };
   if (!inside(s.robot.start.head<2>())) return fail("robot.start", "outside the bounds");
   for (std::size_t i = 0; i < s.goals.size(); ++i) {
     const std::string f = "goals[" + std::to_string(i) + "]";
-    if (!finite(s.goals[i].position) || (s.goals[i].yaw && !std::isfinite(*s.goals[i].yaw))) return fail(f, "must be finite");
+    PTNAV_CHECK(coords(f, s.goals[i].position));
+    if (s.goals[i].yaw) PTNAV_CHECK(range(f, *s.goals[i].yaw, -L.yaw, L.yaw, "rad (yaw)"));
     if (!inside(s.goals[i].position)) return fail(f, "outside the bounds");
   }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string f = "obstacles[" + std::to_string(i) + "]";
     if (const auto* b = std::get_if<BoxObstacle>(&s.obstacles[i])) {
-      if (!finite(b->center) || !std::isfinite(b->yaw)) return fail(f + ".box", "must be finite");
-      if (!finite(b->size) || !(b->size.array() > 0.0).all()) return fail(f + ".box.size", "must be positive");
+      PTNAV_CHECK(coords(f + ".box.center", b->center));
+      for (int k = 0; k < 3; ++k) PTNAV_CHECK(range(f + ".box.size", b->size[k], 0.0, L.size, "m", true));
+      PTNAV_CHECK(range(f + ".box.yaw", b->yaw, -L.yaw, L.yaw, "rad"));
     } else if (const auto* c = std::get_if<CylinderObstacle>(&s.obstacles[i])) {
-      if (!finite(c->center)) return fail(f + ".cylinder.center", "must be finite");
-      if (!(c->radius > 0.0) || !std::isfinite(c->radius)) return fail(f + ".cylinder.radius", "must be positive");
-      if (!(c->height > 0.0) || !std::isfinite(c->height)) return fail(f + ".cylinder.height", "must be positive");
+      PTNAV_CHECK(coords(f + ".cylinder.center", c->center));
+      PTNAV_CHECK(range(f + ".cylinder.radius", c->radius, 0.0, L.size / 2, "m", true));
+      PTNAV_CHECK(range(f + ".cylinder.height", c->height, 0.0, L.size, "m", true));
     } else if (const auto* m = std::get_if<MeshObstacle>(&s.obstacles[i])) {
       if (m->file.empty()) return fail(f + ".mesh.file", "must not be empty");
-      if (!finite(m->position) || !std::isfinite(m->yaw)) return fail(f + ".mesh", "must be finite");
-      if (!(m->scale > 0.0) || !std::isfinite(m->scale)) return fail(f + ".mesh.scale", "must be positive");
+      PTNAV_CHECK(coords(f + ".mesh.position", m->position));
+      PTNAV_CHECK(range(f + ".mesh.yaw", m->yaw, -L.yaw, L.yaw, "rad"));
+      PTNAV_CHECK(range(f + ".mesh.scale", m->scale, 0.0, L.mesh_scale, "", true));
     }
   }
   for (std::size_t i = 0; i < s.terrain.size(); ++i) {
     const std::string f = "terrain[" + std::to_string(i) + "]";
     if (const auto* r = std::get_if<Ramp>(&s.terrain[i])) {
-      if (!finite(r->start) || !finite(r->end) || (r->end - r->start).norm() <= 0.0) return fail(f + ".ramp", "start and end must be finite and distinct");
-      if (!(r->width > 0.0) || !std::isfinite(r->width)) return fail(f + ".ramp.width", "must be positive");
-      if (!std::isfinite(r->height) || r->height < 0.0) return fail(f + ".ramp.height", "must be finite and >= 0");
+      PTNAV_CHECK(coords(f + ".ramp.start", r->start));
+      PTNAV_CHECK(coords(f + ".ramp.end", r->end));
+      if ((r->end - r->start).norm() <= 0.0) return fail(f + ".ramp", "start and end must be finite and distinct");
+      PTNAV_CHECK(range(f + ".ramp.width", r->width, 0.0, L.size, "m", true));
+      PTNAV_CHECK(range(f + ".ramp.height", r->height, 0.0, L.terrain_height, "m"));
     } else if (const auto* p = std::get_if<Plank>(&s.terrain[i])) {
-      if (!finite(p->start) || !finite(p->end) || (p->end - p->start).norm() <= 0.0) return fail(f + ".plank", "start and end must be finite and distinct");
-      if (!(p->width > 0.0) || !std::isfinite(p->width)) return fail(f + ".plank.width", "must be positive");
-      if (!(p->height > 0.0) || !std::isfinite(p->height)) return fail(f + ".plank.height", "must be positive");
+      PTNAV_CHECK(coords(f + ".plank.start", p->start));
+      PTNAV_CHECK(coords(f + ".plank.end", p->end));
+      if ((p->end - p->start).norm() <= 0.0) return fail(f + ".plank", "start and end must be finite and distinct");
+      PTNAV_CHECK(range(f + ".plank.width", p->width, 0.0, L.size, "m", true));
+      PTNAV_CHECK(range(f + ".plank.height", p->height, 0.0, L.terrain_height, "m", true));
     } else if (const auto* g = std::get_if<Rough>(&s.terrain[i])) {
-      if (!finite(g->min) || !finite(g->max) || !(g->max.array() > g->min.array()).all()) return fail(f + ".rough", "max must exceed min");
-      if (!std::isfinite(g->amplitude) || g->amplitude < 0.0) return fail(f + ".rough.amplitude", "must be finite and >= 0");
-      if (!(g->wavelength > 0.0) || !std::isfinite(g->wavelength)) return fail(f + ".rough.wavelength", "must be positive");
+      PTNAV_CHECK(coords(f + ".rough.min", g->min));
+      PTNAV_CHECK(coords(f + ".rough.max", g->max));
+      if (!(g->max.array() > g->min.array()).all()) return fail(f + ".rough", "max must exceed min");
+      PTNAV_CHECK(range(f + ".rough.amplitude", g->amplitude, 0.0, L.rough_amplitude, "m"));
+      PTNAV_CHECK(range(f + ".rough.wavelength", g->wavelength, 0.0, L.size, "m", true));
     }
   }
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
     const std::string f = "disturbances[" + std::to_string(i) + "]";
     if (const auto* k = std::get_if<Kick>(&s.disturbances[i])) {
-      if (!std::isfinite(k->time) || k->time < 0.0) return fail(f + ".kick.time", "must be finite and >= 0");
+      PTNAV_CHECK(range(f + ".kick.time", k->time, 0.0, L.time, "s"));
       if (!finite(k->impulse)) return fail(f + ".kick.impulse", "must be finite");
+      if (k->impulse.norm() > L.impulse) return fail(f + ".kick.impulse", fmt_limit("magnitude must be at most", L.impulse, "N*s"));
     } else if (const auto* d = std::get_if<Drag>(&s.disturbances[i])) {
-      if (!std::isfinite(d->start) || d->start < 0.0) return fail(f + ".drag.start", "must be finite and >= 0");
-      if (!std::isfinite(d->end) || !(d->end > d->start)) return fail(f + ".drag.end", "must exceed start");
+      PTNAV_CHECK(range(f + ".drag.start", d->start, 0.0, L.time, "s"));
+      PTNAV_CHECK(range(f + ".drag.end", d->end, 0.0, L.time, "s"));
+      if (!(d->end > d->start)) return fail(f + ".drag.end", "must exceed start");
       if (!finite(d->force)) return fail(f + ".drag.force", "must be finite");
+      if (d->force.norm() > L.force) return fail(f + ".drag.force", fmt_limit("magnitude must be at most", L.force, "N"));
     }
   }
+#undef PTNAV_CHECK
   return {};
 }
 

@@ -129,7 +129,14 @@ double terrain_height(const Scenario& scenario, double x, double y);
 double rough_height(const Rough& rough, double x, double y);
 
 // Checks the invariants a loader cannot express by type (positive sizes, finite numbers, goals
-// inside the bounds, end > start for drags …). Returns an empty string when valid, else the
+// inside the bounds, end > start for drags …) and the sane range of every physical quantity,
+// generous for a robot the size of an A1 yet tight enough that no value makes a map allocation, a
+// simulation step or a plan unbounded (a rough amplitude of 1e30 m is refused):
+//   positions and corners |x|, |y|, |z| <= 1e4 m; each side of the bounds <= 200 m (maps cover it);
+//   yaws (start, goals, obstacles) in [-2 pi, 2 pi] rad; box sides, cylinder heights, ramp and
+//   plank widths, rough wavelengths in (0, 100] m, cylinder radii in (0, 50] m; mesh scale in
+//   (0, 1000]; ramp heights in [0, 10] m, plank heights in (0, 10] m; rough amplitude in [0, 2] m;
+//   disturbance times in [0, 1e5] s; kick impulses <= 500 N*s; drag forces <= 5000 N. Returns an empty string when valid, else the
 // first problem as "field: reason" (e.g. "obstacles[2].box.size: must be positive").
 std::string validate(const Scenario& scenario);
 

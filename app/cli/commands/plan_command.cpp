@@ -17,6 +17,7 @@
 #include "app/viz/rerun_nav_viewer.hpp"
 #include "app/config/scenario_meshes.hpp"
 #include "app/viz/terrain_layer.hpp"
+#include "app/config/scenario_checks.hpp"
 #include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/planning/planner.hpp"
@@ -116,6 +117,13 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   const AppConfig& config = ctx->config();
   const std::string scenario_file = resolve_scenario_path(o.scenario);
   const Scenario scenario = load_scenario(scenario_file);
+  if (is_stdout(o.json_file) && is_stdout(o.sinks.rrd_path)) {
+    throw LoadError("--json", 0, "-", "stdout already carries the recording of --rrd -; write the result to a file");
+  }
+  if (o.start.size() == 3) throw LoadError("--start", 0, "start", "expected X Y or X Y VX VY, got 3 numbers");
+  // Refuse a start or goal in collision, or a mesh that does not load, before any work (the same
+  // rules as `scenario check`); an overridden --start/--goal is left to the planner's own checks.
+  if (o.start.empty() && o.goal.empty()) check_scenario_ready(scenario, scenario_file, config.mapping);
   // Open the viewer outputs first: a bad --rrd path or a busy port fails before the work.
   auto session = rerun::RecordingSession::open(o.sinks, "plan " + scenario.name);
   PlannerKind kind;
@@ -190,10 +198,17 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
     log_plan_result(&session->rec(), scenario, request, kind, config.planner, result, map, summary);
     session->finish();
   }
-  if (!o.json_file.empty()) {
-    std::ofstream out(o.json_file);
-    if (!out || !(out << j.dump(1) << "\n")) {
-      spdlog::error("cannot write {}", o.json_file);
+  if (is_stdout(o.json_file)) {
+    std::cout << j.dump(1) << "\n" << std::flush;
+    if (!std::cout) {
+      spdlog::error("cannot write the result to stdout");
+      return kExitIoError;
+    }
+  } else if (!o.json_file.empty()) {
+    try {
+      write_file_atomically(o.json_file, j.dump(1) + "\n");  // never a half-written file
+    } catch (const std::runtime_error& e) {
+      spdlog::error("{}", e.what());
       return kExitIoError;
     }
   }
@@ -226,10 +241,10 @@ void add_plan_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("SCENARIO", o.scenario, "scenario file or built-in name")->required();
   cmd->add_option("--planner", o.planner, "ptnav | rrtstar | bitstar | sst")->check(CLI::IsMember({"ptnav", "rrtstar", "bitstar", "sst"}));
   cmd->add_option("--budget", o.budget_s, "time budget [s] (default planner.budget_s)")->check(CLI::PositiveNumber);
-  cmd->add_option("--json", o.json_file, "write the result as JSON to FILE");
-  cmd->add_option("--start", o.start, "override the start: X Y [VX VY]")->expected(2, 4);
-  cmd->add_option("--goal", o.goal, "override the goal: X Y")->expected(2);
-  cmd->add_option("--goal-index", o.goal_index, "which scenario goal (default 0)");
+  cmd->add_option("--json", o.json_file, "write the result as JSON to FILE ('-' for stdout)");
+  cmd->add_option("--start", o.start, "override the start: X Y [m] or X Y VX VY [m, m/s]")->expected(2, 4);
+  cmd->add_option("--goal", o.goal, "override the goal: X Y [m]")->expected(2);
+  cmd->add_option("--goal-index", o.goal_index, "which scenario goal, 0-based");
   rerun::add_sink_options(cmd, &o.sinks);
   cmd->callback([ctx] { guarded(ctx, [ctx] { return run_plan(ctx, o); }); });
 }

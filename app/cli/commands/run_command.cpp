@@ -8,6 +8,8 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/scenario_checks.hpp"
+#include "app/config/scenario_io.hpp"
 #include "app/nav/nav_session.hpp"
 
 namespace ptnav::app {
@@ -15,7 +17,22 @@ namespace ptnav::app {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) { g_stop = true; }
+// SIGINT (Ctrl-C) and SIGTERM (a supervisor stopping us) both end the run cleanly: the robot is
+// stopped, the report and the recording are written, and the exit status says why.
+extern "C" void on_stop_signal(int) { g_stop = true; }
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+// Refuses what cannot run before anything moves: the same rules as `scenario check`.
+void check_before_run(const RunRequest& r, const AppConfig& config) {
+  if (r.report == "-" && r.sinks.rrd_path == "-") {
+    throw LoadError("--report", 0, "-", "stdout already carries the recording of --rrd -; write the report to a file");
+  }
+  const std::string file = resolve_scenario_path(r.scenario);
+  check_scenario_ready(load_scenario(file), file, config.mapping);
+}
 
 int print_summary(const RunOutput& out) {
   const RunResult& r = out.result;
@@ -33,7 +50,7 @@ int print_summary(const RunOutput& out) {
 void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_flag("--headless", req->headless, "no live viewer page (a --rrd file is still written)");
   cmd->add_flag("--fast", req->fast, "as fast as the machine allows (deterministic planner handoff), not real time");
-  cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain");
+  cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain (same seed, same run)");
   cmd->add_option("--map", req->map, "exact (scenario geometry) or sensed (LiDAR into the maps)")
       ->check(CLI::IsMember({"exact", "sensed"}));
   cmd->add_option("--controller", req->controller, "ptc (prescribed-time law) or clf (the CLF baseline)")
@@ -41,8 +58,8 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_option("--backend", req->backend, "sim (Bullet A1) or kinematic (ideal robot, exact map only)")
       ->check(CLI::IsMember({"sim", "kinematic"}));
   rerun::add_sink_options(cmd, &req->sinks);
-  cmd->add_option("--report", req->report, "write the JSON report to FILE");
-  cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");
+  cmd->add_option("--report", req->report, "write the JSON report to FILE ('-' for stdout)");
+  cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time [s]");
 }
 
 }  // namespace
@@ -56,7 +73,8 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
   cmd->callback([ctx] {
     guarded(ctx, [&] {
       RunRequest r = req;
-      std::signal(SIGINT, on_sigint);
+      check_before_run(r, ctx->config());
+      install_stop_handlers();
       const RunOutput out = run_navigation(
           r, ctx->config(), [](const std::string& url) { spdlog::info("viewer: open {}", url); },
           [] { return g_stop.load(); });
@@ -76,7 +94,7 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
       r.sinks.serve = true;
       r.sinks.port = demo_port;
       r.fast = demo_fast;
-      std::signal(SIGINT, on_sigint);
+      install_stop_handlers();
       const RunOutput out = run_navigation(
           r, ctx->config(),
           [](const std::string& url) {

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/scenario_checks.hpp"
 #include "app/config/scenario_io.hpp"
 
 namespace ptnav::app {
@@ -23,31 +24,35 @@ void add_scenario_command(CLI::App* app, CliContext* ctx) {
       std::sort(files.begin(), files.end());
       for (const auto& f : files) {
         const Scenario s = load_scenario(f.string());
-        std::cout << f.stem().string() << "\t" << s.goals.size() << " goals, " << s.obstacles.size()
-                  << " obstacles\t" << s.description << "\n";
+        std::cout << f.stem().string() << "\t" << plural(s.goals.size(), "goal") << ", "
+                  << plural(s.obstacles.size(), "obstacle") << "\t" << s.description << "\n";
       }
       return kExitOk;
     });
   });
   static std::string file;
-  CLI::App* check = cmd->add_subcommand("check", "load and validate a scenario (file or built-in name)");
-  check->add_option("SCENARIO", file)->required();
+  CLI::App* check = cmd->add_subcommand(
+      "check", "load and validate a scenario with every rule `plan` and `run` apply (meshes load, start and goals clear)");
+  check->add_option("SCENARIO", file, "scenario file or built-in name (see `ptnav scenario list`)")->required();
   check->callback([ctx] {
-    guarded(ctx, [] {
-      const Scenario s = load_scenario(resolve_scenario_path(file));
-      spdlog::info("{}: ok ('{}', {} goals, {} obstacles, {} terrain features, {} disturbances)", file, s.name,
-                   s.goals.size(), s.obstacles.size(), s.terrain.size(), s.disturbances.size());
+    guarded(ctx, [ctx] {
+      const std::string path = resolve_scenario_path(file);
+      const Scenario s = load_scenario(path);
+      check_scenario_ready(s, path, ctx->config().mapping);
+      spdlog::info("{}: ok ('{}', {}, {}, {}, {})", file, s.name, plural(s.goals.size(), "goal"),
+                   plural(s.obstacles.size(), "obstacle"), plural(s.terrain.size(), "terrain feature"),
+                   plural(s.disturbances.size(), "disturbance"));
       return kExitOk;
     });
   });
   static std::string in_file, out_file;
   CLI::App* format = cmd->add_subcommand("format", "rewrite a scenario in the canonical layout");
-  format->add_option("SCENARIO", in_file)->required();
-  format->add_option("-o,--out", out_file, "output file (default: stdout)");
+  format->add_option("SCENARIO", in_file, "scenario file or built-in name")->required();
+  format->add_option("-o,--out", out_file, "output file; - or none: stdout");
   format->callback([ctx] {
     guarded(ctx, [] {
       const Scenario s = load_scenario(resolve_scenario_path(in_file));
-      if (out_file.empty()) std::cout << scenario_to_yaml(s);
+      if (out_file.empty() || out_file == "-") std::cout << scenario_to_yaml(s);
       else save_scenario(s, out_file);
       return kExitOk;
     });

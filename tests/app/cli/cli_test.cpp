@@ -34,14 +34,139 @@ TEST(Cli, BadScenarioExitsTwoNamingFileLineAndField) {
   std::fclose(f);
   const CommandResult r = run_command(bin() + " scenario check " + path);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find(path + ":3: obstacles[0].box.size: must be positive"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(path + ":3: obstacles[0].box.size: must be in (0, 100] m, got -1"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadConfigAndBadSetExitTwo) {
   EXPECT_EQ(run_command(bin() + " --config /nonexistent.yaml config show").status, 2);
   const CommandResult r = run_command(bin() + " --set reactive.pt.kr=1 config show");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("reactive.pt.kr: unknown key"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--set: reactive.pt.kr: unknown key (did you mean `reactive.pt.k_r`?)"), std::string::npos)
+      << r.output;
+}
+
+// Writes a scenario file for the tests below and returns its path.
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/ptnav_cli_" + name;
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(Cli, ErrorsSuggestTheFix) {
+  // A misspelt key is reported as unknown, with the nearest valid key, before anything "missing".
+  const std::string centre = write_file("centre.yaml", "name: x
+obstacles:
+  - box: {centre: [1, 1, 0.5], size: [1, 1, 1]}
+");
+  CommandResult r = run_command(bin() + " scenario check " + centre);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(centre + ":3: obstacles[0].box.centre: unknown key (did you mean `center`?)"), std::string::npos)
+      << r.output;
+  const std::string obstacle = write_file("obstacle.yaml", "name: x
+obstacle:
+  - box: {center: [1, 1, 0.5], size: [1, 1, 1]}
+");
+  r = run_command(bin() + " scenario check " + obstacle);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(obstacle + ":2: obstacle: unknown key (did you mean `obstacles`?)"), std::string::npos) << r.output;
+  // Built-in scenario names, and a missing file has no made-up line number.
+  r = run_command(bin() + " scenario check indor");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("indor: no such file or built-in scenario (did you mean `indoor`?)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(":0:"), std::string::npos) << r.output;
+  r = run_command(bin() + " --config /nonexistent.yaml config show");
+  EXPECT_NE(r.output.find("/nonexistent.yaml: no such file"), std::string::npos) << r.output;
+  // A key given twice is an error naming both lines.
+  const std::string dup = write_file("dup.yaml", "name: x
+bounds: {min: [0, 0], max: [5, 5]}
+name: y
+");
+  r = run_command(bin() + " scenario check " + dup);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(dup + ":3: name: duplicate key (first given on line 1)"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CheckRunsTheRulesPlanAndRunApply) {
+  // `check` used to say "ok" for a missing mesh, a directory and a physically absurd amplitude.
+  const std::string mesh = write_file("mesh.yaml", "name: x
+obstacles:
+  - mesh: {file: /tmp, position: [1, 1, 0]}
+");
+  CommandResult r = run_command(bin() + " scenario check " + mesh);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(mesh + ":3: obstacles[0].mesh.file: '/tmp': is a directory, not a mesh file"), std::string::npos)
+      << r.output;
+  const std::string rough = write_file(
+      "rough.yaml", "name: x
+terrain:
+  - rough: {min: [1, 1], max: [2, 2], amplitude: 1e30, wavelength: 1}
+");
+  r = run_command(bin() + " scenario check " + rough);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(rough + ":3: terrain[0].rough.amplitude: must be in [0, 2] m, got 1e+30"), std::string::npos)
+      << r.output;
+  // Counts are pluralised.
+  const std::string one = write_file("one.yaml", "name: x
+goals: [[1, 1]]
+");
+  r = run_command(bin() + " scenario check " + one);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("1 goal, 0 obstacles, 0 terrain features, 0 disturbances"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunRefusesAStartInsideABoxBeforeSpawning) {
+  const std::string s = write_file("start_in_box.yaml",
+                                   "name: x
+bounds: {min: [-5, -5], max: [5, 5]}
+robot: {start: [0, 0, 0]}
+"
+                                   "goals: [[4, 0]]
+obstacles:
+  - box: {center: [0, 0, 0.5], size: [1, 1, 1]}
+");
+  const std::string report = "/tmp/ptnav_cli_start_in_box_report.json";
+  std::remove(report.c_str());
+  CommandResult r = run_command(bin() + " run " + s + " --headless --fast --backend kinematic --report " + report);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(s + ":3: robot.start: the start is in collision with obstacles[0] (the box on line 6)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::FILE* f = std::fopen(report.c_str(), "r")) << "a run that was refused wrote a report";
+  // `plan` refuses it the same way.
+  r = run_command(bin() + " plan " + s);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("obstacles[0] (the box on line 6)"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DashMeansStdout) {
+  CommandResult r = run_command(bin() + " plan indoor --json - 2>/dev/null");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("{", 0), 0u) << r.output.substr(0, 200);
+  EXPECT_NE(r.output.find("\"status\""), std::string::npos);
+  EXPECT_FALSE(std::FILE* f = std::fopen("-", "r")) << "a file named '-' was written";
+  r = run_command(bin() + " scenario format indoor -o - 2>/dev/null");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("name:", 0), 0u) << r.output;
+  r = run_command(bin() + " plan indoor --json - --rrd -");
+  EXPECT_EQ(r.status, 2) << r.output.substr(0, 300);
+}
+
+TEST(Cli, HelpShowsDefaultsAndDescribesPositionals) {
+  CommandResult r = run_command(bin() + " run --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* option : {"--map", "--controller", "--seed", "--backend"}) {
+    const std::size_t at = r.output.find(option);
+    ASSERT_NE(at, std::string::npos) << option;
+    const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
+    EXPECT_NE(line.find("[default:") == std::string::npos ? r.output.find("[default:", at) : 0, std::string::npos) << line;
+  }
+  EXPECT_NE(r.output.find("[default: exact]"), std::string::npos) << r.output;
+  r = run_command(bin() + " walk --help");
+  EXPECT_NE(r.output.find("[default: 10]"), std::string::npos) << r.output;
+  r = run_command(bin() + " scenario check --help");
+  EXPECT_NE(r.output.find("scenario file or built-in name"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnknownSubcommandIsAUsageError) {

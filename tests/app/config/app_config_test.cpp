@@ -1,6 +1,8 @@
 // Tests app/config/app_config.hpp: defaults are the paper's, strict loading, overrides, round trip.
 #include "app/config/app_config.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace ptnav::app {
@@ -108,6 +110,65 @@ TEST(AppConfig, ControllerChoiceLoadsSavesAndOverrides) {
     EXPECT_NE(e.reason().find("got 'lqr'"), std::string::npos) << e.what();
   }
   expect_error("reactive:\n  delta_hysteresis: 2.0\n", 2, "reactive.delta_hysteresis", "[0, pi/2]");
+}
+
+}  // namespace
+}  // namespace ptnav::app
+
+namespace ptnav::app {
+namespace {
+
+LoadError override_error(const std::string& assignment) {
+  AppConfig c;
+  try {
+    apply_override(&c, assignment);
+  } catch (const LoadError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a LoadError for --set " << assignment;
+  return LoadError("", 0, "", "");
+}
+
+// Every --set error reads "--set: KEY: reason": no line numbers (there is no file), whichever
+// check fails (unknown key, a bad value, a range).
+TEST(AppConfig, SetErrorsNameTheKeyAndNeverALine) {
+  for (const std::string& a : {std::string("reactive.pt.k_r=abc"), std::string("reactive.pt.k_r=-1"),
+                               std::string("reactive.pt.nope=1"), std::string("reactive.pt.k_r="),
+                               std::string("reactive.pt.k_r=[1, 2"), std::string("reactive.controller=pct")}) {
+    const LoadError e = override_error(a);
+    EXPECT_EQ(e.file(), "--set") << a;
+    EXPECT_EQ(e.line(), 0) << a << ": " << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("--set: ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(override_error("reactive.pt.k_r=abc").key(), "reactive.pt.k_r");
+  EXPECT_EQ(override_error("reactive.pt.k_r=").reason(), "missing");
+}
+
+TEST(AppConfig, UnknownKeysSuggestTheNearestOne) {
+  EXPECT_EQ(override_error("reactive.pt.kr=0.1").reason(), "unknown key (did you mean `reactive.pt.k_r`?)");
+  EXPECT_NE(override_error("reactive.controller=pct").reason().find("did you mean `ptc`?"), std::string::npos);
+  try {
+    (void)parse_app_config("reactive:\n  pt:\n    kr: 1\n", "c.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.reason(), "unknown key (did you mean `k_r`?)");
+  }
+  // A key given twice in the file is an error, not "the first one wins".
+  try {
+    (void)parse_app_config("reactive:\n  alpha: 1\n  alpha: 2\n", "c.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.reason().find("duplicate key"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AppConfig, ConfigKeysListEveryField) {
+  const std::vector<std::string> keys = config_keys();
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "reactive.pt.k_r"), keys.end());
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "nav.stop_on_collision"), keys.end());
+  EXPECT_GT(keys.size(), 50u);
 }
 
 }  // namespace

@@ -1,0 +1,53 @@
+# Fuzz targets (libFuzzer) for every reader of user input; see tests/fuzz/README.md.
+#   PTNAV_FUZZ=ON (the `fuzz` preset, clang): each target is a libFuzzer binary, and ctest runs it
+#     for PTNAV_FUZZ_SECONDS (60 in CI) from its seed corpus tests/fuzz/corpus/<target>.
+#   Otherwise (release, asan): each target is linked with replay_main.cpp and ctest replays its
+#     corpus and tests/fuzz/regressions/<target> (every input a fuzzer ever broke the contract with).
+set(PTNAV_FUZZ_TARGETS
+  scenario_fuzz       # parse_scenario (app/config/scenario_io.hpp)
+  config_fuzz         # parse_app_config (app/config/app_config.hpp)
+  set_override_fuzz   # apply_override, i.e. --set KEY=VALUE (app/config/app_config.hpp)
+  # TODO(editor): edit_message_fuzz for parse_edit_message once app/editor lands on main.
+  # TODO(a1): high_state_fuzz for decode_high_state once app/backends/a1 lands on main.
+)
+set(PTNAV_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest (fuzz preset)")
+
+if(PTNAV_FUZZ)
+  # Only the readers and what they link: core, physics (validate_sim_params) and three app sources.
+  add_library(ptnav_fuzz_io STATIC
+    ${PROJECT_SOURCE_DIR}/app/config/yaml_io.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/scenario_io.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/app_config.cpp)
+  target_link_libraries(ptnav_fuzz_io PUBLIC ptnav_physics ptnav_core yaml-cpp fmt::fmt)
+  target_compile_definitions(ptnav_fuzz_io PUBLIC PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ptnav_warnings(ptnav_fuzz_io)
+  foreach(t ${PTNAV_FUZZ_TARGETS})
+    add_executable(${t} ${t}.cpp)
+    target_link_libraries(${t} PRIVATE ptnav_fuzz_io)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+    ptnav_warnings(${t})
+    # New inputs go to a scratch corpus in the build tree; the checked-in seeds are read only.
+    set(work ${PROJECT_BINARY_DIR}/fuzz-work/${t})
+    file(MAKE_DIRECTORY ${work}/corpus ${work}/artifacts)
+    add_test(NAME ${t}
+             COMMAND ${t} -max_total_time=${PTNAV_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                     -malloc_limit_mb=512 -max_len=65536 -print_final_stats=1
+                     -artifact_prefix=${work}/artifacts/ ${work}/corpus
+                     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    set_tests_properties(${t} PROPERTIES LABELS fuzz TIMEOUT 300)
+  endforeach()
+  add_custom_target(fuzz_targets DEPENDS ${PTNAV_FUZZ_TARGETS})
+else()
+  foreach(t ${PTNAV_FUZZ_TARGETS})
+    add_executable(${t}_replay ${t}.cpp replay_main.cpp)
+    target_link_libraries(${t}_replay PRIVATE ptnav_app)
+    target_include_directories(${t}_replay PRIVATE ${PROJECT_SOURCE_DIR})
+    ptnav_warnings(${t}_replay)
+    set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+    endif()
+    add_test(NAME ${t}_replay COMMAND ${t}_replay ${inputs})
+    set_tests_properties(${t}_replay PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
+endif()

@@ -1,0 +1,23 @@
+# Experiment 4 of the paper (Section IV-B-4): the bridge world of bridge.yaml with the south part
+# of the wall removed, so a way around exists; it is cheaper than climbing, and the robot bypasses.
+name: bridge-detour
+description: "The bridge world with obstacles removed; a detour exists and costs less (paper Sec. IV-B-4)"
+bounds: {min: [-8, -6], max: [8, 6]}
+robot: {start: [-6.0, -2.0, 0.0]}
+goals: [[6.0, 2.0]]
+obstacles:
+  # the wall, now open for y < -3.8 (a 2.2 m wide way around)
+  - box: {center: [0.0, -2.3, 0.5], size: [3.0, 3.0, 1.0], yaw: 0}
+  - box: {center: [0.0, 3.4, 0.5], size: [3.0, 5.2, 1.0], yaw: 0}
+  # rubble in the gap beside the plank
+  - box: {center: [0.0, -0.5, 0.075], size: [3.0, 0.6, 0.15], yaw: 0}
+  - box: {center: [0.0, 0.5, 0.075], size: [3.0, 0.6, 0.15], yaw: 0}
+  # obstacles after the bridge
+  - cylinder: {center: [3.5, 1.0], radius: 0.3, height: 1.2}
+  - box: {center: [4.5, -1.5, 0.4], size: [0.8, 0.8, 0.8], yaw: 0.4}
+  - cylinder: {center: [-3.5, -0.8], radius: 0.3, height: 1.2}
+terrain:
+  - ramp: {start: [-3.3, 0.0], end: [-1.5, 0.0], width: 0.35, height: 0.3}
+  - plank: {start: [-1.5, 0.0], end: [1.5, 0.0], width: 0.35, height: 0.3}
+  - ramp: {start: [3.3, 0.0], end: [1.5, 0.0], width: 0.35, height: 0.3}
+disturbances: []

@@ -1,0 +1,32 @@
+// Fuzz target: the scenario reader (app/config/scenario_io.hpp, parse_scenario).
+// Contract: a LoadError or a valid Scenario; a valid one passes validate(), holds no NaN and
+// survives save -> load unchanged.
+#include <cstdint>
+#include <string>
+
+#include "app/config/scenario_io.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace ptnav;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  Scenario s;
+  try {
+    s = app::parse_scenario(text, "fuzz.yaml");
+  } catch (const app::LoadError& e) {
+    if (std::string(e.what()).find(":0:") != std::string::npos && e.line() != 0) {
+      fuzz::contract_broken("inconsistent line in error");
+    }
+    return 0;
+  }
+  const std::string problem = validate(s);
+  if (!problem.empty()) fuzz::contract_broken("accepted an invalid scenario: " + problem);
+  Scenario again;
+  try {
+    again = app::parse_scenario(app::scenario_to_yaml(s), "fuzz-roundtrip.yaml");
+  } catch (const app::LoadError& e) {
+    fuzz::contract_broken(std::string("saved scenario does not load: ") + e.what());
+  }
+  if (!(again == s)) fuzz::contract_broken("save -> load changed the scenario");
+  return 0;
+}

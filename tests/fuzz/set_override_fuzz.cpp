@@ -1,0 +1,38 @@
+// Fuzz target: `--set KEY=VALUE` (app/config/app_config.hpp, apply_override). The input is split
+// at newlines into several overrides applied in order, as repeated --set options are.
+// Contract: each override is a LoadError that leaves the config untouched, or gives a valid config
+// that survives save -> load unchanged.
+#include <cstdint>
+#include <string>
+
+#include "app/config/app_config.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace ptnav;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  app::AppConfig c;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::string assignment = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    const app::AppConfig before = c;
+    try {
+      app::apply_override(&c, assignment);
+    } catch (const app::LoadError&) {
+      if (!(c == before)) fuzz::contract_broken("a rejected override changed the config");
+    }
+    if (nl == std::string::npos) break;
+    pos = nl + 1;
+  }
+  const std::string problem = app::validate(c);
+  if (!problem.empty()) fuzz::contract_broken("overrides gave an invalid config: " + problem);
+  app::AppConfig again;
+  try {
+    again = app::parse_app_config(app::app_config_to_yaml(c), "fuzz-roundtrip.yaml");
+  } catch (const app::LoadError& e) {
+    fuzz::contract_broken(std::string("saved config does not load: ") + e.what());
+  }
+  if (!(again == c)) fuzz::contract_broken("save -> load changed the config");
+  return 0;
+}
