@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # ptnav set-up: installs what is missing (Debian packages, npm packages), builds, then runs
 #   bash app/setup.sh demo   -> builds the release preset and runs `ptnav demo` (simulation, built-in scenario, viewer page)
-#   bash app/setup.sh test   -> builds release + asan presets and runs the whole test suite (what CI runs)
+#   bash app/setup.sh test   -> what CI runs: the release suite; every gtest under ASan+UBSan; the threaded
+#                               tests under TSan; each fuzz target for PTNAV_FUZZ_SECONDS (60) s
+#                               (stage times are printed at the end)
 #   bash app/setup.sh deps   -> only installs dependencies
 # Idempotent: when everything is present it only checks (dpkg-query) and rebuilds incrementally.
 set -euo pipefail
@@ -15,7 +17,8 @@ PKGS=(build-essential cmake ninja-build pkg-config libeigen3-dev liboctomap-dev 
   libassimp-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libprotobuf-dev protobuf-compiler
   libflatbuffers-dev flatbuffers-compiler liblz4-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libspdlog-dev libfmt-dev libpng-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
-  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox)
+  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox
+  clang-14 libclang-rt-14-dev)  # clang + libFuzzer for the fuzz preset (tests/fuzz)
 
 install_deps() {
   local missing=()
@@ -60,12 +63,28 @@ case "$mode" in
     ;;
   test)
     install_deps
-    build release
+    timings=()
+    stage() {  # stage NAME COMMAND...: runs it and records its wall time
+      local name="$1"; shift
+      local t0=$SECONDS
+      "$@"
+      timings+=("$(printf '%-34s %4d s' "$name" $((SECONDS - t0)))")
+    }
+    stage "release build" build release
     echo "[setup] running the test suite (release)"
-    ctest --preset release "$@"
-    echo "[setup] building and running the unit tests under ASan+UBSan (label 'asan': the unit tests listed in tests/CMakeLists.txt PTNAV_ASAN_TESTS)"
-    build asan --target asan_unit_tests
-    ctest --preset asan -L asan "$@"
+    stage "release tests" ctest --preset release "$@"
+    echo "[setup] every gtest and fuzz replay under ASan+UBSan (asan preset; browser tests excluded, see tests/CMakeLists.txt)"
+    stage "asan build" build asan
+    stage "asan tests" ctest --preset asan "$@"
+    echo "[setup] the threaded tests under ThreadSanitizer (tsan preset, label tsan)"
+    stage "tsan build" build tsan
+    stage "tsan tests" ctest --preset tsan "$@"
+    echo "[setup] fuzzing each target for ${PTNAV_FUZZ_SECONDS:-60} s (fuzz preset, clang + libFuzzer)"
+    cmake --preset fuzz -DPTNAV_FUZZ_SECONDS="${PTNAV_FUZZ_SECONDS:-60}" >/dev/null
+    stage "fuzz build" cmake --build --preset fuzz
+    stage "fuzz runs" ctest --preset fuzz
+    echo "[setup] stage times:"
+    printf '  %s\n' "${timings[@]}"
     ;;
   *) echo "usage: bash app/setup.sh demo|test|deps" >&2; exit 2 ;;
 esac

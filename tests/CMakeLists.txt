@@ -21,6 +21,7 @@ function(add_ptnav_test name source)
   ptnav_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_property(GLOBAL APPEND PROPERTY PTNAV_GTESTS ${name})
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
@@ -116,34 +117,6 @@ set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TAR
 add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
 add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 
-# The unit tests that the ASan+UBSan preset builds and runs (see app/setup.sh).
-set(PTNAV_ASAN_TESTS
-  scenario_test
-  scenario_io_test
-  app_config_test
-  yaml_io_test
-  scenario_checks_test
-  polar_model_test
-  reactive_laws_test
-  reactive_controller_test
-  closed_loop_sim_test
-  minco_test
-  trajectory_test
-  lbfgs_test
-  trajectory_optimizer_test
-  ptc_study_test
-  occupancy_map_test
-  elevation_map_test
-  grid_planning_map_test
-  obvp_test
-  local_target_test
-  run_metrics_test
-  clearance_test
-)
-add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
-foreach(t ${PTNAV_ASAN_TESTS})
-  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
-endforeach()
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 
 # Navigation (issue 6): metrics, clearance, the handoff, the navigator loop, `ptnav run`, end to end.
@@ -153,7 +126,37 @@ add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL inte
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
+# Two runs of two scenarios give identical reports apart from the wall-clock fields (issue 15).
+add_ptnav_test(run_report_test app/nav/run_report_test.cpp LABEL integration TIMEOUT 600)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
 
 # Fuzz targets: replayed over their corpus and regression inputs here; fuzzed by the fuzz preset.
 add_subdirectory(fuzz)
+
+# ---- Sanitizers (issue 15) ----
+# ASan+UBSan (`asan` preset): every gtest executable above and the fuzz replays, including physics,
+# navigator, Rerun, live server and the end-to-end runs, with the asan-built `ptnav` behind the CLI
+# tests (target `sanitized_tests`; `ctest --preset asan` runs all but the browser tests, whose
+# chromium + SwiftShader rendering would dominate CI time and exercise no more of our code than
+# the CLI tests do).
+# ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
+# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
+# TODO(editor): add the editor/control channel test to PTNAV_TSAN_TESTS once app/editor lands.
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
+get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
+set(ptnav_fuzz_replays)
+foreach(t ${PTNAV_FUZZ_TARGETS})
+  list(APPEND ptnav_fuzz_replays ${t}_replay)
+endforeach()
+add_custom_target(sanitized_tests DEPENDS ptnav ${ptnav_gtests} ${ptnav_fuzz_replays})
+add_custom_target(tsan_tests DEPENDS ${PTNAV_TSAN_TESTS})
+foreach(t ${PTNAV_TSAN_TESTS})
+  get_test_property(${t} LABELS labels)
+  set_tests_properties(${t} PROPERTIES LABELS "${labels};tsan")
+endforeach()
+if(PTNAV_SANITIZE OR PTNAV_TSAN)
+  # Shortened under the sanitizers, where a simulated run costs 2-3x its release time: of the five
+  # end-to-end experiments only `indoor` (the others exercise the same code on other worlds; the
+  # release suite runs all five), and every fault path.
+  set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
+endif()

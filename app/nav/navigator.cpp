@@ -96,9 +96,10 @@ struct Navigator::Impl {
         new_plan = true;
         consecutive_failures = 0;
         ++res.replans;
-        log_event(t, "info", fmt::format("plan {} for goal {}: {} ({:.1f} s, {:.1f} m; search {:.1f} ms, optimise {:.1f} ms)",
-                                         res.replans, goal_index + 1, r.reason, trajectory.duration(),
-                                         trajectory.length(0.05), 1e3 * r.search_s, 1e3 * r.optimise_s));
+        // No wall-clock figures in event texts (they are in the report's planner_time), so that two
+        // runs with the same seed give the same events.
+        log_event(t, "info", fmt::format("plan {} for goal {}: {} ({:.1f} s, {:.1f} m)", res.replans, goal_index + 1,
+                                         r.reason, trajectory.duration(), trajectory.length(0.05)));
         if (viewer) viewer->plan(t, r);
         break;
       case PlanEvent::kFailed:

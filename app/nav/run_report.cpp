@@ -103,4 +103,13 @@ void write_run_report(const std::string& path, const nlohmann::json& report) {
   }
 }
 
+nlohmann::json without_wall_clock(const nlohmann::json& report) {
+  nlohmann::json out = report;
+  for (const char* field : kWallClockReportFields) {
+    const nlohmann::json::json_pointer ptr(field);
+    if (out.contains(ptr)) out[ptr.parent_pointer()].erase(ptr.back());
+  }
+  return out;
+}
+
 }  // namespace ptnav::app

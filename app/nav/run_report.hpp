@@ -21,7 +21,17 @@ struct RunInfo {
 
 // The report as JSON.
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& result, int exit_code);
-// Writes it atomically (temp file + rename); throws std::runtime_error naming the path on failure.
+// Writes it atomically (temp file + rename), or to stdout for "-"; throws std::runtime_error naming
+// the path on failure.
 void write_run_report(const std::string& path, const nlohmann::json& report);
+
+// The fields of a report that measure the machine, not the run (wall time, real-time factor,
+// planner and tick compute times, loop timing): everything else is the same for the same seed.
+// Event texts carry no wall-clock figures for that reason. Paths are JSON pointers.
+inline const char* const kWallClockReportFields[] = {"/wall_time", "/real_time_factor", "/planner_time",
+                                                     "/control_loop/period", "/control_loop/misses",
+                                                     "/control_loop/tick_compute"};
+// The report without kWallClockReportFields: equal for two runs with the same inputs and seed.
+nlohmann::json without_wall_clock(const nlohmann::json& report);
 
 }  // namespace ptnav::app

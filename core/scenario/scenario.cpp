@@ -32,7 +32,6 @@ bool strip_coords(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double x, 
   return true;
 }
 
-bool finite(const Eigen::Vector2d& v) { return v.allFinite(); }
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 }  // namespace

@@ -1,0 +1,48 @@
+// Tests app/nav/run_report.hpp: determinism of the report. Two runs with the same scenario, seed
+// and options give identical reports apart from kWallClockReportFields (issue 15, item 6): same
+// trajectory, same events (whose texts carry no wall-clock figures), same statistics.
+#include "app/nav/run_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include "app/config/app_config.hpp"
+#include "app/nav/nav_session.hpp"
+#include "tests/test_support.hpp"
+
+namespace ptnav::app {
+namespace {
+
+nlohmann::json report_of(const std::string& scenario, const std::string& backend, const std::string& map) {
+  RunRequest r;
+  r.scenario = scenario;
+  r.fast = true;
+  r.headless = true;
+  r.backend = backend;
+  r.map = map;
+  r.seed = 7;
+  r.timeout_s = 120.0;
+  return run_navigation(r, load_app_config(default_config_path())).report;
+}
+
+void expect_identical_apart_from_wall_clock(const std::string& scenario, const std::string& backend,
+                                            const std::string& map) {
+  testing::AllowLogWarnings allow;  // transient planning warnings are part of some runs
+  const nlohmann::json a = report_of(scenario, backend, map), b = report_of(scenario, backend, map);
+  ASSERT_FALSE(a["trajectory"].empty());
+  const nlohmann::json da = without_wall_clock(a), db = without_wall_clock(b);
+  EXPECT_EQ(da, db) << nlohmann::json::diff(da, db).dump(1);
+  // The stripped fields were really there (so the list stays in step with the report).
+  for (const char* field : kWallClockReportFields) EXPECT_TRUE(a.contains(nlohmann::json::json_pointer(field))) << field;
+  EXPECT_FALSE(da.contains("wall_time"));
+}
+
+TEST(RunReport, IndoorKinematicRunsAreIdenticalApartFromWallClock) {
+  expect_identical_apart_from_wall_clock("indoor", "kinematic", "exact");
+}
+
+TEST(RunReport, BridgeDetourSimulatedRunsAreIdenticalApartFromWallClock) {
+  expect_identical_apart_from_wall_clock("bridge-detour", "sim", "sensed");
+}
+
+}  // namespace
+}  // namespace ptnav::app
