@@ -230,6 +230,7 @@ AppConfig parse_app_config(const std::string& text, const std::string& file) {
 }
 
 AppConfig load_app_config(const std::string& path) {
+  check_yaml_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
   std::ostringstream text;

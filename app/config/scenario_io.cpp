@@ -202,7 +202,7 @@ int scenario_field_line(const std::string& path, const std::string& field) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw LoadError(path, 0, "", "is a directory, not a scenario file");
+  check_yaml_file(path);
   std::ifstream probe(path);
   if (!probe) throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
   std::ostringstream text;

@@ -17,6 +17,20 @@ LoadError::LoadError(std::string file, int line, std::string key, std::string re
                                   : fmt::format("{}: {}{}{}", file, key, key.empty() ? "" : ": ", reason)),
       file_(std::move(file)), line_(line), key_(std::move(key)), reason_(std::move(reason)) {}
 
+namespace {
+std::string too_big(std::uintmax_t bytes) {
+  return fmt::format("is {:.1f} MB; YAML input is limited to {} MB (a scenario or config is a few kB)",
+                     static_cast<double>(bytes) / 1e6, kMaxYamlBytes / 1000000);
+}
+}  // namespace
+
+void check_yaml_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw LoadError(path, 0, "", "is a directory, not a YAML file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlBytes) throw LoadError(path, 0, "", too_big(size));
+}
+
 int line_of(const YAML::Node& node) {
   if (!node.IsDefined()) return 0;
   const YAML::Mark mark = node.Mark();
@@ -24,6 +38,7 @@ int line_of(const YAML::Node& node) {
 }
 
 YAML::Node load_yaml_string(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxYamlBytes) throw LoadError(file, 0, "", too_big(text.size()));
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -32,6 +47,7 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& file) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
+  check_yaml_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
@@ -269,13 +285,29 @@ void emit_vector(YAML::Emitter* out, const double* values, std::size_t n) {
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
+  // Something that is not a regular file (/dev/null, /dev/full, a FIFO) is written, never replaced.
+  std::error_code status_ec;
+  const auto status = std::filesystem::status(target, status_ec);
+  const bool special = !status_ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
+  if (special) {
+    std::ofstream out(target, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+    return;
+  }
   const std::filesystem::path tmp = target.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(fmt::format("{}: cannot write (cannot create '{}')", path, tmp.string()));
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error(fmt::format("{}: write failed", path));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);

@@ -28,7 +28,13 @@ class LoadError : public std::runtime_error {
   std::string reason_;
 };
 
-// Reads and parses a YAML file; a missing file or a syntax error is a LoadError.
+// The largest YAML text ptnav reads (scenario files and configs are a few kB; this bounds the
+// time and memory a mistaken or hostile file can cost: yaml-cpp needs ~50x the text in memory).
+inline constexpr std::size_t kMaxYamlBytes = 16'000'000;
+// Throws LoadError when `path` is a directory or larger than kMaxYamlBytes (before reading it).
+void check_yaml_file(const std::string& path);
+// Reads and parses a YAML file; a missing file, a directory, a file over kMaxYamlBytes or a
+// syntax error is a LoadError.
 YAML::Node load_yaml_file(const std::string& path);
 // Parses YAML text that claims to come from `file` (for tests and the editor).
 YAML::Node load_yaml_string(const std::string& text, const std::string& file);

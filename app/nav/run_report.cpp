@@ -1,5 +1,7 @@
 #include "app/nav/run_report.hpp"
 
+#include "app/rerun/sinks.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,27 +81,32 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
 void write_run_report(const std::string& path, const nlohmann::json& report) {
   if (path == "-") {  // `--report -`: standard output
     std::cout << report.dump(2) << "\n" << std::flush;
-    if (!std::cout) throw std::runtime_error("cannot write the report to stdout");
+    if (!std::cout) throw rerun::SinkError("cannot write the report to stdout");
     return;
   }
-  const std::string tmp = path + ".tmp";
+  // Something that is not a regular file (/dev/null, /dev/full, a FIFO) is written, never replaced.
+  std::error_code status_ec;
+  const auto status = std::filesystem::status(path, status_ec);
+  const bool special = !status_ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
+  const std::string tmp = special ? path : path + ".tmp";
   {
     std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write the report '" + path + "'");
+    if (!out) throw rerun::SinkError("cannot write the report '" + path + "'");
     out << report.dump(2) << "\n";
     out.flush();  // a full disk shows here, not in the buffered write
     if (!out) {
       out.close();
       std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("cannot write the report '" + path + "'");
+      if (!special) std::filesystem::remove(tmp, ignored);
+      throw rerun::SinkError("cannot write the report '" + path + "'");
     }
   }
+  if (special) return;
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write the report '" + path + "': " + ec.message());
+    throw rerun::SinkError("cannot write the report '" + path + "': " + ec.message());
   }
 }
 

@@ -21,8 +21,8 @@ struct RunInfo {
 
 // The report as JSON.
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& result, int exit_code);
-// Writes it atomically (temp file + rename), or to stdout for "-"; throws std::runtime_error naming
-// the path on failure.
+// Writes it atomically (temp file + rename), or to stdout for "-"; throws rerun::SinkError (an
+// output that cannot be written: exit 3) naming the path on failure.
 void write_run_report(const std::string& path, const nlohmann::json& report);
 
 // The fields of a report that measure the machine, not the run (wall time, real-time factor,

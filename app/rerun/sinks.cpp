@@ -8,7 +8,21 @@
 
 namespace ptnav::app::rerun {
 
-FileSink::FileSink(std::string path, bool lz4_header) : path_(std::move(path)), tmp_path_(path_ + ".tmp") {
+namespace {
+
+// The file a recording is written to before the rename: "<path>.tmp", or the path itself when it
+// names something that is not a regular file (/dev/null, /dev/full, a FIFO), which must be
+// written, never replaced.
+std::string temporary_path_for(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) return path;
+  return path + ".tmp";
+}
+
+}  // namespace
+
+FileSink::FileSink(std::string path, bool lz4_header) : path_(std::move(path)), tmp_path_(temporary_path_for(path_)) {
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (file_ == nullptr) {
     throw SinkError("cannot write recording '" + path_ + "': " + std::strerror(errno));
@@ -43,7 +57,12 @@ void FileSink::close() {
   if (std::fclose(file_) != 0) failed_ = true;
   file_ = nullptr;
   if (failed_) {
-    spdlog::error("recording '{}' is incomplete; partial data kept in '{}'", path_, tmp_path_);
+    if (tmp_path_ == path_) spdlog::error("recording '{}' is incomplete", path_);
+    else spdlog::error("recording '{}' is incomplete; partial data kept in '{}'", path_, tmp_path_);
+    return;
+  }
+  if (tmp_path_ == path_) {
+    spdlog::info("recording written to {}", path_);
     return;
   }
   std::error_code ec;

@@ -18,7 +18,8 @@ std::string bin() {
   return b ? b : "build/release/app/ptnav";
 }
 
-TEST(RunCommand, GoalInsideAnObstacleIsAPlannerFaultWithReport) {
+TEST(RunCommand, GoalInsideAnObstacleIsRefusedBeforeAnythingMoves) {
+  // It used to retry 5 planning cycles and end in a planner fault; the README says it fails at once.
   Scenario s = load_scenario(resolve_scenario_path("indoor"));
   s.goals = {Goal{{0.5, -6.5}, std::nullopt}};  // inside the box at (0.5, -6.5)
   s.name = "cli-goal-in-obstacle";
@@ -28,18 +29,110 @@ TEST(RunCommand, GoalInsideAnObstacleIsAPlannerFaultWithReport) {
   save_scenario(s, scen);
   std::filesystem::remove(report);
   const auto r = testing::run_command(bin() + " run " + scen + " --headless --fast --map exact --timeout 30 --report " + report);
-  EXPECT_EQ(r.status, kExitPlannerFault) << r.output;
-  EXPECT_NE(r.output.find("robot commanded to stop"), std::string::npos) << r.output;
+  EXPECT_EQ(r.status, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find(scen + ":4: goals[0]: the goal 0 is in collision with obstacles["), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("spawn"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(report)) << "a refused run wrote a report";
+}
+
+TEST(RunCommand, TimeoutWritesTheReportWithTheRobotStopped) {
+  const std::string report = (std::filesystem::temp_directory_path() / "ptnav_cli_timeout.json").string();
+  std::filesystem::remove(report);
+  const auto r = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --map exact --timeout 2 --report " + report);
+  EXPECT_EQ(r.status, kExitTimeout) << r.output;
   std::ifstream in(report);
   ASSERT_TRUE(in.good());
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["outcome"], "planner fault");
-  EXPECT_EQ(j["exit_code"], kExitPlannerFault);
+  EXPECT_EQ(j["exit_code"], kExitTimeout);
   EXPECT_FALSE(j["goals"][0]["reached"].get<bool>());
   EXPECT_TRUE(j["stop_commanded"].get<bool>());
   for (const char* key : {"collisions", "falls", "min_clearance", "path_length", "replans", "arrival_time_error",
                           "planner_time", "control_loop"})
     EXPECT_TRUE(j.contains(key)) << key;
+}
+
+// Fault cases (issue 15): outputs that cannot be written, signals, huge inputs.
+TEST(RunCommandFaults, RecordingToAFullDiskIsAClearErrorAndTheDeviceStays) {
+  const auto r = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --map exact --timeout 3 --rrd /dev/full");
+  EXPECT_NE(r.output.find("recording '/dev/full' is incomplete"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full")) << "/dev/full was replaced";
+  EXPECT_FALSE(std::filesystem::exists("/dev/full.tmp"));
+  // The report to a full disk: a clear error, exit 3 (cannot write an output).
+  const auto rep = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --map exact --timeout 3 --report /dev/full");
+  EXPECT_EQ(rep.status, kExitIoError) << rep.output;
+  EXPECT_NE(rep.output.find("cannot write the report '/dev/full'"), std::string::npos) << rep.output;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+}
+
+TEST(RunCommandFaults, RecordingIntoAVanishedDirectoryFailsBeforeTheRun) {
+  const auto dir = std::filesystem::temp_directory_path() / "ptnav_vanished_dir";
+  std::filesystem::remove_all(dir);
+  const auto r = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --rrd " + (dir / "x.rrd").string() +
+                                      " --report " + (dir / "x.json").string());
+  EXPECT_EQ(r.status, kExitIoError) << r.output;
+  EXPECT_NE(r.output.find("cannot write recording '" + (dir / "x.rrd").string() + "'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(RunCommandFaults, SigtermAndSigintStopTheRobotAndFlushReportAndRecording) {
+  for (const char* sig : {"TERM", "INT"}) {
+    SCOPED_TRACE(sig);
+    const auto dir = std::filesystem::temp_directory_path() / (std::string("ptnav_signal_") + sig);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string report = (dir / "r.json").string(), rrd = (dir / "r.rrd").string();
+    // Real time (no --fast), so the run is still going when the signal comes after 2 s.
+    const auto r = testing::run_command("sh -c '" + bin() + " run indoor --headless --backend kinematic --map exact --report " +
+                                        report + " --rrd " + rrd + " & pid=$!; sleep 2; kill -" + sig +
+                                        " $pid; wait $pid; echo exit=$?'");
+    EXPECT_NE(r.output.find("exit=" + std::to_string(kExitFailure)), std::string::npos) << r.output;
+    std::ifstream in(report);
+    ASSERT_TRUE(in.good()) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["outcome"], "stopped");
+    EXPECT_TRUE(j["stop_commanded"].get<bool>());
+    EXPECT_GT(j["sim_time"].get<double>(), 0.5);
+    EXPECT_TRUE(std::filesystem::exists(rrd)) << r.output;
+    EXPECT_GT(std::filesystem::file_size(rrd), 1000u);
+    EXPECT_FALSE(std::filesystem::exists(rrd + ".tmp"));
+  }
+}
+
+TEST(RunCommandFaults, HugeYamlAndTenThousandObstaclesAreGraceful) {
+  const auto dir = std::filesystem::temp_directory_path();
+  // A 100 MB YAML file: refused by size before it is read.
+  const std::string big = (dir / "ptnav_100mb.yaml").string();
+  {
+    std::ofstream out(big);
+    out << "name: big\ndescription: \"";
+    const std::string chunk(1 << 20, 'x');
+    for (int i = 0; i < 100; ++i) out << chunk;
+    out << "\"\n";
+  }
+  auto r = testing::run_command(bin() + " scenario check " + big);
+  EXPECT_EQ(r.status, kExitBadInput) << r.output.substr(0, 500);
+  EXPECT_NE(r.output.find("YAML input is limited to 16 MB"), std::string::npos) << r.output.substr(0, 500);
+  std::filesystem::remove(big);
+  // 10 000 small boxes on a 20 x 20 m floor: checked and planned (a path or a clear failure).
+  Scenario s;
+  s.name = "ten-thousand";
+  s.bounds = {{-10, -10}, {10, 10}};
+  s.robot.start = {-9.5, -9.5, 0};
+  s.goals = {Goal{{9.5, 9.5}, std::nullopt}};
+  for (int i = 0; i < 100; ++i) {
+    for (int k = 0; k < 100; ++k) {
+      s.obstacles.push_back(BoxObstacle{{-8.0 + 0.16 * i, -8.0 + 0.16 * k, 0.05}, {0.02, 0.02, 0.1}, 0.0});
+    }
+  }
+  const std::string many = (dir / "ptnav_10k.yaml").string();
+  save_scenario(s, many);
+  r = testing::run_command(bin() + " scenario check " + many);
+  EXPECT_EQ(r.status, kExitOk) << r.output.substr(0, 500);
+  EXPECT_NE(r.output.find("10000 obstacles"), std::string::npos) << r.output.substr(0, 500);
+  r = testing::run_command("sh -c 'start=$(date +%s.%N); " + bin() + " plan " + many +
+                           " --budget 2; echo exit=$?; echo seconds=$(echo \"$(date +%s.%N) - $start\" | bc)'");
+  std::printf("[ 10k obstacles ] %s\n", r.output.substr(r.output.find("exit=")).c_str());
+  EXPECT_TRUE(r.output.find("exit=0") != std::string::npos || r.output.find("exit=1") != std::string::npos) << r.output;
 }
 
 TEST(RunCommand, BadOptionsAreBadInput) {
