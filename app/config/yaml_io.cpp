@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -65,20 +66,18 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     throw LoadError(file_, ptnav::app::line_of(node), path_.empty() ? "(top level)" : path_, "expected a mapping");
   }
   // Keys must be scalars and given once (YAML forbids duplicates; yaml-cpp would keep the first).
-  std::vector<std::pair<std::string, int>> seen;
+  std::map<std::string, int> seen;  // key -> its line
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) {
       throw LoadError(file_, ptnav::app::line_of(kv.first), path_.empty() ? "(top level)" : path_,
                       "keys must be plain names, not lists or mappings");
     }
-    const std::string key = kv.first.Scalar();
-    for (const auto& [name, line] : seen) {
-      if (name == key) {
-        throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key),
-                        line > 0 ? fmt::format("duplicate key (first given on line {})", line) : "duplicate key");
-      }
+    const std::string& key = kv.first.Scalar();
+    const auto [it, fresh] = seen.emplace(key, ptnav::app::line_of(kv.first));
+    if (!fresh) {
+      throw LoadError(file_, ptnav::app::line_of(kv.first), key_path(key),
+                      it->second > 0 ? fmt::format("duplicate key (first given on line {})", it->second) : "duplicate key");
     }
-    seen.emplace_back(key, ptnav::app::line_of(kv.first));
   }
 }
 

@@ -242,8 +242,10 @@ void add_plan_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--planner", o.planner, "ptnav | rrtstar | bitstar | sst")->check(CLI::IsMember({"ptnav", "rrtstar", "bitstar", "sst"}));
   cmd->add_option("--budget", o.budget_s, "time budget [s] (default planner.budget_s)")->check(CLI::PositiveNumber);
   cmd->add_option("--json", o.json_file, "write the result as JSON to FILE ('-' for stdout)");
-  cmd->add_option("--start", o.start, "override the start: X Y [m] or X Y VX VY [m, m/s]")->expected(2, 4);
-  cmd->add_option("--goal", o.goal, "override the goal: X Y [m]")->expected(2);
+  cmd->add_option("--start", o.start, "override the start: X Y [m] or X Y VX VY [m, m/s]")
+      ->expected(2, 4)
+      ->option_text("X Y [VX VY]");
+  cmd->add_option("--goal", o.goal, "override the goal: X Y [m]")->expected(2)->option_text("X Y");
   cmd->add_option("--goal-index", o.goal_index, "which scenario goal, 0-based");
   rerun::add_sink_options(cmd, &o.sinks);
   cmd->callback([ctx] { guarded(ctx, [ctx] { return run_plan(ctx, o); }); });

@@ -153,18 +153,25 @@ TEST(Cli, DashMeansStdout) {
   EXPECT_EQ(r.status, 2) << r.output.substr(0, 300);
 }
 
+// The line of `option` in a help text.
+std::string help_line(const std::string& help, const std::string& option) {
+  const std::size_t at = help.find("  " + option);
+  if (at == std::string::npos) return "";
+  return help.substr(at, help.find('\n', at) - at);
+}
+
 TEST(Cli, HelpShowsDefaultsAndDescribesPositionals) {
   CommandResult r = run_command(bin() + " run --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* option : {"--map", "--controller", "--seed", "--backend"}) {
-    const std::size_t at = r.output.find(option);
-    ASSERT_NE(at, std::string::npos) << option;
-    const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
-    EXPECT_NE(line.find("[default:") == std::string::npos ? r.output.find("[default:", at) : 0, std::string::npos) << line;
-  }
-  EXPECT_NE(r.output.find("[default: exact]"), std::string::npos) << r.output;
+  EXPECT_NE(help_line(r.output, "--map").find("=sensed"), std::string::npos) << r.output;
+  EXPECT_NE(help_line(r.output, "--controller").find("=ptc"), std::string::npos) << r.output;
+  EXPECT_NE(help_line(r.output, "--seed").find("=1"), std::string::npos) << r.output;
+  EXPECT_NE(help_line(r.output, "--timeout").find("[s]"), std::string::npos) << r.output;
   r = run_command(bin() + " walk --help");
-  EXPECT_NE(r.output.find("[default: 10]"), std::string::npos) << r.output;
+  EXPECT_NE(help_line(r.output, "--duration").find("=10"), std::string::npos) << r.output;
+  r = run_command(bin() + " plan --help");
+  EXPECT_NE(help_line(r.output, "--start").find("X Y [VX VY]"), std::string::npos) << r.output;
+  EXPECT_EQ(help_line(r.output, "--start").find("x 2"), std::string::npos) << r.output;
   r = run_command(bin() + " scenario check --help");
   EXPECT_NE(r.output.find("scenario file or built-in name"), std::string::npos) << r.output;
 }

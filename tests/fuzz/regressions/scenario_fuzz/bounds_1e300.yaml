@@ -1,0 +1,2 @@
+name: a
+bounds: {min: [-1e300, -1e300], max: [1e300, 1e300]}

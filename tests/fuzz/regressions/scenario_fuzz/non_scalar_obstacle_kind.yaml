@@ -1,0 +1,3 @@
+name: a
+obstacles:
+  - {[box]: {center: [0, 0, 0]}}
