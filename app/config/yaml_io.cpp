@@ -25,6 +25,33 @@ std::string too_big(std::uintmax_t bytes) {
 }
 }  // namespace
 
+std::size_t first_invalid_utf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    std::size_t len = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+    else return i;
+    if (i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((s[i + k] & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (s[i + k] & 0x3F);
+    }
+    // Overlong forms, UTF-16 surrogates and code points past U+10FFFF are not UTF-8.
+    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+        (cp >= 0xD800 && cp <= 0xDFFF)) {
+      return i;
+    }
+    i += len;
+  }
+  return std::string::npos;
+}
+
 void check_yaml_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw LoadError(path, 0, "", "is a directory, not a YAML file");
@@ -244,6 +271,10 @@ void MapReader::read(const std::string& key, std::string* out, bool required) {
     return;
   }
   if (!v.IsScalar()) fail(key, "expected a string");
+  // Text must be UTF-8, or saving it would not give it back (found by tests/fuzz/scenario_fuzz).
+  if (const std::size_t bad = first_invalid_utf8(v.Scalar()); bad != std::string::npos) {
+    fail(key, fmt::format("not valid UTF-8 text (byte {} of the value)", bad + 1));
+  }
   *out = v.Scalar();
 }
 

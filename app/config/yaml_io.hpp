@@ -85,6 +85,8 @@ double as_double(const YAML::Node& node, const std::string& file, const std::str
 // Reads a numeric sequence whose length is one of `sizes`.
 std::vector<double> as_doubles(const YAML::Node& node, const std::string& file, const std::string& where,
                                std::initializer_list<std::size_t> sizes);
+// Index of the first byte of `text` that is not part of valid UTF-8, or std::string::npos.
+std::size_t first_invalid_utf8(const std::string& text);
 // 1-based line of a node, 0 if it has none.
 int line_of(const YAML::Node& node);
 

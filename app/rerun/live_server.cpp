@@ -212,8 +212,12 @@ std::string default_web_root() {
 }
 
 void check_rrd_file(const std::string& path) {
+  // A missing or unreadable file is bad input (exit 2), like any other wrong argument.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw std::invalid_argument("'" + path + "': no such file");
+  if (std::filesystem::is_directory(path, ec)) throw std::invalid_argument("'" + path + "' is a directory, not an .rrd recording");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
+  if (!in) throw std::invalid_argument("cannot read '" + path + "'");
   char head[12] = {};
   in.read(head, sizeof(head));
   const auto n = in.gcount();

@@ -27,6 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const app::LoadError& e) {
     fuzz::contract_broken(std::string("saved scenario does not load: ") + e.what());
   }
-  if (!(again == s)) fuzz::contract_broken("save -> load changed the scenario");
+  if (!(again == s)) {
+    fuzz::contract_broken("save -> load changed the scenario:\n--- saved\n" + app::scenario_to_yaml(s) +
+                          "--- saved again after loading\n" + app::scenario_to_yaml(again));
+  }
   return 0;
 }

@@ -140,6 +140,12 @@ obstacles:
   EXPECT_NE(r.output.find("obstacles[0] (the box on line 6)"), std::string::npos) << r.output;
 }
 
+TEST(Cli, ViewOfAMissingFileIsBadInput) {
+  const CommandResult r = run_command(bin() + " view /tmp/ptnav_no_such_recording.rrd --seconds 0");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("no such file"), std::string::npos) << r.output;
+}
+
 TEST(Cli, DashMeansStdout) {
   CommandResult r = run_command(bin() + " plan indoor --json - 2>/dev/null");
   EXPECT_EQ(r.status, 0) << r.output;
