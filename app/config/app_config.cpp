@@ -1,4 +1,5 @@
 #include "app/config/app_config.hpp"
+#include "app/config/asset_paths.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,9 @@ struct Reader {
     std::string text = controller_name(*value);
     map->read(key, &text);
     if (!parse_controller(text, value)) map->fail(key, "expected ptc or clf, got '" + text + "'" + did_you_mean(text, {"ptc", "clf"}));
+  }
+  void retired(const char* key, const char* reason) {
+    if (map->has(key)) map->fail(key, reason);
   }
   template <class S> void section(const char* key, S* sub) {
     MapReader child(map->child(key), map->file(), map->key_path(key));
@@ -73,6 +77,10 @@ struct Setter {
       throw LoadError("--set", 0, join(depth + 1), "expected ptc or clf, got '" + name + "'" + did_you_mean(name, {"ptc", "clf"}));
     }
   }
+  void retired(const char* key, const char* reason) {
+    if (done || depth + 1 != parts.size() || parts[depth] != key) return;
+    throw LoadError("--set", 0, join(depth + 1), reason);
+  }
   template <class S> void section(const char* key, S* sub) {
     if (done || depth + 1 >= parts.size() || parts[depth] != key) return;
     ++depth;
@@ -113,9 +121,6 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_terrain >= 0.0)) return "planner.optimizer.weight_terrain: must be >= 0";
   if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
   if (!(o.clearance_margin >= 0.0)) return "planner.optimizer.clearance_margin: must be >= 0";
-  if (!(o.max_vel > 0.0)) return "planner.optimizer.max_vel: must be positive";
-  if (!(o.max_acc > 0.0)) return "planner.optimizer.max_acc: must be positive";
-  if (!(o.max_jerk > 0.0)) return "planner.optimizer.max_jerk: must be positive";
   if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
@@ -289,6 +294,6 @@ void apply_override_checked(AppConfig* config, const std::string& key, const std
   *config = updated;
 }
 
-std::string default_config_path() { return std::string(PTNAV_SOURCE_DIR) + "/config/ptnav.yaml"; }
+std::string default_config_path() { return source_path("config/ptnav.yaml"); }
 
 }  // namespace ptnav::app

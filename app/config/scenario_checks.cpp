@@ -52,7 +52,7 @@ void check_scenario_ready(const Scenario& scenario, const std::string& scenario_
   };
   check("robot.start", "start", scenario.robot.start.head<2>());
   for (std::size_t g = 0; g < scenario.goals.size(); ++g) {
-    check(fmt::format("goals[{}]", g), fmt::format("goal {}", g), scenario.goals[g].position);
+    check(fmt::format("goals[{}]", g), "goal", scenario.goals[g].position);
   }
 }
 

@@ -13,17 +13,12 @@ set(PTNAV_FUZZ_TARGETS
 set(PTNAV_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest (fuzz preset)")
 
 if(PTNAV_FUZZ)
-  # Only the readers and what they link: core, physics (validate_sim_params) and three app sources.
-  add_library(ptnav_fuzz_io STATIC
-    ${PROJECT_SOURCE_DIR}/app/config/yaml_io.cpp
-    ${PROJECT_SOURCE_DIR}/app/config/scenario_io.cpp
-    ${PROJECT_SOURCE_DIR}/app/config/app_config.cpp)
-  target_link_libraries(ptnav_fuzz_io PUBLIC ptnav_physics ptnav_core yaml-cpp fmt::fmt)
-  target_compile_definitions(ptnav_fuzz_io PUBLIC PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  ptnav_warnings(ptnav_fuzz_io)
+  # Only the readers and what they link: ptnav_app_config (YAML, scenario files, AppConfig) over
+  # core and physics (the top-level CMakeLists.txt adds just those folders in this mode).
   foreach(t ${PTNAV_FUZZ_TARGETS})
     add_executable(${t} ${t}.cpp)
-    target_link_libraries(${t} PRIVATE ptnav_fuzz_io)
+    target_link_libraries(${t} PRIVATE ptnav_app_config)
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
     ptnav_warnings(${t})
     # New inputs go to a scratch corpus in the build tree; the checked-in seeds are read only.

@@ -8,9 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/nav_session.hpp"
 #include "app/config/scenario_checks.hpp"
 #include "app/config/scenario_io.hpp"
-#include "app/nav/nav_session.hpp"
 
 namespace ptnav::app {
 

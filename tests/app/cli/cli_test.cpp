@@ -1,5 +1,6 @@
 // Tests the ptnav executable's command line (app/cli/cli.hpp): help, version, exit codes, errors.
 #include <cstdlib>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -133,7 +134,7 @@ obstacles:
   EXPECT_NE(r.output.find(s + ":3: robot.start: the start is in collision with obstacles[0] (the box on line 6)"),
             std::string::npos)
       << r.output;
-  EXPECT_FALSE(std::FILE* f = std::fopen(report.c_str(), "r")) << "a run that was refused wrote a report";
+  EXPECT_FALSE(std::filesystem::exists(report)) << "a run that was refused wrote a report";
   // `plan` refuses it the same way.
   r = run_command(bin() + " plan " + s);
   EXPECT_EQ(r.status, 2) << r.output;
@@ -147,12 +148,12 @@ TEST(Cli, ViewOfAMissingFileIsBadInput) {
 }
 
 TEST(Cli, DashMeansStdout) {
-  CommandResult r = run_command(bin() + " plan indoor --json - 2>/dev/null");
+  CommandResult r = run_command("(" + bin() + " plan indoor --json - 2>/dev/null)");  // stdout only
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.rfind("{", 0), 0u) << r.output.substr(0, 200);
   EXPECT_NE(r.output.find("\"status\""), std::string::npos);
-  EXPECT_FALSE(std::FILE* f = std::fopen("-", "r")) << "a file named '-' was written";
-  r = run_command(bin() + " scenario format indoor -o - 2>/dev/null");
+  EXPECT_FALSE(std::filesystem::exists("-")) << "a file named '-' was written";
+  r = run_command("(" + bin() + " scenario format indoor -o - 2>/dev/null)");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.rfind("name:", 0), 0u) << r.output;
   r = run_command(bin() + " plan indoor --json - --rrd -");

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/config/asset_paths.hpp"
 #include "app/config/scenario_io.hpp"
 
 namespace ptnav::app {
@@ -36,7 +37,7 @@ LoadError check_error(const std::string& file) {
 const char* kHead = "name: t\nbounds: {min: [-5, -5], max: [5, 5]}\nrobot: {start: [0, 0, 0]}\ngoals: [[4, 0]]\n";
 
 TEST(ScenarioChecks, EveryBuiltInScenarioPasses) {
-  for (const auto& e : fs::directory_iterator(fs::path(PTNAV_SOURCE_DIR) / "config" / "scenarios")) {
+  for (const auto& e : fs::directory_iterator(fs::path(source_path("config/scenarios")))) {
     EXPECT_NO_THROW(check_scenario_ready(load_scenario(e.path().string()), e.path().string(), MappingParams{}))
         << e.path();
   }

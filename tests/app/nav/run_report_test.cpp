@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "app/config/app_config.hpp"
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::app {
