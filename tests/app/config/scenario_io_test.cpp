@@ -94,7 +94,7 @@ TEST(ScenarioIo, BadInputNamesFileLineAndField) {
                "obstacles[0].cylinder.hue", "unknown key");
   expect_error("name: a\ngoals: [[1, 1], [30, 1]]\n", 2, "goals[1]", "outside the bounds");
   expect_error("name: a\nterrain:\n  - ramp: {start: [0, 0], end: [1, 0], width: -1, height: 0.3}\n", 3,
-               "terrain[0].ramp.width", "must be positive");
+               "terrain[0].ramp.width", "must be in (0, 100] m, got -1");
   expect_error("name: a\ndisturbances:\n  - kick: {time: 1, impulse: [0, 1]}\n", 3, "disturbances[0].kick.impulse",
                "expected a list of 3 numbers");
   expect_error("name: a\nrobot: {start: [0, 0]}\n", 2, "robot.start", "expected a list of 3 numbers");

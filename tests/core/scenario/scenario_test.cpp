@@ -56,7 +56,7 @@ TEST(Validate, NamesTheFailingField) {
   EXPECT_EQ(validate(s), "");
   s.obstacles.push_back(BoxObstacle{});
   s.obstacles.push_back(BoxObstacle{{0, 0, 0}, {1, -1, 1}, 0});
-  EXPECT_EQ(validate(s), "obstacles[1].box.size: must be positive");
+  EXPECT_EQ(validate(s), "obstacles[1].box.size: must be in (0, 100] m, got -1");
   s = minimal();
   s.goals.push_back(Goal{{20, 0}, std::nullopt});
   EXPECT_EQ(validate(s), "goals[0]: outside the bounds");
@@ -66,6 +66,13 @@ TEST(Validate, NamesTheFailingField) {
   s = minimal();
   s.robot.start.x() = std::nan("");
   EXPECT_EQ(validate(s), "robot.start: must be finite");
+  // Every physical quantity has a sane range (a 1e30 m amplitude used to load).
+  s = minimal();
+  s.terrain.push_back(Rough{{0, 0}, {1, 1}, 1e30, 0.5, 1});
+  EXPECT_EQ(validate(s), "terrain[0].rough.amplitude: must be in [0, 2] m, got 1e+30");
+  s = minimal();
+  s.disturbances.push_back(Kick{1.0, {0, 600, 0}});
+  EXPECT_EQ(validate(s), "disturbances[0].kick.impulse: magnitude must be at most 500 N*s");
 }
 
 }  // namespace
