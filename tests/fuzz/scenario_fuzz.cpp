@@ -14,8 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     s = app::parse_scenario(text, "fuzz.yaml");
   } catch (const app::LoadError& e) {
-    if (std::string(e.what()).find(":0:") != std::string::npos && e.line() != 0) {
-      fuzz::contract_broken("inconsistent line in error");
+    // Never a made-up line 0 ("fuzz.yaml:0: ..."): a line or none.
+    if (std::string(e.what()).rfind("fuzz.yaml:0:", 0) == 0) {
+      fuzz::contract_broken(std::string("line 0 in an error: ") + e.what());
     }
     return 0;
   }
