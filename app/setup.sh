@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # ptnav set-up: installs what is missing (Debian packages, npm packages), builds, then runs
 #   bash app/setup.sh demo   -> builds the release preset and runs `ptnav demo` (simulation, built-in scenario, viewer page)
-#   bash app/setup.sh test   -> builds release + asan presets and runs the whole test suite (what CI runs)
+#   bash app/setup.sh test   -> what CI runs: the release suite; the unit tests under ASan+UBSan; the threaded
+#                               tests under TSan; each fuzz target for PTNAV_FUZZ_SECONDS (60) s
+#                               (stage times are printed at the end)
 #   bash app/setup.sh deps   -> only installs dependencies
 #   bash app/setup.sh link   -> only puts the built `ptnav` on the PATH
+#   bash app/setup.sh asan-all -> every gtest, the fuzz replays and the CLI tests under ASan+UBSan (about 30 min more)
 # demo and test also put `ptnav` on the PATH (symlink /usr/local/bin/ptnav, see link_ptnav; PTNAV_LINK overrides the path).
 # Idempotent: when everything is present it only checks (dpkg-query) and rebuilds incrementally.
 set -euo pipefail
@@ -18,7 +21,8 @@ PKGS=(build-essential cmake ninja-build pkg-config libeigen3-dev liboctomap-dev 
   libassimp-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libprotobuf-dev protobuf-compiler
   libflatbuffers-dev flatbuffers-compiler liblz4-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libspdlog-dev libfmt-dev libpng-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
-  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox python3-jsonschema)
+  libgles-dev libosmesa6-dev mesa-utils libcivetweb-dev civetweb chromium gnuplot-nox python3-jsonschema
+  clang-14 libclang-rt-14-dev)  # clang + libFuzzer for the fuzz preset (tests/fuzz)
 
 install_deps() {
   local missing=()
@@ -81,13 +85,38 @@ case "$mode" in
     ;;
   test)
     install_deps
-    build release
+    timings=()
+    stage() {  # stage NAME COMMAND...: runs it and records its wall time
+      local name="$1"; shift
+      local t0=$SECONDS
+      "$@"
+      timings+=("$(printf '%-34s %4d s' "$name" $((SECONDS - t0)))")
+    }
+    stage "release build" build release
     link_ptnav
     echo "[setup] running the test suite (release)"
-    ctest --preset release "$@"
-    echo "[setup] building and running the unit tests under ASan+UBSan (label 'asan': the unit tests listed in tests/CMakeLists.txt PTNAV_ASAN_TESTS)"
-    build asan --target asan_unit_tests
-    ctest --preset asan -L asan "$@"
+    stage "release tests" ctest --preset release "$@"
+    # CI (2 cores, well inside 45 min): the unit tests (label asan) under ASan+UBSan. The whole
+    # suite under ASan+UBSan (every gtest, the fuzz replays and the asan-built ptnav behind the CLI
+    # tests) is `bash app/setup.sh asan-all`: it adds about half an hour on 2 cores.
+    echo "[setup] the unit tests under ASan+UBSan (asan preset, label asan; the whole suite: bash app/setup.sh asan-all)"
+    stage "asan build" build asan --target asan_unit_tests
+    stage "asan tests" ctest --preset asan -L asan "$@"
+    echo "[setup] the threaded tests under ThreadSanitizer (tsan preset, label tsan)"
+    stage "tsan build" build tsan
+    stage "tsan tests" ctest --preset tsan "$@"
+    echo "[setup] fuzzing each target for ${PTNAV_FUZZ_SECONDS:-60} s (fuzz preset, clang + libFuzzer)"
+    cmake --preset fuzz -DPTNAV_FUZZ_SECONDS="${PTNAV_FUZZ_SECONDS:-60}" >/dev/null
+    stage "fuzz build" cmake --build --preset fuzz
+    stage "fuzz runs" ctest --preset fuzz
+    echo "[setup] stage times:"
+    printf '  %s\n' "${timings[@]}"
     ;;
-  *) echo "usage: bash app/setup.sh demo|test|deps|link" >&2; exit 2 ;;
+  asan-all)
+    install_deps
+    echo "[setup] every gtest and fuzz replay under ASan+UBSan (asan preset; browser tests excluded, see tests/CMakeLists.txt)"
+    build asan --target sanitized_tests
+    ctest --preset asan "$@"
+    ;;
+  *) echo "usage: bash app/setup.sh demo|test|deps|link|asan-all" >&2; exit 2 ;;
 esac

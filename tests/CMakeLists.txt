@@ -24,6 +24,7 @@ function(add_ptnav_test name source)
   ptnav_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_property(GLOBAL APPEND PROPERTY PTNAV_GTESTS ${name})
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
@@ -86,9 +87,11 @@ add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 # simulation_test loads scenario files and resolves meshes through app/config.
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
 
-# ---- app/config: AppConfig, scenario files ----
+# ---- app/config: AppConfig, scenario files, strict YAML, the checks every command applies ----
 add_ptnav_test(scenario_io_test app/config/scenario_io_test.cpp)
 add_ptnav_test(app_config_test app/config/app_config_test.cpp)
+add_ptnav_test(yaml_io_test app/config/yaml_io_test.cpp)
+add_ptnav_test(scenario_checks_test app/config/scenario_checks_test.cpp)
 
 # ---- app/rerun: the .rrd encoder, recording API, sinks, live server ----
 add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app ptnav_rrd_proto)
@@ -103,6 +106,8 @@ add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
 # The run report against its format (app/nav/run_report.schema.json; validator tests/json_schema.hpp).
 add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
+# Two runs of two scenarios give identical reports apart from the wall-clock fields (issue 15).
+add_ptnav_test(run_report_determinism_test app/nav/run_report_determinism_test.cpp LABEL integration TIMEOUT 600)
 
 # ---- app/viz: the terrain cost layer ----
 add_ptnav_test(terrain_layer_test app/viz/terrain_layer_test.cpp)
@@ -203,3 +208,34 @@ add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})
   set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
 endforeach()
+
+# ---- tests/fuzz: libFuzzer targets, replayed here over their corpus and regression inputs ----
+add_subdirectory(fuzz)
+
+# ---- Sanitizers (issue 15) ----
+# ASan+UBSan (`asan` preset): every gtest executable above and the fuzz replays, including physics,
+# navigator, Rerun, live server and the end-to-end runs, with the asan-built `ptnav` behind the CLI
+# tests (target `sanitized_tests`). `ctest --preset asan` runs all but the browser tests: their
+# chromium + SwiftShader rendering would dominate CI time and exercises no more of our code than
+# the CLI tests do (the release suite runs them).
+# ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
+# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
+# TODO(editor): add the editor/control channel test to PTNAV_TSAN_TESTS once app/editor lands.
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
+get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
+set(ptnav_fuzz_replays)
+foreach(t ${PTNAV_FUZZ_TARGETS})
+  list(APPEND ptnav_fuzz_replays ${t}_replay)
+endforeach()
+add_custom_target(sanitized_tests DEPENDS ptnav ${ptnav_gtests} ${ptnav_fuzz_replays})
+add_custom_target(tsan_tests DEPENDS ${PTNAV_TSAN_TESTS})
+foreach(t ${PTNAV_TSAN_TESTS})
+  get_test_property(${t} LABELS labels)
+  set_tests_properties(${t} PROPERTIES LABELS "${labels};tsan")
+endforeach()
+if(PTNAV_SANITIZE OR PTNAV_TSAN)
+  # Shortened under the sanitizers, where a simulated run costs 2-3x its release time: of the five
+  # end-to-end experiments only `indoor` (the others run the same code on other worlds; the
+  # release suite runs all five), and every fault path.
+  set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
+endif()

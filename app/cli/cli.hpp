@@ -50,6 +50,11 @@ void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
 void add_render_command(CLI::App* app, CliContext* ctx);
 void add_experiments_command(CLI::App* app, CliContext* ctx);
 
+// "1 goal", "3 goals": a count with its noun pluralised (noun + "s").
+std::string plural(std::size_t n, const std::string& noun);
+// True when an output option's argument means standard output ("-"), for every output option.
+inline bool is_stdout(const std::string& path) { return path == "-"; }
+
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);
 

@@ -7,6 +7,7 @@ target_sources(ptnav_app_config PRIVATE
   scenario_io.cpp
   app_config.cpp
   scenario_meshes.cpp
+  scenario_checks.cpp
 )
 target_link_libraries(ptnav_app_config PUBLIC ptnav_physics ptnav_core yaml-cpp fmt::fmt)
 ptnav_warnings(ptnav_app_config)

@@ -21,7 +21,7 @@ struct Reader {
     std::string text(enum_name(*value));
     map->read(key, &text);
     const std::optional<ReactiveController> parsed = parse_enum<ReactiveController>(text);
-    if (!parsed) map->fail(key, "expected " + enum_expected<ReactiveController>() + ", got '" + text + "'");
+    if (!parsed) map->fail(key, "expected " + enum_expected<ReactiveController>() + ", got '" + text + "'" + did_you_mean(text, enum_spellings<ReactiveController>()));
     *value = *parsed;
   }
   void retired(const char* key, const char* reason) {
@@ -32,6 +32,17 @@ struct Reader {
     Reader r{&child};
     describe_fields(r, sub);
     child.finish();
+  }
+};
+
+// Lists every dotted key ("reactive.pt.k_r"), for "did you mean" on --set.
+struct KeyLister {
+  std::vector<std::string>* keys;
+  std::string prefix;
+  template <class T> void field(const char* key, T*, const char*) { keys->push_back(prefix + key); }
+  template <class S> void section(const char* key, S* sub) {
+    KeyLister inner{keys, prefix + key + "."};
+    describe_fields(inner, sub);
   }
 };
 
@@ -61,6 +72,7 @@ struct Setter {
     const YAML::Node node = load_yaml_string(fmt::format("{{{}: {}}}", key, text), "--set");
     MapReader r(node, "--set", join(depth));
     r.read(key, value, true);
+    r.finish();
     done = true;
   }
   void field(const char* key, ReactiveController* value, const char* doc) {
@@ -69,7 +81,7 @@ struct Setter {
     field(key, &name, doc);
     const std::optional<ReactiveController> parsed = parse_enum<ReactiveController>(name);
     if (!parsed)
-      throw LoadError("--set", 0, join(depth + 1), "expected " + enum_expected<ReactiveController>() + ", got '" + name + "'");
+      throw LoadError("--set", 0, join(depth + 1), "expected " + enum_expected<ReactiveController>() + ", got '" + name + "'" + did_you_mean(name, enum_spellings<ReactiveController>()));
     *value = *parsed;
   }
   void retired(const char* key, const char* reason) {
@@ -90,6 +102,8 @@ struct Setter {
 };
 
 }  // namespace
+
+void apply_override_checked(AppConfig* config, const std::string& key, const std::string& text);
 
 std::string validate(const AppConfig& c) {
   const ReactiveParams& r = c.reactive;
@@ -228,6 +242,7 @@ AppConfig parse_app_config(const std::string& text, const std::string& file) {
 }
 
 AppConfig load_app_config(const std::string& path) {
+  check_yaml_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path, 0, "", std::filesystem::exists(path) ? "cannot be read" : "no such file");
   std::ostringstream text;
@@ -245,14 +260,31 @@ std::string app_config_to_yaml(const AppConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::vector<std::string> config_keys() {
+  std::vector<std::string> keys;
+  KeyLister lister{&keys, ""};
+  AppConfig config;
+  describe_fields(lister, &config);
+  return keys;
+}
+
 void apply_override(AppConfig* config, const std::string& assignment) {
+  // Errors name "--set" and the key, never a line: the override is not in a file.
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw LoadError("--set", 0, assignment, "expected KEY=VALUE, e.g. reactive.pt.k_r=0.05");
   }
+  try {
+    apply_override_checked(config, assignment.substr(0, eq), assignment.substr(eq + 1));
+  } catch (const LoadError& e) {
+    if (e.line() == 0) throw;
+    throw LoadError("--set", 0, e.key().empty() ? assignment.substr(0, eq) : e.key(), e.reason());
+  }
+}
+
+void apply_override_checked(AppConfig* config, const std::string& key, const std::string& text) {
   Setter s;
-  const std::string key = assignment.substr(0, eq);
-  s.text = assignment.substr(eq + 1);
+  s.text = text;
   std::size_t pos = 0;
   while (true) {
     const std::size_t dot = key.find('.', pos);
@@ -263,7 +295,7 @@ void apply_override(AppConfig* config, const std::string& assignment) {
   // Apply to a copy, so a rejected override leaves the config as it was.
   AppConfig updated = *config;
   describe_fields(s, &updated);
-  if (!s.done) throw LoadError("--set", 0, key, "unknown key");
+  if (!s.done) throw LoadError("--set", 0, key, "unknown key" + did_you_mean(key, config_keys()));
   const std::string problem = validate(updated);
   if (!problem.empty()) throw LoadError("--set", 0, key, problem.substr(problem.find(':') + 2));
   *config = updated;

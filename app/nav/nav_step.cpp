@@ -85,9 +85,10 @@ void NavStep::adopt(const HighLevelResult& r, double t) {
       new_plan_ = true;
       consecutive_failures_ = 0;
       ++res_.replans;
-      log_event(t, "info", fmt::format("plan {} for goal {}: {} ({:.1f} s, {:.1f} m; search {:.1f} ms, optimise {:.1f} ms)",
-                                       res_.replans, goal_index_ + 1, r.reason, trajectory_.duration(),
-                                       trajectory_.length(0.05), 1e3 * r.search_s, 1e3 * r.optimise_s));
+      // No wall-clock figures in event texts (they are in the report's planner_time_s), so that two
+      // runs with the same seed give the same events.
+      log_event(t, "info", fmt::format("plan {} for goal {}: {} ({:.1f} s, {:.1f} m)", res_.replans, goal_index_ + 1,
+                                       r.reason, trajectory_.duration(), trajectory_.length(0.05)));
       if (viewer_) viewer_->plan(t, r);
       break;
     case PlanEvent::kFailed:

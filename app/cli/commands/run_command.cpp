@@ -13,6 +13,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/nav_session.hpp"
 #include "app/config/enum_names.hpp"
+#include "app/config/scenario_checks.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/config/scenario_meshes.hpp"
 #include "app/render/run_capture.hpp"
@@ -23,7 +24,22 @@ namespace ptnav::app {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) { g_stop = true; }
+// SIGINT (Ctrl-C) and SIGTERM (a supervisor stopping us) both end the run cleanly: the robot is
+// stopped, the report and the recording are written, and the exit status says why.
+extern "C" void on_stop_signal(int) { g_stop = true; }
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+// Refuses what cannot run before anything moves: the same rules as `scenario check`.
+void check_before_run(const RunRequest& r, const AppConfig& config) {
+  if (r.report == "-" && r.sinks.rrd_path == "-") {
+    throw LoadError("--report", 0, "-", "stdout already carries the recording of --rrd -; write the report to a file");
+  }
+  const std::string file = resolve_scenario_path(r.scenario);
+  check_scenario_ready(load_scenario(file), file, config.mapping);
+}
 
 int print_summary(const RunOutput& out) {
   const RunResult& r = out.result;
@@ -41,7 +57,7 @@ int print_summary(const RunOutput& out) {
 void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_flag("--headless", req->headless, "no live viewer page (a --rrd file is still written)");
   cmd->add_flag("--fast", req->fast, "as fast as the machine allows (deterministic planner handoff), not real time");
-  cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain");
+  cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain (same seed, same run)");
   cmd->add_option("--map", req->map, "exact (scenario geometry) or sensed (LiDAR into the maps)")
       ->check(CLI::IsMember(enum_spellings<MapSource>()));
   cmd->add_option("--controller", req->controller, "ptc (prescribed-time law) or clf (the CLF baseline)")
@@ -49,8 +65,8 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_option("--backend", req->backend, "sim (Bullet A1) or kinematic (ideal robot, exact map only)")
       ->check(CLI::IsMember(enum_spellings<BackendKind>()));
   rerun::add_sink_options(cmd, &req->sinks);
-  cmd->add_option("--report", req->report, "write the JSON report to FILE");
-  cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");
+  cmd->add_option("--report", req->report, "write the JSON report to FILE ('-' for stdout)");
+  cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time [s]");
 }
 
 // --snapshot-every S --snapshot-dir DIR
@@ -64,7 +80,7 @@ int run_with_snapshots(CliContext* ctx, RunRequest r, const SnapshotFlags& snap)
   if ((snap.every_s > 0) != !snap.dir.empty())
     throw std::invalid_argument("--snapshot-every S and --snapshot-dir DIR go together");
   if (snap.every_s < 0) throw std::invalid_argument(fmt::format("--snapshot-every {}: must be positive", snap.every_s));
-  std::signal(SIGINT, on_sigint);
+  install_stop_handlers();
   const auto viewer_ready = [](const std::string& url) { spdlog::info("viewer: open {}", url); };
   if (snap.every_s <= 0) return print_summary(run_navigation(r, ctx->config(), viewer_ready, [] { return g_stop.load(); }));
 
@@ -102,7 +118,12 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--snapshot-every", snap.every_s,
                   "write a PNG snapshot (iso view, 640x480, off-screen) every S seconds of sim time, off the control thread");
   cmd->add_option("--snapshot-dir", snap.dir, "folder for the snapshots (DIR/tSSSSS.SS.png)");
-  cmd->callback([ctx] { guarded(ctx, [&] { return run_with_snapshots(ctx, req, snap); }); });
+  cmd->callback([ctx] {
+    guarded(ctx, [&] {
+      check_before_run(req, ctx->config());
+      return run_with_snapshots(ctx, req, snap);
+    });
+  });
 
   CLI::App* demo = app->add_subcommand("demo", "run `indoor` live in the viewer page and print its URL");
   static int demo_port = 9090;
@@ -116,7 +137,7 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
       r.sinks.serve = true;
       r.sinks.port = demo_port;
       r.fast = demo_fast;
-      std::signal(SIGINT, on_sigint);
+      install_stop_handlers();
       const RunOutput out = run_navigation(
           r, ctx->config(),
           [](const std::string& url) {
