@@ -150,3 +150,6 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+
+# The live A1 backend (issue 12): codec, link supervisor, backend against the fake robot over UDP.
+add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
