@@ -47,6 +47,7 @@ target_sources(ptnav_app PRIVATE
   config/scenario_meshes.cpp
   cli/commands/run_command.cpp
   backends/a1/a1_protocol.cpp
+  backends/a1/a1_link_supervisor.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

@@ -153,3 +153,4 @@ add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
 
 # The live A1 backend (issue 12): codec, link supervisor, backend against the fake robot over UDP.
 add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
+add_ptnav_test(a1_link_supervisor_test app/backends/a1/a1_link_supervisor_test.cpp)
