@@ -48,6 +48,10 @@ target_sources(ptnav_app PRIVATE
   cli/commands/run_command.cpp
   backends/a1/a1_protocol.cpp
   backends/a1/a1_link_supervisor.cpp
+  backends/a1/a1_backend.cpp
+  net/udp_socket.cpp
+  backends/a1/fake_a1.cpp
+  cli/commands/fake_a1_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads

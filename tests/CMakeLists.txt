@@ -154,3 +154,8 @@ add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
 # The live A1 backend (issue 12): codec, link supervisor, backend against the fake robot over UDP.
 add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
 add_ptnav_test(a1_link_supervisor_test app/backends/a1/a1_link_supervisor_test.cpp)
+add_ptnav_test(a1_backend_test app/backends/a1/a1_backend_test.cpp LABEL integration TIMEOUT 300)
+set_tests_properties(a1_backend_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_test(NAME a1_independent_peer_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
+         $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml)
+set_tests_properties(a1_independent_peer_test PROPERTIES LABELS integration TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "app/net/udp_socket.hpp"
 #include "app/rerun/live_server.hpp"
 #include "app/cli/version.hpp"
 
@@ -30,6 +31,9 @@ void guarded(CliContext* ctx, const std::function<int()>& body) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitBadInput;
   } catch (const rerun::ListenError& e) {
+    spdlog::error("{}", e.what());
+    ctx->exit_code = kExitPortInUse;
+  } catch (const net::UdpError& e) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitPortInUse;
   } catch (const rerun::SinkError& e) {
@@ -69,6 +73,7 @@ int run_cli(int argc, char** argv) {
   add_view_command(&app, &ctx);
   add_rrd_demo_command(&app, &ctx);
   add_run_command(&app, &ctx);
+  add_fake_a1_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

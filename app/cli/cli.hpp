@@ -46,6 +46,7 @@ void add_plan_command(CLI::App* app, CliContext* ctx);
 void add_view_command(CLI::App* app, CliContext* ctx);
 void add_rrd_demo_command(CLI::App* app, CliContext* ctx);
 void add_run_command(CLI::App* app, CliContext* ctx);  // run and demo
+void add_fake_a1_command(CLI::App* app, CliContext* ctx);
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

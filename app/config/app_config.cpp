@@ -110,6 +110,22 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_growth >= 1.0)) return "planner.optimizer.weight_growth: must be >= 1";
   if (!(o.check_dt > 0.0 && o.check_dt <= 0.05)) return "planner.optimizer.check_dt: must be in (0, 0.05] s";
   if (!(o.limit_tolerance >= 0.0)) return "planner.optimizer.limit_tolerance: must be >= 0";
+  const a1::A1LinkParams& lk = c.a1;
+  if (!(lk.rate_hz >= 100.0 && lk.rate_hz <= 1000.0)) return "a1.rate_hz: must be in [100, 1000] Hz";
+  if (!(lk.state_timeout_s > 0.0)) return "a1.state_timeout_s: must be positive";
+  if (!(lk.link_lost_s > lk.state_timeout_s)) return "a1.link_lost_s: must be greater than a1.state_timeout_s";
+  if (!(lk.connect_timeout_s > 0.0)) return "a1.connect_timeout_s: must be positive";
+  if (!(lk.command_ttl_s > 0.0 && lk.command_ttl_s <= 0.25)) return "a1.command_ttl_s: must be in (0, 0.25] s";
+  if (!(lk.roll_limit > 0.0) || !(lk.pitch_limit > 0.0)) return "a1.roll_limit/pitch_limit: must be positive";
+  if (!(lk.vx_max > 0.0 && lk.vx_max <= 1.0)) return "a1.vx_max: must be in (0, 1] m/s";
+  if (!(lk.vy_max > 0.0 && lk.vy_max <= 1.0)) return "a1.vy_max: must be in (0, 1] m/s";
+  if (!(lk.yaw_speed_max > 0.0 && lk.yaw_speed_max <= 2.0)) return "a1.yaw_speed_max: must be in (0, 2] rad/s";
+  if (!(lk.accel_max > 0.0) || !(lk.yaw_accel_max > 0.0)) return "a1.accel_max/yaw_accel_max: must be positive";
+  if (!(lk.deadband_speed >= 0.0) || !(lk.deadband_yaw_speed >= 0.0)) return "a1.deadband_speed/deadband_yaw_speed: must be >= 0";
+  if (lk.mismatch_rejects < 1) return "a1.mismatch_rejects: must be >= 1";
+  if (!(lk.stop_burst_s >= 0.1)) return "a1.stop_burst_s: must be >= 0.1 s";
+  if (!(lk.settle_stand_s >= 0.0) || !(lk.settle_down_s > 0.0)) return "a1.settle_stand_s/settle_down_s: must be >= 0 / positive";
+  if (lk.gait_type < 0 || lk.gait_type > 3) return "a1.gait_type: must be 0..3";
   const std::string sim = physics::validate_sim_params(c.sim);
   if (!sim.empty()) return "sim." + sim;
   if (!(r.delta_hysteresis >= 0.0 && r.delta_hysteresis <= 1.5707963267948966)) {

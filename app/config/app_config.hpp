@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/config/yaml_io.hpp"
+#include "app/backends/a1/a1_link_supervisor.hpp"
 #include "app/backends/kinematic/kinematic_backend.hpp"
 #include "app/nav/navigator.hpp"
 #include "core/control/reactive_params.hpp"
@@ -27,6 +28,7 @@ struct AppConfig {
   physics::SimParams sim;   // the simulated A1: physics, gait, limits, LiDAR, noise (physics/sim_params.hpp)
   NavigatorParams nav;      // the navigator loop (app/nav/navigator.hpp)
   KinematicBackendParams kinematic;  // the ideal-robot backend (app/backends/kinematic/kinematic_backend.hpp)
+  a1::A1LinkParams a1;      // the live A1 link: rate, watchdogs, limits (app/backends/a1/a1_link_supervisor.hpp)
   bool operator==(const AppConfig&) const = default;
 };
 
@@ -76,6 +78,27 @@ template <class V> void describe_fields(V& v, KinematicBackendParams* p) {
   v.field("mass", &p->mass, "trunk mass for disturbances [kg]");
   v.field("body_radius", &p->body_radius, "collision footprint radius [m]");
   v.field("height", &p->height, "trunk height [m]");
+}
+template <class V> void describe_fields(V& v, a1::A1LinkParams* p) {
+  v.field("rate_hz", &p->rate_hz, "HighCmd send / HighState receive rate [Hz]");
+  v.field("state_timeout_s", &p->state_timeout_s, "no valid HighState for longer: zero velocity, latched [s]");
+  v.field("link_lost_s", &p->link_lost_s, "no valid HighState for longer: link lost, the run ends [s]");
+  v.field("connect_timeout_s", &p->connect_timeout_s, "the first valid HighState must arrive within [s]");
+  v.field("command_ttl_s", &p->command_ttl_s, "a navigator command older than this is replaced by zero [s] (<= 0.25)");
+  v.field("roll_limit", &p->roll_limit, "|roll| beyond this stops the robot [rad]");
+  v.field("pitch_limit", &p->pitch_limit, "|pitch| beyond this stops the robot [rad]");
+  v.field("vx_max", &p->vx_max, "|forward speed| sent [m/s]");
+  v.field("vy_max", &p->vy_max, "|leftward speed| sent [m/s]");
+  v.field("yaw_speed_max", &p->yaw_speed_max, "|yaw rate| sent [rad/s]");
+  v.field("accel_max", &p->accel_max, "slew limit of the sent speeds [m/s^2]");
+  v.field("yaw_accel_max", &p->yaw_accel_max, "slew limit of the sent yaw rate [rad/s^2]");
+  v.field("deadband_speed", &p->deadband_speed, "below this speed (and the yaw deadband) the robot stands [m/s]");
+  v.field("deadband_yaw_speed", &p->deadband_yaw_speed, "[rad/s]");
+  v.field("mismatch_rejects", &p->mismatch_rejects, "rejected datagrams in a row that mean a protocol/version mismatch");
+  v.field("settle_stand_s", &p->settle_stand_s, "e-stop SETTLE: stand this long before lying down [s]");
+  v.field("settle_down_s", &p->settle_down_s, "e-stop SETTLE: stand down (mode 5) this long before damping [s]");
+  v.field("stop_burst_s", &p->stop_burst_s, "mode-0 zero-velocity commands sent before the socket closes [s]");
+  v.field("gait_type", &p->gait_type, "gait sent with mode 2 (1 trot, 2 trot running, 3 climb stair)");
 }
 template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("weight_time", &p->weight_time, "lambda_t of eq. (13), per second of total time");
@@ -240,6 +263,7 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("sim", &c->sim);
   v.section("nav", &c->nav);
   v.section("kinematic", &c->kinematic);
+  v.section("a1", &c->a1);
 }
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".

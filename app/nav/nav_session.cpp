@@ -7,6 +7,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/nav/control_adapter.hpp"
+#include "app/backends/a1/a1_backend.hpp"
 #include "app/backends/kinematic/kinematic_backend.hpp"
 #include "app/nav/planner_adapter.hpp"
 #include "app/nav/run_report.hpp"
@@ -37,8 +38,11 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     throw std::invalid_argument(fmt::format("--map '{}': expected exact or sensed", req.map));
   if (req.controller != "ptc" && req.controller != "clf")
     throw std::invalid_argument(fmt::format("--controller '{}': expected ptc or clf", req.controller));
-  if (req.backend != "sim" && req.backend != "kinematic")
-    throw std::invalid_argument(fmt::format("--backend '{}': expected sim or kinematic", req.backend));
+  if (req.backend != "sim" && req.backend != "kinematic" && req.backend != "a1")
+    throw std::invalid_argument(fmt::format("--backend '{}': expected sim, kinematic or a1", req.backend));
+  if (req.backend == "a1" && req.map != "exact")
+    throw std::invalid_argument(fmt::format("--backend a1 needs --map exact: the A1's high-level state has no LiDAR "
+                                            "(got --map {})", req.map));
   if (!(req.timeout_s > 0)) throw std::invalid_argument(fmt::format("--timeout {}: must be positive", req.timeout_s));
 
   const std::string path = resolve_scenario_path(req.scenario);
@@ -47,8 +51,16 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
 
   // backend
   std::unique_ptr<RobotBackend> backend;
+  a1::A1Backend* live_a1 = nullptr;  // the live robot's link statistics go into the report
   if (req.backend == "sim") {
     backend = make_sim_backend(scenario, path, config, req.seed);
+  } else if (req.backend == "a1") {
+    a1::A1BackendOptions ao;
+    ao.address = req.a1_address;
+    ao.local_port = req.a1_local_port;
+    auto b = std::make_unique<a1::A1Backend>(scenario, config.a1, ao);
+    live_a1 = b.get();
+    backend = std::move(b);
   } else {
     backend = std::make_unique<KinematicBackend>(scenario, config.kinematic, truth);
   }
@@ -95,6 +107,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   out.exit_code = exit_code_for(out.result);
   RunInfo info{scenario.name, caps.name, req.controller, req.map, planner_name, req.fast, req.seed};
   out.report = run_report_json(info, out.result, out.exit_code);
+  if (live_a1) out.report["a1_link"] = live_a1->link_stats_json();
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
   if (session) session->finish();  // the file appears; a live page lingers

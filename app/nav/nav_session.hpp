@@ -23,7 +23,9 @@ struct RunRequest {
   std::uint64_t seed{1};              // --seed
   std::string map{"sensed"};          // --map exact|sensed
   std::string controller{"ptc"};      // --controller ptc|clf
-  std::string backend{"sim"};         // --backend sim|kinematic
+  std::string backend{"sim"};         // --backend sim|kinematic|a1
+  std::string a1_address{"192.168.123.161:8082"};  // --a1-address HOST:PORT (the robot's sport-mode server)
+  int a1_local_port{8090};            // --a1-local-port N
   rerun::SinkOptions sinks;           // --rrd FILE|-, --serve [PORT], --realtime, --serve-linger
   std::string report;                 // --report FILE ("" = none)
   double timeout_s{300.0};            // --timeout (sim time) [s]

@@ -38,8 +38,14 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
       ->check(CLI::IsMember({"exact", "sensed"}));
   cmd->add_option("--controller", req->controller, "ptc (prescribed-time law) or clf (the CLF baseline)")
       ->check(CLI::IsMember({"ptc", "clf"}));
-  cmd->add_option("--backend", req->backend, "sim (Bullet A1) or kinematic (ideal robot, exact map only)")
-      ->check(CLI::IsMember({"sim", "kinematic"}));
+  cmd->add_option("--backend", req->backend,
+                  "sim (Bullet A1), kinematic (ideal robot, exact map only) or a1 (a live A1 over UDP, exact map only)")
+      ->check(CLI::IsMember({"sim", "kinematic", "a1"}));
+  cmd->add_option("--a1-address", req->a1_address, "--backend a1: the robot's sport-mode server HOST:PORT")
+      ->capture_default_str();
+  cmd->add_option("--a1-local-port", req->a1_local_port, "--backend a1: local UDP port to bind")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
   rerun::add_sink_options(cmd, &req->sinks);
   cmd->add_option("--report", req->report, "write the JSON report to FILE");
   cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time");
@@ -57,6 +63,7 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
     guarded(ctx, [&] {
       RunRequest r = req;
       std::signal(SIGINT, on_sigint);
+      std::signal(SIGTERM, on_sigint);
       const RunOutput out = run_navigation(
           r, ctx->config(), [](const std::string& url) { spdlog::info("viewer: open {}", url); },
           [] { return g_stop.load(); });
@@ -77,6 +84,7 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
       r.sinks.port = demo_port;
       r.fast = demo_fast;
       std::signal(SIGINT, on_sigint);
+      std::signal(SIGTERM, on_sigint);
       const RunOutput out = run_navigation(
           r, ctx->config(),
           [](const std::string& url) {
