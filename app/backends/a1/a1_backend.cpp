@@ -117,7 +117,9 @@ void A1Backend::advance(double dt_s) {
   const std::uint32_t severe = latched & (kStopLinkLost | kStopMismatch | kStopTilt);
   if (severe) {
     state_.fault = describe_stops(latched, params_);
-  } else if (options_.auto_arm && latched) {
+  } else if (options_.auto_arm && latched &&
+             !(latched == kStopStateTimeout && t - supervisor_.status().last_state_t > params_.state_timeout_s)) {
+    // (a silence alone waits for link loss or the state's return; held at zero meanwhile)
     state_.fault = describe_stops(latched, params_) + " (latched; no supervision page to reset it)";
   } else {
     state_.fault.clear();

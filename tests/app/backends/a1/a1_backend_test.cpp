@@ -130,7 +130,7 @@ Run run_against_fake(const std::string& name, const std::vector<std::string>& fa
   EXPECT_TRUE(fake.started());
   Run r;
   const testing::CommandResult c = testing::run_command(
-      ptnav_bin() + " run tests/app/backends/a1/testdata/a1_short.yaml --backend a1 --a1-address 127.0.0.1:" +
+      ptnav_bin() + " --set a1.connect_timeout_s=10 run tests/app/backends/a1/testdata/a1_short.yaml --backend a1 --a1-address 127.0.0.1:" +
       std::to_string(fake_port) + " --a1-local-port " + std::to_string(local_port) +
       " --map exact --headless --timeout 60 --report " + (dir / "report.json").string() + " " + extra);
   fake.stop();
@@ -170,7 +170,7 @@ TEST(A1Backend, ReachesTheGoalAgainstTheFakeRobot) {
   EXPECT_GT(r.log.summary["walking"].get<int>(), 100);
   EXPECT_NEAR(r.log.summary["x"].get<double>(), 2.0, 0.5);
   EXPECT_NEAR(r.log.summary["y"].get<double>(), -0.2, 0.5);
-  EXPECT_EQ(r.report["a1_link"]["layout_bytes"], "265");
+  EXPECT_EQ(r.report["a1_link"]["layout_bytes"].get<std::string>(), "265");
   EXPECT_EQ(r.report["a1_link"]["rejected_crc"].get<int>(), 0);
   std::printf("time to goal %.2f s; send period p50 %.3f ms p99 %.3f ms; jitter p50 %.3f ms p99 %.3f ms\n",
               r.report["goals"][0]["time"].get<double>(), r.report["a1_link"]["send_period_p50_ms"].get<double>(),
@@ -208,7 +208,7 @@ TEST(A1Backend, CorruptAndShortDatagramsAreIgnoredAndCounted) {
   ASSERT_TRUE(r.report["goals"][0]["reached"].get<bool>());
   EXPECT_EQ(r.log.summary["collisions"].get<int>(), 0);
   expect_well_formed_stream(r.log);
-  EXPECT_EQ(r.report["a1_link"]["layout_bytes"], "1025");
+  EXPECT_EQ(r.report["a1_link"]["layout_bytes"].get<std::string>(), "1025");
   EXPECT_GT(r.report["a1_link"]["rejected_crc"].get<int>(), 100);
   EXPECT_GT(r.report["a1_link"]["rejected_length"].get<int>(), 50);
 }
