@@ -114,21 +114,21 @@ FakeLog read_log(const fs::path& p) {
   return out;
 }
 
-struct Run {
+struct LoopbackRun {
   int status{-1};
   std::string output;
   nlohmann::json report;
   FakeLog log;
 };
 
-Run run_against_fake(const std::string& name, const std::vector<std::string>& fake_args, const std::string& extra = "") {
+LoopbackRun run_against_fake(const std::string& name, const std::vector<std::string>& fake_args, const std::string& extra = "") {
   const fs::path dir = fs::temp_directory_path() / ("ptnav_a1_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const int fake_port = free_udp_port();
   const int local_port = free_udp_port();
   FakeA1 fake(fake_port, fake_args, dir / "fake.jsonl");
   EXPECT_TRUE(fake.started());
-  Run r;
+  LoopbackRun r;
   const testing::CommandResult c = testing::run_command(
       ptnav_bin() + " --set a1.connect_timeout_s=10 run tests/app/backends/a1/testdata/a1_short.yaml --backend a1 --a1-address 127.0.0.1:" +
       std::to_string(fake_port) + " --a1-local-port " + std::to_string(local_port) +
@@ -160,7 +160,7 @@ void expect_well_formed_stream(const FakeLog& log) {
 }
 
 TEST(A1Backend, ReachesTheGoalAgainstTheFakeRobot) {
-  const Run r = run_against_fake("e2e", {"tests/app/backends/a1/testdata/a1_short.yaml"});
+  const LoopbackRun r = run_against_fake("e2e", {"tests/app/backends/a1/testdata/a1_short.yaml"});
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(r.report["goals"][0]["reached"].get<bool>());
   EXPECT_EQ(r.log.summary["collisions"].get<int>(), 0);
@@ -181,7 +181,7 @@ TEST(A1Backend, ReachesTheGoalAgainstTheFakeRobot) {
 
 TEST(A1Backend, SilenceStopsWithin50msPlusOneTickAndEndsTheRun) {
   const double silent_at = 2.5;
-  const Run r = run_against_fake("silence", {"tests/app/backends/a1/testdata/a1_short.yaml", "--silent-at",
+  const LoopbackRun r = run_against_fake("silence", {"tests/app/backends/a1/testdata/a1_short.yaml", "--silent-at",
                                              std::to_string(silent_at)});
   EXPECT_EQ(r.status, 4) << r.output;  // robot fault
   expect_well_formed_stream(r.log);
@@ -202,7 +202,7 @@ TEST(A1Backend, SilenceStopsWithin50msPlusOneTickAndEndsTheRun) {
 }
 
 TEST(A1Backend, CorruptAndShortDatagramsAreIgnoredAndCounted) {
-  const Run r = run_against_fake("corrupt", {"tests/app/backends/a1/testdata/a1_short.yaml", "--layout", "1025",
+  const LoopbackRun r = run_against_fake("corrupt", {"tests/app/backends/a1/testdata/a1_short.yaml", "--layout", "1025",
                                              "--corrupt-crc", "0.2", "--short", "0.1"});
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(r.report["goals"][0]["reached"].get<bool>());
@@ -214,7 +214,7 @@ TEST(A1Backend, CorruptAndShortDatagramsAreIgnoredAndCounted) {
 }
 
 TEST(A1Backend, VersionMismatchNeverWalks) {
-  const Run r = run_against_fake("mismatch", {"tests/app/backends/a1/testdata/a1_short.yaml", "--layout", "256"});
+  const LoopbackRun r = run_against_fake("mismatch", {"tests/app/backends/a1/testdata/a1_short.yaml", "--layout", "256"});
   EXPECT_EQ(r.status, 4) << r.output;
   EXPECT_NE(r.output.find("protocol/version mismatch"), std::string::npos) << r.output;
   expect_well_formed_stream(r.log);
