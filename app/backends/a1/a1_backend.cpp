@@ -1,5 +1,8 @@
 #include "app/backends/a1/a1_backend.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -166,7 +169,16 @@ void A1Backend::handle_state(double t, const HighState& s, StateLayout layout) {
   supervisor_.on_state(t, roll_of(q_OB), pitch_of(q_OB));
 }
 
+bool request_realtime_priority() {
+  // A real-time priority when the process may have one (root, CAP_SYS_NICE, rtprio limit): the
+  // 2 ms cycle then survives a loaded machine. Otherwise the thread runs at normal priority.
+  sched_param sp{};
+  sp.sched_priority = 40;
+  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+}
+
 void A1Backend::io_loop() {
+  if (!request_realtime_priority()) spdlog::debug("a1: no real-time priority for the I/O thread (normal scheduling)");
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.rate_hz));
   std::vector<std::uint8_t> buf(2048);
   auto next = Clock::now();
@@ -229,12 +241,16 @@ void A1Backend::io_loop() {
     send_cmd(out);
     next += period;
     const auto wake = Clock::now();
-    if (next < wake - period) next = wake;  // fell behind (suspended): do not burst to catch up
+    // late by a few cycles (scheduling): catch up, so the rate holds; suspended for longer: resume
+    if (next < wake - 10 * period) next = wake;
     std::this_thread::sleep_until(next);
   }
   // 4. the stop burst: mode 0, zero velocity, for stop_burst_s, then the socket may close
+  //    (at least that many cycles' worth of datagrams, and at least that long on the clock)
   const int n = static_cast<int>(std::ceil(params_.stop_burst_s * params_.rate_hz)) + 1;
-  for (int i = 0; i < n; ++i) {
+  next = Clock::now();
+  const auto burst_end = next + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.stop_burst_s)) + period;
+  for (int i = 0; i < n || Clock::now() < burst_end; ++i) {
     send_cmd(LinkOutput{});
     next += period;
     std::this_thread::sleep_until(next);

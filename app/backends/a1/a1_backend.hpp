@@ -63,6 +63,9 @@ struct A1LinkStats {
   int mode_reported{0};               // mode in the newest HighState
 };
 
+// Asks for SCHED_FIFO priority for the calling thread; false when not permitted.
+bool request_realtime_priority();
+
 class A1Backend final : public RobotBackend {
  public:
   // Binds the socket and starts the I/O thread, then waits (up to connect_timeout_s) for the

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "app/backends/a1/a1_backend.hpp"
 #include "app/backends/sim/sim_backend.hpp"
 #include "app/net/udp_socket.hpp"
 
@@ -115,6 +116,7 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
     return first_cmd ? std::chrono::duration<double>(at - *first_cmd).count() : 0.0;
   };
 
+  (void)request_realtime_priority();
   while (!(stop && stop())) {
     const auto now = Clock::now();
     const double t = rel(now);

@@ -24,9 +24,9 @@ import time
 POLY = 0x04C11DB7
 
 
-def crc(data):
+def crc_bitwise(data):
     """CRC-32 (poly 0x04C11DB7, init 0xFFFFFFFF, MSB first, no reflection, no final xor) over
-    the first len//4 - 1 little-endian 32-bit words."""
+    the first len//4 - 1 little-endian 32-bit words, bit by bit (the definition)."""
     reg = 0xFFFFFFFF
     for i in range(len(data) // 4 - 1):
         (word,) = struct.unpack_from("<I", data, 4 * i)
@@ -40,6 +40,26 @@ def crc(data):
     return reg
 
 
+# The same register a byte at a time: each little-endian word is fed most significant byte first.
+TABLE = []
+for _b in range(256):
+    _r = _b << 24
+    for _ in range(8):
+        _r = ((_r << 1) ^ POLY) & 0xFFFFFFFF if _r & 0x80000000 else (_r << 1) & 0xFFFFFFFF
+    TABLE.append(_r)
+
+
+def crc(data):
+    reg = 0xFFFFFFFF
+    n = (len(data) // 4 - 1) * 4
+    for i in range(0, n, 4):
+        for k in (3, 2, 1, 0):
+            reg = ((reg << 8) & 0xFFFFFFFF) ^ TABLE[((reg >> 24) ^ data[i + k]) & 0xFF]
+    return reg
+
+
+for _probe in (bytes(113), bytes(range(113)), bytes(265)):
+    assert crc(_probe) == crc_bitwise(_probe), "table and bitwise checksums disagree"
 assert crc(bytes(113)) == 0x3040C10F, "checksum vector (27 zero words)"
 assert crc(bytes(265)) == 0x27F16A76, "checksum vector (65 zero words)"
 
