@@ -246,10 +246,12 @@ void A1Backend::io_loop() {
     std::this_thread::sleep_until(next);
   }
   // 4. the stop burst: mode 0, zero velocity, for stop_burst_s, then the socket may close
-  //    (at least that many cycles' worth of datagrams, and at least that long on the clock)
+  //    (at least that many cycles' worth of datagrams, and that long plus a 20 ms margin on the
+  //    clock, so a receiver that stamps late still sees >= stop_burst_s of them)
   const int n = static_cast<int>(std::ceil(params_.stop_burst_s * params_.rate_hz)) + 1;
   next = Clock::now();
-  const auto burst_end = next + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.stop_burst_s)) + period;
+  const auto burst_end =
+      next + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.stop_burst_s + 0.02));
   for (int i = 0; i < n || Clock::now() < burst_end; ++i) {
     send_cmd(LinkOutput{});
     next += period;

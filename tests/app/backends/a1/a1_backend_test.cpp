@@ -156,10 +156,10 @@ void expect_well_formed_stream(const FakeLog& log) {
   std::size_t i = log.cmds.size();
   while (i > 0 && log.cmds[i - 1].mode == 0 && !log.cmds[i - 1].moving()) --i;
   ASSERT_LT(i + 1, log.cmds.size());
-  // >= 100 ms at 500 Hz: >= 51 datagrams; the fake stamps a datagram when its 2 ms loop drains
-  // it, so the span it sees can be a few ms shorter than the sender's
+  // >= 100 ms at 500 Hz: >= 51 datagrams (the backend sends 120 ms by default, 100 ms plus a margin: the fake stamps a
+  // datagram when its 2 ms loop drains it, so the span it sees can be a few ms shorter)
   EXPECT_GE(log.cmds.size() - i, 51u) << "stop burst too short";
-  EXPECT_GE(log.cmds.back().t - log.cmds[i].t, 0.095) << "stop burst too short";
+  EXPECT_GE(log.cmds.back().t - log.cmds[i].t, 0.100) << "stop burst too short";
 }
 
 TEST(A1Backend, ReachesTheGoalAgainstTheFakeRobot) {

@@ -162,7 +162,7 @@ def main():
             i -= 1
         tail = cmds[i + 1:]
         burst = tail[-1][0] - tail[0][0] if len(tail) > 1 else 0.0
-        if burst < 0.099:
+        if burst < 0.100 or len(tail) < 51:
             failures.append(f"stop burst lasted {burst * 1e3:.0f} ms (< 100 ms)")
         print(f"independent peer: {len(cmds)} HighCmds at {rate:.0f} Hz, {walked} in mode 2, "
               f"stop burst {burst * 1e3:.0f} ms, time to goal {goals[-1].get('time') if goals else None} s")
