@@ -6,7 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "app/net/udp_socket.hpp"
+#include "app/backends/a1/udp_socket.hpp"
 #include "app/rerun/live_server.hpp"
 #include "app/cli/version.hpp"
 
@@ -33,7 +33,7 @@ void guarded(CliContext* ctx, const std::function<int()>& body) {
   } catch (const rerun::ListenError& e) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitPortInUse;
-  } catch (const net::UdpError& e) {
+  } catch (const a1::UdpError& e) {
     spdlog::error("{}", e.what());
     ctx->exit_code = kExitPortInUse;
   } catch (const rerun::SinkError& e) {

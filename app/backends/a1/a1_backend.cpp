@@ -49,8 +49,8 @@ A1Backend::A1Backend(const Scenario& scenario, const A1LinkParams& params, const
     : params_(params),
       options_(options),
       start_(scenario.robot.start),
-      robot_(net::parse_endpoint(options.address, "--a1-address")),
-      socket_(std::make_unique<net::UdpSocket>("0.0.0.0", options.local_port)),
+      robot_(parse_endpoint(options.address, "--a1-address")),
+      socket_(std::make_unique<UdpSocket>("0.0.0.0", options.local_port)),
       t0_(Clock::now()),
       supervisor_(params, 0.0) {
   if (!(params.rate_hz > 0)) throw std::invalid_argument(fmt::format("a1.rate_hz {}: must be positive", params.rate_hz));

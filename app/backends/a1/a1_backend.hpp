@@ -28,7 +28,7 @@
 #include "app/backends/a1/a1_link_supervisor.hpp"
 #include "app/backends/a1/a1_protocol.hpp"
 #include "app/backends/backend.hpp"
-#include "app/net/udp_socket.hpp"
+#include "app/backends/a1/udp_socket.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ptnav::app::a1 {
@@ -69,7 +69,7 @@ bool request_realtime_priority();
 class A1Backend final : public RobotBackend {
  public:
   // Binds the socket and starts the I/O thread, then waits (up to connect_timeout_s) for the
-  // first valid HighState to align the odometry. Throws net::UdpError if the port is taken,
+  // first valid HighState to align the odometry. Throws UdpError if the port is taken,
   // std::invalid_argument for a bad address. No HighState in time is a fault in state(), not a throw.
   A1Backend(const Scenario& scenario, const A1LinkParams& params, const A1BackendOptions& options);
   ~A1Backend() override;
@@ -99,8 +99,8 @@ class A1Backend final : public RobotBackend {
   A1LinkParams params_;
   A1BackendOptions options_;
   Eigen::Vector3d start_;  // x, y, yaw in W
-  net::UdpEndpoint robot_;
-  std::unique_ptr<net::UdpSocket> socket_;
+  UdpEndpoint robot_;
+  std::unique_ptr<UdpSocket> socket_;
   std::chrono::steady_clock::time_point t0_;
 
   mutable std::mutex mutex_;           // guards everything below until state_

@@ -13,7 +13,7 @@
 
 #include "app/backends/a1/a1_backend.hpp"
 #include "app/backends/sim/sim_backend.hpp"
-#include "app/net/udp_socket.hpp"
+#include "app/backends/a1/udp_socket.hpp"
 
 namespace ptnav::app::a1 {
 
@@ -80,7 +80,7 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
   for (const auto& [name, f] : {std::pair{"--drop", o.drop}, std::pair{"--corrupt-crc", o.corrupt_crc},
                                 std::pair{"--short", o.short_datagrams}, std::pair{"--reorder", o.reorder}})
     if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument(fmt::format("{} {}: must be a fraction in [0, 1]", name, f));
-  net::UdpSocket sock(o.bind_address, o.port);
+  UdpSocket sock(o.bind_address, o.port);
   std::ofstream log;
   if (!o.log_file.empty()) {
     log.open(o.log_file);
@@ -96,7 +96,7 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   FakeA1Summary sum;
   Odometry odo{sim->state().p_WB, sim->state().yaw()};
-  std::optional<net::UdpEndpoint> client;
+  std::optional<UdpEndpoint> client;
   HighCmd cmd;  // the newest valid command (all zero: idle stand)
   std::vector<std::uint8_t> buf(2048);
   struct Pending {

@@ -50,7 +50,7 @@ struct FakeA1Summary {
 };
 
 // Runs the fake until `stop()` returns true or the duration ends. `scenario_file` locates meshes
-// ("" for a built-in scenario). Throws net::UdpError when the port is taken.
+// ("" for a built-in scenario). Throws UdpError when the port is taken.
 FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_file, const AppConfig& config,
                           const FakeA1Options& options, const std::function<bool()>& stop);
 

@@ -10,7 +10,7 @@
 
 #include <netinet/in.h>
 
-namespace ptnav::app::net {
+namespace ptnav::app::a1 {
 
 // An IPv4 address and port.
 struct UdpEndpoint {
@@ -55,4 +55,4 @@ class UdpSocket final {
   int fd_{-1};
 };
 
-}  // namespace ptnav::app::net
+}  // namespace ptnav::app::a1

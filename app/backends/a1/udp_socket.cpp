@@ -1,4 +1,4 @@
-#include "app/net/udp_socket.hpp"
+#include "app/backends/a1/udp_socket.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -12,7 +12,7 @@
 
 #include <fmt/format.h>
 
-namespace ptnav::app::net {
+namespace ptnav::app::a1 {
 
 std::string UdpEndpoint::text() const {
   char buf[INET_ADDRSTRLEN] = {0};
@@ -96,4 +96,4 @@ int UdpSocket::local_port() const {
   return ntohs(a.sin_port);
 }
 
-}  // namespace ptnav::app::net
+}  // namespace ptnav::app::a1
