@@ -239,3 +239,11 @@ if(PTNAV_SANITIZE OR PTNAV_TSAN)
   # release suite runs all five), and every fault path.
   set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
 endif()
+# The live A1 backend (issue 12): codec, link supervisor, backend against the fake robot over UDP.
+add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
+add_ptnav_test(a1_link_supervisor_test app/backends/a1/a1_link_supervisor_test.cpp)
+add_ptnav_test(a1_backend_test app/backends/a1/a1_backend_test.cpp LABEL integration TIMEOUT 300)
+set_tests_properties(a1_backend_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_test(NAME a1_independent_peer_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
+         $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml)
+set_tests_properties(a1_independent_peer_test PROPERTIES LABELS integration TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@ target_sources(ptnav_app_cli PRIVATE
   commands/run_command.cpp
   commands/render_command.cpp
   commands/experiments_command.cpp
+  commands/fake_a1_command.cpp
 )
 target_link_libraries(ptnav_app_cli PUBLIC ptnav_app_render ptnav_app_viz ptnav_app_nav ptnav_app_backends ptnav_app_rerun
   ptnav_app_config ptnav_physics ptnav_core CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json

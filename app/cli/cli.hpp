@@ -54,6 +54,7 @@ void add_experiments_command(CLI::App* app, CliContext* ctx);
 std::string plural(std::size_t n, const std::string& noun);
 // True when an output option's argument means standard output ("-"), for every output option.
 inline bool is_stdout(const std::string& path) { return path == "-"; }
+void add_fake_a1_command(CLI::App* app, CliContext* ctx);
 
 // Runs the CLI; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -24,6 +24,7 @@ enum class MapSource {
 enum class BackendKind {
   kSim,        // the Bullet-simulated A1 (app/backends/sim/)
   kKinematic,  // the ideal kinematic robot (app/backends/kinematic/)
+  kA1,         // a live Unitree A1 over the high-level UDP protocol (app/backends/a1/)
 };
 
 // One spelling of an enumerator.
@@ -42,8 +43,8 @@ template <> struct EnumTable<MapSource> {
   static constexpr std::array<EnumName<MapSource>, 2> names{{{"exact", MapSource::kExact}, {"sensed", MapSource::kSensed}}};
 };
 template <> struct EnumTable<BackendKind> {
-  static constexpr std::array<EnumName<BackendKind>, 2> names{
-      {{"sim", BackendKind::kSim}, {"kinematic", BackendKind::kKinematic}}};
+  static constexpr std::array<EnumName<BackendKind>, 3> names{
+      {{"sim", BackendKind::kSim}, {"kinematic", BackendKind::kKinematic}, {"a1", BackendKind::kA1}}};
 };
 
 // The enumerator spelled `text` (exact, case-sensitive), or nullopt.
