@@ -46,11 +46,14 @@ target_sources(ptnav_app PRIVATE
   viz/terrain_layer.cpp
   config/scenario_meshes.cpp
   cli/commands/run_command.cpp
+  cli/commands/edit_command.cpp
 )
 target_link_libraries(ptnav_app PUBLIC ptnav_physics ptnav_core yaml-cpp spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
   PRIVATE ptnav_rrd_proto PkgConfig::LZ4 civetweb::civetweb)
 ptnav_warnings(ptnav_app)
+add_subdirectory(net)
+add_subdirectory(editor)
 target_compile_definitions(ptnav_app PUBLIC PTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PTNAV_VERSION="${PROJECT_VERSION}")
 

@@ -150,3 +150,15 @@ set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/nav/nav_session_test.cpp LABEL integration TIMEOUT 1800)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+
+# The scenario editor (issue 11): the live document, the control protocol and channel.
+add_ptnav_test(scenario_document_test app/editor/scenario_document_test.cpp)
+add_ptnav_test(control_protocol_test app/net/control_protocol_test.cpp)
+add_ptnav_test(control_channel_test app/net/control_channel_test.cpp LIBS ptnav_app civetweb::civetweb)
+# The editor page in the real viewer: box tool, click on the ground, the box in /api/scenario and
+# drawn at the spot; Ctrl+Z / Ctrl+Shift+Z. About 40-60 s on the 2-core machine (serial: SwiftShader).
+add_test(NAME editor_browser
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/editor_test.cjs --ptnav $<TARGET_FILE:ptnav>
+                 --out ${PROJECT_BINARY_DIR}/browser-test-output)
+set_tests_properties(editor_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 
 #include "app/rerun/live_server.hpp"
 #include "app/cli/version.hpp"
+#include "app/cli/commands/edit_command.hpp"
 
 namespace ptnav::app {
 
@@ -69,6 +70,7 @@ int run_cli(int argc, char** argv) {
   add_view_command(&app, &ctx);
   add_rrd_demo_command(&app, &ctx);
   add_run_command(&app, &ctx);
+  add_edit_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

@@ -1,4 +1,5 @@
 #include "app/config/scenario_io.hpp"
+#include "app/config/scenario_items.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -181,6 +182,19 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     throw LoadError(file, line_of_field(root, field), field, problem.substr(problem.find(':') + 2));
   }
   return s;
+}
+
+Goal parse_goal_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_goal(node, file, where);
+}
+Obstacle parse_obstacle_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_obstacle(node, file, where);
+}
+TerrainFeature parse_terrain_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_terrain(node, file, where);
+}
+Disturbance parse_disturbance_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_disturbance(node, file, where);
 }
 
 Scenario load_scenario(const std::string& path) {

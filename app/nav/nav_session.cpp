@@ -1,5 +1,6 @@
 #include "app/nav/nav_session.hpp"
 
+#include <chrono>
 #include <memory>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 // The parts land in main one by one; what has not landed yet is reported as unavailable.
 #include "app/backends/sim/sim_backend.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
+#include "app/rerun/entities.hpp"
 
 namespace ptnav::app {
 
@@ -61,7 +63,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   PlannerSetup ps;
   ps.sensed = req.map == "sensed";
   ps.fault_after_s = req.planner_fault_after_s;
-  ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty();
+  ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty() || req.extra_sink;
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
   std::unique_ptr<LocalController> controller = make_local_controller(req.controller, config.reactive);
   const std::string planner_name = planner->name();
@@ -69,15 +71,28 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   // viewer: the recording session (file / stdout / live page) and what the run shows in it
   RunOutput out;
   rerun::SinkOptions so = req.sinks;
-  if (!req.headless && so.rrd_path.empty()) so.serve = true;  // the default: watch it live
-  std::unique_ptr<rerun::RecordingSession> session =
-      rerun::RecordingSession::open(so, fmt::format("run {} (seed {})", scenario.name, req.seed));
+  if (!req.headless && so.rrd_path.empty() && !req.extra_sink) so.serve = true;  // the default: watch it live
+  const std::string rec_name = fmt::format("run {} (seed {})", scenario.name, req.seed);
+  std::unique_ptr<rerun::RecordingSession> session = rerun::RecordingSession::open(so, rec_name);
+  // The editor's page: the run as its own recording on the page's stream.
+  std::unique_ptr<rerun::RecordingStream> extra_rec;
+  if (!session && req.extra_sink) {
+    extra_rec = std::make_unique<rerun::RecordingStream>(std::string(rerun::kApplicationId),
+                                                         fmt::format("{}-{:x}", rec_name, std::chrono::system_clock::now().time_since_epoch().count()));
+    extra_rec->add_sink(req.extra_sink());
+    extra_rec->send_default_blueprint();
+    rerun::RecordingInfo info;
+    info.name = "ptnav " + rec_name;
+    extra_rec->log_static(rerun::entities::kProperties, info);
+    extra_rec->log_static(rerun::entities::kWorld, rerun::ViewCoordinates::right_hand_z_up());
+  }
+  rerun::RecordingStream* rec = session ? &session->rec() : extra_rec.get();
   std::unique_ptr<RerunNavViewer> viewer;
-  if (session) {
-    if (session->server()) out.viewer_url = session->server()->url();
-    viewer = std::make_unique<RerunNavViewer>(&session->rec(), link_pose_source(backend.get()));
+  if (rec != nullptr) {
+    if (session && session->server()) out.viewer_url = session->server()->url();
+    viewer = std::make_unique<RerunNavViewer>(rec, link_pose_source(backend.get()));
     if (const auto* sim = dynamic_cast<const SimBackend*>(backend.get())) {
-      log_robot_visuals(&session->rec(), sim->simulation().model());
+      log_robot_visuals(rec, sim->simulation().model());
       viewer->set_articulated(true);
     }
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
@@ -97,7 +112,8 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   out.report = run_report_json(info, out.result, out.exit_code);
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
-  if (session) session->finish();  // the file appears; a live page lingers
+  if (session) session->finish();
+  if (extra_rec) extra_rec->close();  // the file appears; a live page lingers
   return out;
 }
 

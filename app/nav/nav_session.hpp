@@ -27,6 +27,9 @@ struct RunRequest {
   rerun::SinkOptions sinks;           // --rrd FILE|-, --serve [PORT], --realtime, --serve-linger
   std::string report;                 // --report FILE ("" = none)
   double timeout_s{300.0};            // --timeout (sim time) [s]
+  // The editor: one more sink for the run's recording (its page's stream); the scenario is run
+  // from this file instead of `scenario` when set (its folder resolves relative mesh paths).
+  std::function<std::unique_ptr<rerun::RrdSink>()> extra_sink;
   // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
   double planner_fault_after_s{-1.0}; // from this sim time on every planning cycle fails (< 0: never)
 };

@@ -1,4 +1,5 @@
 #include "app/rerun/blueprint.hpp"
+#include "app/rerun/editor_blueprint.hpp"
 
 #include <fmt/format.h>
 
@@ -101,6 +102,25 @@ std::vector<ChunkBuilder> default_blueprint_chunks(const std::string& seed, Tuid
        {"+ $origin/**", "+ /" + std::string(entities::kPlotSpeed)});
   view(vlog, "TextLog", "Log", entities::kLog);
   view(vdoc, "TextDocument", "About", entities::kAbout);
+  return out;
+}
+
+std::vector<ChunkBuilder> editor_blueprint_chunks(const std::string& seed, TuidGenerator* ids) {
+  const auto root = blueprint_uuid(seed, "editor-root");
+  const auto v3d = blueprint_uuid(seed, "editor-view-3d");
+  const std::array<std::uint8_t, 16> root_arr = root;
+  const bool no = false;
+  const std::uint8_t kind = kHorizontal;
+  const std::string view = "/view/" + uuid_string(v3d);
+  std::vector<ChunkBuilder> out;
+  out.push_back(bp_chunk(ids, "/viewport", {make_uuid(kRootContainer, std::span(&root_arr, 1)),
+                                            make_bool(kAutoLayout, std::span(&no, 1)),
+                                            make_bool(kAutoViews, std::span(&no, 1))}));
+  out.push_back(bp_chunk(ids, "/container/" + uuid_string(root),
+                         {make_uint8(kContainerKind, std::span(&kind, 1)), make_utf8(kContents, one(view))}));
+  out.push_back(bp_chunk(ids, view, {make_utf8(kViewClass, one("3D")), make_utf8(kViewName, one("World")),
+                                     make_utf8(kViewOrigin, one("/" + std::string(entities::kWorld)))}));
+  out.push_back(bp_chunk(ids, view + "/ViewContents", {make_utf8(kViewQuery, one("+ $origin/**"))}));
   return out;
 }
 

@@ -277,10 +277,13 @@ LiveServer::LiveServer(LiveServerOptions options) : options_(std::move(options))
   mg_set_request_handler(ctx_, "/node_modules/@rerun-io/web-viewer/re_viewer", re_viewer_js_handler, &options_.web_root);
 }
 
-LiveServer::~LiveServer() {
+LiveServer::~LiveServer() { stop(); }
+
+void LiveServer::stop() {
   hub_->stopping.store(true);
   hub_->finish();
   if (ctx_ != nullptr) mg_stop(ctx_);
+  ctx_ = nullptr;
 }
 
 std::string LiveServer::url() const { return "http://" + options_.bind_address + ":" + std::to_string(port_) + "/"; }

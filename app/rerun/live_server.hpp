@@ -66,6 +66,10 @@ class LiveServer final {
   // A sink whose messages are streamed at /recording.rrd to every connected page (live mode).
   std::unique_ptr<RrdSink> make_sink();
   LiveServerStats stats() const;
+  // Ends every stream and stops serving (idempotent; the destructor calls it).
+  void stop();
+  // The civetweb server (nullptr once stopped), for app/net to add its own handlers (/api/...) beside the stream.
+  ::mg_context* civetweb_context() const { return ctx_; }
 
   struct Hub;  // shared state of the stream (defined in the .cpp)
  private:

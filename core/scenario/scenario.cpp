@@ -1,4 +1,5 @@
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -108,14 +109,24 @@ std::string validate(const Scenario& s) {
     if (const auto* b = std::get_if<BoxObstacle>(&s.obstacles[i])) {
       if (!finite(b->center) || !std::isfinite(b->yaw)) return fail(f + ".box", "must be finite");
       if (!finite(b->size) || !(b->size.array() > 0.0).all()) return fail(f + ".box.size", "must be positive");
+      if (!inside(b->center.head<2>())) return fail(f + ".box.center", "outside the bounds");
     } else if (const auto* c = std::get_if<CylinderObstacle>(&s.obstacles[i])) {
       if (!finite(c->center)) return fail(f + ".cylinder.center", "must be finite");
       if (!(c->radius > 0.0) || !std::isfinite(c->radius)) return fail(f + ".cylinder.radius", "must be positive");
       if (!(c->height > 0.0) || !std::isfinite(c->height)) return fail(f + ".cylinder.height", "must be positive");
+      if (!inside(c->center)) return fail(f + ".cylinder.center", "outside the bounds");
     } else if (const auto* m = std::get_if<MeshObstacle>(&s.obstacles[i])) {
       if (m->file.empty()) return fail(f + ".mesh.file", "must not be empty");
       if (!finite(m->position) || !std::isfinite(m->yaw)) return fail(f + ".mesh", "must be finite");
       if (!(m->scale > 0.0) || !std::isfinite(m->scale)) return fail(f + ".mesh.scale", "must be positive");
+      if (!inside(m->position.head<2>())) return fail(f + ".mesh.position", "outside the bounds");
+    }
+  }
+  for (std::size_t g = 0; g < s.goals.size(); ++g) {
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      if (footprint_contains(s.obstacles[i], s.goals[g].position, 0.0)) {
+        return fail("goals[" + std::to_string(g) + "]", "inside obstacles[" + std::to_string(i) + "]");
+      }
     }
   }
   for (std::size_t i = 0; i < s.terrain.size(); ++i) {
@@ -124,14 +135,17 @@ std::string validate(const Scenario& s) {
       if (!finite(r->start) || !finite(r->end) || (r->end - r->start).norm() <= 0.0) return fail(f + ".ramp", "start and end must be finite and distinct");
       if (!(r->width > 0.0) || !std::isfinite(r->width)) return fail(f + ".ramp.width", "must be positive");
       if (!std::isfinite(r->height) || r->height < 0.0) return fail(f + ".ramp.height", "must be finite and >= 0");
+      if (!inside(r->start) || !inside(r->end)) return fail(f + ".ramp", "outside the bounds");
     } else if (const auto* p = std::get_if<Plank>(&s.terrain[i])) {
       if (!finite(p->start) || !finite(p->end) || (p->end - p->start).norm() <= 0.0) return fail(f + ".plank", "start and end must be finite and distinct");
       if (!(p->width > 0.0) || !std::isfinite(p->width)) return fail(f + ".plank.width", "must be positive");
       if (!(p->height > 0.0) || !std::isfinite(p->height)) return fail(f + ".plank.height", "must be positive");
+      if (!inside(p->start) || !inside(p->end)) return fail(f + ".plank", "outside the bounds");
     } else if (const auto* g = std::get_if<Rough>(&s.terrain[i])) {
       if (!finite(g->min) || !finite(g->max) || !(g->max.array() > g->min.array()).all()) return fail(f + ".rough", "max must exceed min");
       if (!std::isfinite(g->amplitude) || g->amplitude < 0.0) return fail(f + ".rough.amplitude", "must be finite and >= 0");
       if (!(g->wavelength > 0.0) || !std::isfinite(g->wavelength)) return fail(f + ".rough.wavelength", "must be positive");
+      if (!inside(g->min) || !inside(g->max)) return fail(f + ".rough", "outside the bounds");
     }
   }
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
@@ -146,6 +160,20 @@ std::string validate(const Scenario& s) {
     }
   }
   return {};
+}
+
+bool footprint_contains(const Obstacle& obstacle, const Eigen::Vector2d& p, double margin) {
+  if (const auto* b = std::get_if<BoxObstacle>(&obstacle)) {
+    if (b->center.z() - 0.5 * b->size.z() > kGoalClearHeight) return false;  // overhead
+    const Eigen::Vector2d d = p - b->center.head<2>();
+    const double c = std::cos(b->yaw), s = std::sin(b->yaw);
+    const double lx = c * d.x() + s * d.y();
+    const double ly = -s * d.x() + c * d.y();
+    return std::abs(lx) <= 0.5 * b->size.x() + margin && std::abs(ly) <= 0.5 * b->size.y() + margin;
+  }
+  if (const auto* c = std::get_if<CylinderObstacle>(&obstacle)) return (p - c->center).norm() <= c->radius + margin;
+  const auto& m = std::get<MeshObstacle>(obstacle);
+  return (p - m.position.head<2>()).norm() <= margin;
 }
 
 }  // namespace ptnav

@@ -131,6 +131,9 @@ double rough_height(const Rough& rough, double x, double y);
 // Checks the invariants a loader cannot express by type (positive sizes, finite numbers, goals
 // inside the bounds, end > start for drags …). Returns an empty string when valid, else the
 // first problem as "field: reason" (e.g. "obstacles[2].box.size: must be positive").
+// Also: obstacles and terrain items must lie inside the bounds (their reference point: a box's
+// or cylinder's centre, a mesh's origin, a ramp's or plank's ends, a rough patch's corners), and
+// no goal may lie inside the footprint of an obstacle that reaches below kGoalClearHeight.
 std::string validate(const Scenario& scenario);
 
 }  // namespace ptnav

@@ -100,4 +100,56 @@ async function openRecording(browser, url) {
   return page.evaluate(() => window.ptnavEvents.find((e) => e.name === 'recording_open').event);
 }
 
-module.exports = { root, requireWeb, arg, log, sleep, Ptnav, launchChromium, openRecording };
+// Finds the largest blob of pixels whose colour is near `rgb` (same hue, shading allowed) in a
+// decoded PNG ({width, height, data}) and returns its most interior pixel {x, y, score, pixels},
+// or null. `region` = {x0, y0, x1, y1} limits the search.
+function findColour(png, target, region = null) {
+  const { width: w, height: h, data } = png;
+  const hsv = (r, g, b) => {
+    const mx = Math.max(r, g, b), mn = Math.min(r, g, b), d = mx - mn;
+    let hue = 0;
+    if (d > 0) {
+      if (mx === r) hue = ((g - b) / d) % 6; else if (mx === g) hue = (b - r) / d + 2; else hue = (r - g) / d + 4;
+      hue *= 60; if (hue < 0) hue += 360;
+    }
+    return [hue, mx === 0 ? 0 : d / mx, mx / 255];
+  };
+  const [th, ts] = hsv(...target);
+  const grey = ts < 0.15;  // a greyish target: match value and low saturation instead of hue
+  const [, , tv] = hsv(...target);
+  const r0 = region || { x0: 0, y0: 0, x1: w, y1: h };
+  const mask = new Uint8Array(w * h);
+  for (let y = r0.y0; y < r0.y1; y++) {
+    for (let x = r0.x0; x < r0.x1; x++) {
+      const i = 4 * (y * w + x);
+      const [hh, ss, vv] = hsv(data[i], data[i + 1], data[i + 2]);
+      if (grey) {
+        if (ss < 0.2 && Math.abs(vv - tv) < 0.12) mask[y * w + x] = 1;
+      } else {
+        const dh = Math.min(Math.abs(hh - th), 360 - Math.abs(hh - th));
+        if (dh < 7 && ss > ts * 0.6 && vv > 0.2) mask[y * w + x] = 1;
+      }
+    }
+  }
+  let best = null, bestScore = 0, count = 0;
+  for (let y = r0.y0; y < r0.y1; y += 2) {
+    for (let x = r0.x0; x < r0.x1; x += 2) {
+      if (!mask[y * w + x]) continue;
+      count++;
+      let s = 40;
+      for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+        let k = 0;
+        while (k < 40) {
+          const xx = x + dx * (k + 1), yy = y + dy * (k + 1);
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h || !mask[yy * w + xx]) break;
+          k++;
+        }
+        s = Math.min(s, k);
+      }
+      if (s > bestScore) { bestScore = s; best = { x, y, score: s }; }
+    }
+  }
+  return best ? { ...best, pixels: count * 4 } : null;
+}
+
+module.exports = { root, requireWeb, arg, log, sleep, Ptnav, launchChromium, openRecording, findColour };

@@ -1,0 +1,214 @@
+#include "app/net/control_channel.hpp"
+
+#include <cstring>
+#include <string>
+
+#include <civetweb.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/rerun/live_server.hpp"
+
+namespace ptnav::app::net {
+
+struct ControlChannel::Impl {
+  ControlHandlers handlers;
+  int port{0};
+  std::mutex handler_m;               // one message at a time
+  mutable std::mutex pages_m;         // the page set and every WebSocket write
+  std::set<mg_connection*> pages;
+  bool closed{false};
+
+  // The request comes from this machine and, if a browser says so, from our own page.
+  bool allowed(const mg_connection* conn, std::string* why) const {
+    const mg_request_info* info = mg_get_request_info(conn);
+    const std::string remote = info != nullptr ? info->remote_addr : "";
+    if (remote != "127.0.0.1" && remote != "::1") {
+      *why = "only local clients may use the control channel";
+      return false;
+    }
+    const char* origin = mg_get_header(conn, "Origin");
+    if (origin != nullptr && std::strcmp(origin, "null") != 0) {
+      const std::string o(origin);
+      if (o != fmt::format("http://127.0.0.1:{}", port) && o != fmt::format("http://localhost:{}", port)) {
+        *why = fmt::format("Origin '{}' is not this server's page", o);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Handles one message text; the answer carries v, type and req.
+  std::pair<int, nlohmann::json> handle(std::string_view text) {
+    const ParseResult parsed = parse_edit_message(text);
+    ControlReply reply;
+    if (parsed.status != ParseStatus::kOk) {
+      reply.http_status = parsed.status == ParseStatus::kTooLarge ? 413 : 400;
+      reply.answer = {{"ok", false}, {"error", parsed.error}};
+      std::lock_guard lock(handler_m);
+      reply.answer["revision"] = handlers.snapshot().value("revision", 0);
+    } else {
+      std::lock_guard lock(handler_m);
+      reply = handlers.on_message(parsed.message);
+    }
+    reply.answer["v"] = kProtocolVersion;
+    reply.answer["type"] = "answer";
+    if (parsed.req) reply.answer["req"] = *parsed.req;
+    if (reply.event) broadcast(*reply.event);
+    return {reply.http_status, reply.answer};
+  }
+
+  void send(mg_connection* conn, const std::string& text) {
+    mg_lock_connection(conn);
+    mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size());
+    mg_unlock_connection(conn);
+  }
+
+  void broadcast(nlohmann::json event) {
+    if (!event.contains("v")) event["v"] = kProtocolVersion;
+    if (!event.contains("type")) event["type"] = "event";
+    const std::string text = event.dump();
+    std::lock_guard lock(pages_m);
+    for (mg_connection* c : pages) send(c, text);
+  }
+};
+
+namespace {
+
+using Impl = ControlChannel::Impl;
+
+void reply_json(mg_connection* conn, int status, const nlohmann::json& body) {
+  const std::string text = body.dump();
+  const char* reason = status == 200 ? "OK" : status == 400 ? "Bad Request" : status == 403 ? "Forbidden"
+                       : status == 404 ? "Not Found" : status == 405 ? "Method Not Allowed" : status == 409 ? "Conflict"
+                       : status == 413 ? "Payload Too Large" : status == 415 ? "Unsupported Media Type" : "Error";
+  mg_printf(conn,
+            "HTTP/1.1 %d %s\r\nContent-Type: application/json\r\nCache-Control: no-store\r\nContent-Length: %zu\r\n"
+            "Connection: close\r\n\r\n",
+            status, reason, text.size());
+  mg_write(conn, text.data(), text.size());
+}
+
+nlohmann::json error_body(const std::string& error) {
+  return {{"v", kProtocolVersion}, {"type", "answer"}, {"ok", false}, {"error", error}};
+}
+
+int scenario_handler(mg_connection* conn, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  const mg_request_info* info = mg_get_request_info(conn);
+  if (std::strcmp(info->local_uri, "/api/scenario") != 0) return 0;  // civetweb matches by prefix
+  std::string why;
+  if (!impl->allowed(conn, &why)) return reply_json(conn, 403, error_body(why)), 403;
+  if (std::strcmp(info->request_method, "GET") != 0) {
+    return reply_json(conn, 405, error_body("method: use GET /api/scenario")), 405;
+  }
+  nlohmann::json body;
+  {
+    std::lock_guard lock(impl->handler_m);
+    body = impl->handlers.snapshot();
+  }
+  body["v"] = kProtocolVersion;
+  body["type"] = "scenario";
+  reply_json(conn, 200, body);
+  return 200;
+}
+
+int edit_handler(mg_connection* conn, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  const mg_request_info* info = mg_get_request_info(conn);
+  if (std::strcmp(info->local_uri, "/api/edit") != 0) return 0;
+  std::string why;
+  if (!impl->allowed(conn, &why)) return reply_json(conn, 403, error_body(why)), 403;
+  if (std::strcmp(info->request_method, "POST") != 0) {
+    return reply_json(conn, 405, error_body("method: use POST /api/edit with a JSON body")), 405;
+  }
+  // A JSON content type keeps other sites' pages out: browsers must ask first (CORS), and we never agree.
+  const char* type = mg_get_header(conn, "Content-Type");
+  if (type == nullptr || std::strncmp(type, "application/json", 16) != 0) {
+    return reply_json(conn, 415, error_body("Content-Type: must be application/json")), 415;
+  }
+  if (info->content_length > static_cast<long long>(kMaxMessageBytes)) {
+    return reply_json(conn, 413, error_body(fmt::format("body: {} bytes, more than the limit of {} bytes",
+                                                        info->content_length, kMaxMessageBytes))), 413;
+  }
+  std::string body;
+  char buf[16384];
+  while (body.size() <= kMaxMessageBytes) {
+    const int n = mg_read(conn, buf, sizeof(buf));
+    if (n <= 0) break;
+    body.append(buf, static_cast<std::size_t>(n));
+  }
+  if (body.size() > kMaxMessageBytes) {
+    return reply_json(conn, 413, error_body(fmt::format("body: more than the limit of {} bytes", kMaxMessageBytes))), 413;
+  }
+  const auto [status, answer] = impl->handle(body);
+  reply_json(conn, status, answer);
+  return status;
+}
+
+int ws_connect(const mg_connection* conn, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  std::string why;
+  if (!impl->allowed(conn, &why)) {
+    spdlog::warn("control channel: WebSocket refused: {}", why);
+    return 1;  // non-zero: civetweb closes the connection
+  }
+  return 0;
+}
+
+void ws_ready(mg_connection* conn, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  nlohmann::json hello;
+  {
+    std::lock_guard lock(impl->handler_m);
+    hello = impl->handlers.snapshot();
+  }
+  hello["v"] = kProtocolVersion;
+  hello["type"] = "hello";
+  std::lock_guard lock(impl->pages_m);
+  impl->pages.insert(conn);
+  impl->send(conn, hello.dump());
+}
+
+int ws_data(mg_connection* conn, int flags, char* data, size_t len, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  const int opcode = flags & 0x0f;
+  if (opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
+  if (opcode != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // pings are answered by civetweb; binary ignored
+  const auto [status, answer] = impl->handle(std::string_view(data, len));
+  (void)status;
+  std::lock_guard lock(impl->pages_m);
+  impl->send(conn, answer.dump());
+  return 1;
+}
+
+void ws_close(const mg_connection* conn, void* cbdata) {
+  auto* impl = static_cast<Impl*>(cbdata);
+  std::lock_guard lock(impl->pages_m);
+  impl->pages.erase(const_cast<mg_connection*>(conn));
+}
+
+}  // namespace
+
+ControlChannel::ControlChannel(rerun::LiveServer* server, ControlHandlers handlers) : impl_(std::make_shared<Impl>()) {
+  impl_->handlers = std::move(handlers);
+  impl_->port = server->port();
+  mg_context* ctx = server->civetweb_context();
+  mg_set_request_handler(ctx, "/api/scenario", scenario_handler, impl_.get());
+  mg_set_request_handler(ctx, "/api/edit", edit_handler, impl_.get());
+  mg_set_websocket_handler(ctx, "/api/ws", ws_connect, ws_ready, ws_data, ws_close, impl_.get());
+  server_ = server;
+}
+
+// civetweb calls into impl_ from its threads until it stops: stopping it first is the only way
+// to be sure no callback is still running.
+ControlChannel::~ControlChannel() { server_->stop(); }
+
+void ControlChannel::broadcast(nlohmann::json event) { impl_->broadcast(std::move(event)); }
+
+int ControlChannel::pages() const {
+  std::lock_guard lock(impl_->pages_m);
+  return static_cast<int>(impl_->pages.size());
+}
+
+}  // namespace ptnav::app::net

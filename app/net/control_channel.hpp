@@ -1,0 +1,60 @@
+#pragma once
+// The control channel (protocol in app/net/PROTOCOL.md), served by the same civetweb server as
+// the viewer page and its live stream:
+//   GET  /api/scenario  the current state (handler's snapshot)
+//   POST /api/edit      one message in, its answer out (Content-Type: application/json)
+//   WS   /api/ws        messages in, answers out, and every change pushed to every page
+// Requests from other hosts or from pages of another origin are refused (403); bodies above
+// kMaxMessageBytes get 413. The handler is called from civetweb's threads, one call at a time.
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "app/net/control_protocol.hpp"
+
+struct mg_connection;
+
+namespace ptnav::app::rerun {
+class LiveServer;
+}
+
+namespace ptnav::app::net {
+
+// What the application answers to one message.
+struct ControlReply {
+  int http_status{200};                 // for POST /api/edit
+  nlohmann::json answer;                // {"ok": …, …}; "v", "type" and "req" are added by the channel
+  std::optional<nlohmann::json> event;  // pushed to every page when set (e.g. the new scenario)
+};
+
+// The application side of the channel.
+struct ControlHandlers {
+  std::function<ControlReply(const EditMessage&)> on_message;  // a parsed message
+  std::function<nlohmann::json()> snapshot;                    // GET /api/scenario and the hello of a new page
+};
+
+class ControlChannel final {
+ public:
+  // Adds the /api handlers to `server`, which must outlive the channel. The destructor stops the
+  // server (no civetweb callback may outlive the channel).
+  ControlChannel(rerun::LiveServer* server, ControlHandlers handlers);
+  ~ControlChannel();
+  ControlChannel(const ControlChannel&) = delete;
+  ControlChannel& operator=(const ControlChannel&) = delete;
+
+  // Sends `event` (gets "v" and "type" if missing) to every connected WebSocket page.
+  void broadcast(nlohmann::json event);
+  // WebSocket pages connected now.
+  int pages() const;
+
+  struct Impl;  // civetweb callbacks' state (in the .cpp)
+ private:
+  std::shared_ptr<Impl> impl_;
+  rerun::LiveServer* server_{nullptr};
+};
+
+}  // namespace ptnav::app::net

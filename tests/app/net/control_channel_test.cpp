@@ -1,0 +1,234 @@
+// The control channel over real HTTP and WebSocket on 127.0.0.1: the answers, the status codes,
+// the limits, the origin rule, and every page getting every change.
+#include "app/net/control_channel.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <thread>
+
+#include <civetweb.h>
+#include <gtest/gtest.h>
+
+#include "app/editor/edit_session.hpp"
+#include "app/rerun/live_server.hpp"
+
+namespace ptnav::app::net {
+namespace {
+
+struct Response {
+  int status{0};
+  std::string body;
+  nlohmann::json json() const { return nlohmann::json::parse(body); }
+};
+
+// One HTTP/1.1 request on a fresh socket; reads until the server closes.
+Response http(int port, const std::string& method, const std::string& path, const std::string& body = "",
+              const std::string& extra_headers = "Content-Type: application/json\r\n") {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0) {
+    ::close(fd);
+    return {};
+  }
+  const std::string req = method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n" +
+                          extra_headers + "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  std::size_t sent = 0;
+  while (sent < req.size()) {
+    const ssize_t n = ::send(fd, req.data() + sent, req.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;
+    sent += static_cast<std::size_t>(n);
+  }
+  std::string raw;
+  char buf[65536];
+  timeval tv{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+  for (;;) {
+    const ssize_t n = ::recv(fd, buf, sizeof(buf), 0);
+    if (n <= 0) break;
+    raw.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  Response r;
+  if (raw.size() > 12) r.status = std::stoi(raw.substr(9, 3));
+  const std::size_t at = raw.find("\r\n\r\n");
+  if (at != std::string::npos) r.body = raw.substr(at + 4);
+  return r;
+}
+
+// A WebSocket page: collects what the server sends.
+struct WsPage {
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<nlohmann::json> got;
+  mg_connection* conn{nullptr};
+
+  static int on_data(mg_connection*, int flags, char* data, size_t len, void* self) {
+    auto* p = static_cast<WsPage*>(self);
+    if ((flags & 0x0f) == MG_WEBSOCKET_OPCODE_TEXT) {
+      std::lock_guard lock(p->m);
+      p->got.push_back(nlohmann::json::parse(std::string(data, len)));
+      p->cv.notify_all();
+    }
+    return 1;
+  }
+  static void on_close(const mg_connection*, void*) {}
+
+  bool open(int port, const char* origin = nullptr) {
+    char err[256] = {};
+    conn = mg_connect_websocket_client("127.0.0.1", port, 0, err, sizeof(err), "/api/ws", origin, on_data, on_close, this);
+    return conn != nullptr;
+  }
+  void send(const std::string& text) { mg_websocket_client_write(conn, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size()); }
+  // The next message whose "type" is `type`.
+  std::optional<nlohmann::json> next(const std::string& type, double seconds = 5.0) {
+    std::unique_lock lock(m);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+      for (auto it = got.begin(); it != got.end(); ++it) {
+        if ((*it)["type"] == type) {
+          nlohmann::json j = *it;
+          got.erase(got.begin(), it + 1);
+          return j;
+        }
+      }
+      if (cv.wait_until(lock, end) == std::cv_status::timeout) return std::nullopt;
+    }
+  }
+  ~WsPage() {
+    if (conn != nullptr) mg_close_connection(conn);
+  }
+};
+
+class ControlChannelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("ptnav_channel_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    rerun::LiveServerOptions o;
+    o.port = 0;
+    server_ = std::make_unique<rerun::LiveServer>(o);
+    session_ = std::make_unique<editor::EditSession>(editor::ScenarioDocument::empty(dir_.string()));
+    channel_ = std::make_unique<ControlChannel>(server_.get(), session_->handlers());
+    port_ = server_->port();
+  }
+  void TearDown() override {
+    channel_.reset();
+    session_.reset();
+    server_.reset();
+  }
+  Response edit(const std::string& body) { return http(port_, "POST", "/api/edit", body); }
+  std::int64_t revision() { return http(port_, "GET", "/api/scenario").json()["revision"]; }
+
+  std::filesystem::path dir_;
+  std::unique_ptr<rerun::LiveServer> server_;
+  std::unique_ptr<editor::EditSession> session_;
+  std::unique_ptr<ControlChannel> channel_;
+  int port_{0};
+};
+
+TEST_F(ControlChannelTest, CurlWalkthroughOverHttp) {
+  Response r = edit(R"({"v":1,"req":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1]}})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  nlohmann::json j = r.json();
+  EXPECT_EQ(j["ok"], true);
+  EXPECT_EQ(j["revision"], 1);
+  EXPECT_EQ(j["req"], 1);
+  EXPECT_EQ(j["v"], 1);
+  const std::string id = j["id"];
+  ASSERT_EQ(edit(R"({"v":1,"op":"move","id":")" + id + R"(","position":[3,3]})").status, 200);
+  ASSERT_EQ(edit(R"({"v":1,"op":"undo"})").status, 200);
+  ASSERT_EQ(edit(R"({"v":1,"op":"redo"})").status, 200);
+  ASSERT_EQ(edit(R"({"v":1,"op":"add","kind":"goal","value":{"position":[6,-2],"yaw":0.5}})").status, 200);
+  r = edit(R"({"v":1,"op":"save","path":"walk.yaml"})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const nlohmann::json s = http(port_, "GET", "/api/scenario").json();
+  EXPECT_EQ(s["revision"], 5);
+  EXPECT_EQ(s["dirty"], false);
+  EXPECT_EQ(s["scenario"]["obstacles"][0]["id"], id);
+  EXPECT_EQ(s["scenario"]["obstacles"][0]["box"]["center"], nlohmann::json::array({3.0, 3.0, 0.5}));
+  EXPECT_EQ(s["scenario"]["goals"][0]["yaw"], 0.5);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "walk.yaml"));
+}
+
+TEST_F(ControlChannelTest, BadRequestsGet4xxAndLeaveTheRevision) {
+  ASSERT_EQ(edit(R"({"v":1,"op":"add","kind":"goal","value":[1,1]})").status, 200);
+  struct Case {
+    std::string body;
+    int status;
+    std::string headers;
+  };
+  const std::string json = "Content-Type: application/json\r\n";
+  const std::vector<Case> cases{
+      {"{not json", 400, json},
+      {R"({"v":1,"op":"explode"})", 400, json},
+      {R"({"v":1,"op":"add","kind":"box","value":{"center":[1,1,0.5],"size":[NaN,1,1]}})", 400, json},
+      {R"({"v":1,"op":"add","kind":"box","value":{"center":[1,1,0.5],"size":[-1,1,1]}})", 400, json},
+      {R"({"v":1,"op":"add","kind":"box","value":{"center":[1,1,0.5],"size":[1,1,1]},"extra":true})", 400, json},
+      {R"({"v":1,"op":"move","id":"nope-1","position":[1,1]})", 404, json},
+      {R"({"v":1,"op":"save","path":"../../etc/x.yaml"})", 403, json},
+      {R"({"v":1,"op":"load","path":"/etc/passwd.yaml"})", 403, json},
+      {R"({"v":1,"op":"redo"})", 409, json},
+      {R"({"v":1,"op":"undo"})", 415, "Content-Type: text/plain\r\n"},
+      {R"({"v":1,"op":"undo"})", 403, json + "Origin: http://evil.example\r\n"},
+      {R"({"v":1,"op":"new","pad":")" + std::string(kMaxMessageBytes + 10, 'x') + "\"}", 413, json},
+  };
+  for (const Case& c : cases) {
+    const Response r = http(port_, "POST", "/api/edit", c.body, c.headers);
+    EXPECT_EQ(r.status, c.status) << c.body.substr(0, 80) << " -> " << r.body.substr(0, 200);
+    if (r.status != 0 && !r.body.empty()) {
+      const nlohmann::json j = r.json();
+      EXPECT_EQ(j["ok"], false);
+      EXPECT_FALSE(j["error"].get<std::string>().empty());
+    }
+    EXPECT_EQ(revision(), 1) << c.body.substr(0, 80);
+  }
+  EXPECT_EQ(http(port_, "GET", "/api/edit").status, 405);
+}
+
+TEST_F(ControlChannelTest, EveryPageGetsEveryChange) {
+  WsPage a, b;
+  ASSERT_TRUE(a.open(port_));
+  ASSERT_TRUE(b.open(port_, nullptr));
+  ASSERT_TRUE(a.next("hello"));
+  ASSERT_TRUE(b.next("hello"));
+  a.send(R"({"v":1,"req":5,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1]}})");
+  const auto answer = a.next("answer");
+  ASSERT_TRUE(answer);
+  EXPECT_EQ((*answer)["req"], 5);
+  EXPECT_EQ((*answer)["ok"], true);
+  for (WsPage* p : {&a, &b}) {
+    const auto ev = p->next("scenario");
+    ASSERT_TRUE(ev);
+    EXPECT_EQ((*ev)["revision"], 1);
+    EXPECT_EQ((*ev)["scenario"]["obstacles"].size(), 1u);
+  }
+  // an edit over HTTP reaches the WebSocket pages too; an error answers only its sender
+  ASSERT_EQ(edit(R"({"v":1,"op":"undo"})").status, 200);
+  EXPECT_EQ((*b.next("scenario"))["revision"], 2);
+  b.send(R"({"v":1,"req":6,"op":"remove","id":"x"})");
+  const auto err = b.next("answer");
+  ASSERT_TRUE(err);
+  EXPECT_EQ((*err)["ok"], false);
+  EXPECT_EQ((*err)["req"], 6);
+  EXPECT_NE((*err)["error"].get<std::string>().find("id"), std::string::npos);
+  EXPECT_EQ(channel_->pages(), 2);
+}
+
+TEST_F(ControlChannelTest, AWebSocketFromAnotherOriginIsRefused) {
+  WsPage evil;
+  EXPECT_FALSE(evil.open(port_, "http://evil.example"));
+}
+
+}  // namespace
+}  // namespace ptnav::app::net
