@@ -18,7 +18,7 @@ rr::Vec3f f3(double x, double y, double z) {
   return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
 }
 
-constexpr rr::Color kGroundColor{92, 98, 92, 255};
+constexpr rr::Color kGroundColor{110, 105, 80, 255};  // khaki: apart from every other hue we draw
 constexpr rr::Color kSelectionColor{255, 235, 59, 255};
 constexpr rr::Color kMeasureColor{0, 229, 255, 255};
 constexpr rr::Color kStartColor{52, 120, 246, 255};

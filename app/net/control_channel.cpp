@@ -1,5 +1,6 @@
 #include "app/net/control_channel.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -128,6 +129,14 @@ int edit_handler(mg_connection* conn, void* cbdata) {
     return reply_json(conn, 415, error_body("Content-Type: must be application/json")), 415;
   }
   if (info->content_length > static_cast<long long>(kMaxMessageBytes)) {
+    // Read (and drop) what the client sends, up to a bound, so that it sees the answer rather
+    // than a reset connection.
+    char sink[16384];
+    for (long long left = std::min<long long>(info->content_length, 16ll << 20); left > 0;) {
+      const int n = mg_read(conn, sink, sizeof(sink));
+      if (n <= 0) break;
+      left -= n;
+    }
     return reply_json(conn, 413, error_body(fmt::format("body: {} bytes, more than the limit of {} bytes",
                                                         info->content_length, kMaxMessageBytes))), 413;
   }

@@ -19,7 +19,7 @@ const outDir = path.resolve(arg('out', path.join(root, 'build', 'browser-test-ou
 const screenshotFile = arg('screenshot', '');
 const procs = new Ptnav(ptnav);
 const ORANGE = [214, 96, 42];   // obstacles (app/rerun/entities.hpp kObstacle)
-const GROUND = [92, 98, 92];    // the editor's ground (app/editor/scenario_viewer.cpp)
+const GROUND = [110, 105, 80];  // the editor's ground (app/editor/scenario_viewer.cpp, kGroundColor)
 
 function getJson(url) {
   return new Promise((resolve, reject) => {

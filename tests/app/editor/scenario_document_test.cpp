@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{R"({"v":1,"op":"add","kind":"box","value":{"center":[1,1,0.5],"size":[1,1,1],"colour":2}})", EditStatus::kBadRequest, "colour"},
         Rejected{R"({"v":1,"op":"add","kind":"box","value":{"center":[1,1,"a"],"size":[1,1,1]}})", EditStatus::kBadRequest, "value.box.center"},
         Rejected{R"({"v":1,"op":"add","kind":"box","value":{"center":[8,-8,0.5],"size":[1,1,1]}})", EditStatus::kBadRequest, "goals[0] (id goal-1): inside obstacles"},
-        Rejected{R"({"v":1,"op":"add","kind":"goal","value":[-6.5,-4.0]})", EditStatus::kBadRequest, "inside obstacles[6] (id box-"},
+        Rejected{R"({"v":1,"op":"add","kind":"goal","value":[-6.5,-4.0]})", EditStatus::kBadRequest, "inside obstacles[6]"},
         Rejected{R"({"v":1,"op":"add","kind":"goal","value":[11,0]})", EditStatus::kBadRequest, "outside the bounds"},
         Rejected{R"({"v":1,"op":"add","kind":"goal","value":{"position":[1,1],"height":2}})", EditStatus::kBadRequest, "value.height"},
         Rejected{R"({"v":1,"op":"add","kind":"cylinder","value":{"center":[1,1],"radius":-0.3,"height":1}})", EditStatus::kBadRequest, "cylinder.radius"},
@@ -153,16 +153,16 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ScenarioDocument, AnObstacleMayNotLandOnTheRunningRobot) {
   ScenarioDocument doc = indoor();
-  doc.set_robot(Eigen::Vector2d(-8, -8), 0.35);
-  EditResult r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-8.2,-8,0.5],"size":[0.5,0.5,1]}})");
+  doc.set_robot(Eigen::Vector2d(-5, -8), 0.35);
+  EditResult r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kConflict);
   EXPECT_NE(r.error.find("on the robot"), std::string::npos) << r.error;
   EXPECT_EQ(doc.revision(), 0);
   // elsewhere is fine, and the walls the robot may brush do not block other edits
-  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-6,-8,0.5],"size":[0.5,0.5,1]}})");
+  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-3,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kOk) << r.error;
   doc.set_robot(std::nullopt, 0.0);
-  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-8.2,-8,0.5],"size":[0.5,0.5,1]}})");
+  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kOk) << r.error;
 }
 

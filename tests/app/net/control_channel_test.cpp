@@ -97,7 +97,7 @@ struct WsPage {
       for (auto it = got.begin(); it != got.end(); ++it) {
         if ((*it)["type"] == type) {
           nlohmann::json j = *it;
-          got.erase(got.begin(), it + 1);
+          got.erase(it);
           return j;
         }
       }

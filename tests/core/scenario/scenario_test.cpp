@@ -1,5 +1,6 @@
 // Tests core/scenario/scenario.hpp: terrain heights and semantic validation.
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/footprint.hpp"
 
 #include <cmath>
 
@@ -49,6 +50,42 @@ TEST(TerrainHeight, RoughIsBoundedSeededAndZeroAtItsBorder) {
   other.seed = 8;
   EXPECT_EQ(rough_height(r, 0.3, 0.7), rough_height(r, 0.3, 0.7));
   EXPECT_NE(rough_height(r, 0.3, 0.7), rough_height(other, 0.3, 0.7));
+}
+
+TEST(Validate, ItemsInsideTheBoundsAndNoGoalInsideAnObstacle) {
+  Scenario s = minimal();
+  s.obstacles.push_back(BoxObstacle{{12, 0, 0.5}, {1, 1, 1}, 0});
+  EXPECT_EQ(validate(s), "obstacles[0].box.center: outside the bounds");
+  s = minimal();
+  s.obstacles.push_back(CylinderObstacle{{0, -11}, 0.3, 1.0});
+  EXPECT_EQ(validate(s), "obstacles[0].cylinder.center: outside the bounds");
+  s = minimal();
+  s.terrain.push_back(Plank{{8, 0}, {11, 0}, 0.35, 0.3});
+  EXPECT_EQ(validate(s), "terrain[0].plank: outside the bounds");
+  s = minimal();
+  s.goals.push_back(Goal{{3.4, 0.0}, std::nullopt});
+  s.obstacles.push_back(BoxObstacle{{3, 0, 0.5}, {1, 1, 1}, 0.0});
+  EXPECT_EQ(validate(s), "goals[0]: inside obstacles[0]");
+  // rotated by 45°, the corner at x = 3.4 is outside the footprint
+  std::get<BoxObstacle>(s.obstacles[0]).yaw = 0.7853981633974483;
+  s.goals[0].position = {3.72, 0.0};
+  EXPECT_EQ(validate(s), "");
+  // an overhead box (bottom at 1 m) does not block a goal
+  s.goals[0].position = {3.0, 0.0};
+  std::get<BoxObstacle>(s.obstacles[0]).center.z() = 1.5;
+  EXPECT_EQ(validate(s), "");
+  s.obstacles[0] = CylinderObstacle{{3.2, 0.0}, 0.3, 1.0};
+  EXPECT_EQ(validate(s), "goals[0]: inside obstacles[0]");
+}
+
+TEST(Footprint, GrowsByTheMargin) {
+  const Obstacle c = CylinderObstacle{{0, 0}, 0.5, 1.0};
+  EXPECT_FALSE(footprint_contains(c, {0.8, 0.0}, 0.0));
+  EXPECT_TRUE(footprint_contains(c, {0.8, 0.0}, 0.35));
+  const Obstacle b = BoxObstacle{{0, 0, 0.5}, {2, 1, 1}, 0.0};
+  EXPECT_TRUE(footprint_contains(b, {0.99, 0.49}, 0.0));
+  EXPECT_FALSE(footprint_contains(b, {1.2, 0.0}, 0.1));
+  EXPECT_TRUE(footprint_contains(b, {1.2, 0.0}, 0.3));
 }
 
 TEST(Validate, NamesTheFailingField) {
