@@ -42,9 +42,13 @@ window.ptnavEditor = state;
 let ws = null;
 let nextReq = 1;
 const waiting = new Map();
+const outbox = [];  // messages sent before the channel is open
 function connect() {
   ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/api/ws`);
-  ws.onopen = () => status("connected");
+  ws.onopen = () => {
+    status("connected");
+    while (outbox.length) ws.send(outbox.shift());
+  };
   ws.onclose = () => { status("connection to ptnav lost; retrying…", true); setTimeout(connect, 1000); };
   ws.onmessage = (e) => {
     const m = JSON.parse(e.data);
@@ -70,7 +74,9 @@ function send(msg) {
   return new Promise((resolve) => {
     const req = nextReq++;
     waiting.set(req, resolve);
-    ws.send(JSON.stringify({ v: 1, req, ...msg }));
+    const text = JSON.stringify({ v: 1, req, ...msg });
+    if (ws.readyState === WebSocket.OPEN) ws.send(text);
+    else outbox.push(text);
   });
 }
 state.send = send;

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using net::parse_edit_message;
 
 // Applies a message given as JSON text (which must parse).
-EditResult apply(ScenarioDocument* doc, const std::string& text) {
+EditResult run_op(ScenarioDocument* doc, const std::string& text) {
   const net::ParseResult p = parse_edit_message(text);
   EXPECT_EQ(p.status, net::ParseStatus::kOk) << text << ": " << p.error;
   return doc->apply(p.message);
@@ -43,7 +43,7 @@ TEST(ScenarioDocument, LoadedItemsGetStableIds) {
   const std::string cylinder = doc.ids().obstacles[11];
   EXPECT_EQ(cylinder.rfind("cylinder-", 0), 0u);
   // removing an earlier item leaves the others' ids alone
-  ASSERT_TRUE(apply(&doc, R"({"v":1,"op":"remove","id":"box-5"})").changed);
+  ASSERT_TRUE(run_op(&doc, R"({"v":1,"op":"remove","id":"box-5"})").changed);
   EXPECT_EQ(doc.ids().obstacles[10], cylinder);
   const nlohmann::json j = doc.to_json();
   EXPECT_EQ(j["scenario"]["obstacles"][10]["id"], cylinder);
@@ -55,24 +55,24 @@ TEST(ScenarioDocument, LoadedItemsGetStableIds) {
 TEST(ScenarioDocument, AddMoveRotateUpdateRemoveEachBumpTheRevision) {
   ScenarioDocument doc = ScenarioDocument::empty(temp_folder("ops").string());
   EXPECT_EQ(doc.revision(), 0);
-  EditResult r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1]}})");
+  EditResult r = run_op(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1]}})");
   ASSERT_EQ(r.status, EditStatus::kOk) << r.error;
   EXPECT_EQ(r.revision, 1);
   const std::string box = r.id;
   EXPECT_EQ(box.rfind("box-", 0), 0u);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"move","id":")" + box + R"(","position":[3,-4]})").revision, 2);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"rotate","id":")" + box + R"(","yaw":0.5})").revision, 3);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"move","id":")" + box + R"(","position":[3,-4]})").revision, 2);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"rotate","id":")" + box + R"(","yaw":0.5})").revision, 3);
   const auto& b = std::get<BoxObstacle>(doc.scenario().obstacles[0]);
   EXPECT_EQ(b.center, Eigen::Vector3d(3, -4, 0.5));
   EXPECT_EQ(b.yaw, 0.5);
-  r = apply(&doc, R"({"v":1,"op":"update","id":")" + box + R"(","value":{"center":[0,0,1],"size":[2,1,2],"yaw":0}})");
+  r = run_op(&doc, R"({"v":1,"op":"update","id":")" + box + R"(","value":{"center":[0,0,1],"size":[2,1,2],"yaw":0}})");
   ASSERT_EQ(r.status, EditStatus::kOk) << r.error;
   EXPECT_EQ(std::get<BoxObstacle>(doc.scenario().obstacles[0]).size, Eigen::Vector3d(2, 1, 2));
-  r = apply(&doc, R"({"v":1,"op":"add","kind":"goal","value":{"position":[5,5],"yaw":1.0}})");
+  r = run_op(&doc, R"({"v":1,"op":"add","kind":"goal","value":{"position":[5,5],"yaw":1.0}})");
   ASSERT_EQ(r.status, EditStatus::kOk) << r.error;
   EXPECT_EQ(*doc.scenario().goals[0].yaw, 1.0);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"add","kind":"goal","value":[6,6]})").status, EditStatus::kOk);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"reorder_goal","id":")" + doc.ids().goals[1] + R"(","index":0})").status,
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"add","kind":"goal","value":[6,6]})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"reorder_goal","id":")" + doc.ids().goals[1] + R"(","index":0})").status,
             EditStatus::kOk);
   EXPECT_EQ(doc.scenario().goals[0].position, Eigen::Vector2d(6, 6));
   for (const char* add : {R"({"v":1,"op":"add","kind":"cylinder","value":{"center":[-3,3],"radius":0.3,"height":1}})",
@@ -82,19 +82,19 @@ TEST(ScenarioDocument, AddMoveRotateUpdateRemoveEachBumpTheRevision) {
                           R"({"v":1,"op":"add","kind":"kick","value":{"time":2,"impulse":[0,10,0]}})",
                           R"({"v":1,"op":"add","kind":"drag","value":{"start":1,"end":2,"force":[5,0,0]}})",
                           R"({"v":1,"op":"add","kind":"mesh","value":{"file":"assets/meshes/rock.obj","position":[2,-6,0]}})"}) {
-    r = apply(&doc, add);
+    r = run_op(&doc, add);
     EXPECT_EQ(r.status, EditStatus::kOk) << add << ": " << r.error;
   }
   // a plank rotated about its middle keeps its length
   const std::string plank = doc.ids().terrain[1];
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"rotate","id":")" + plank + R"(","yaw":1.5707963267948966})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"rotate","id":")" + plank + R"(","yaw":1.5707963267948966})").status, EditStatus::kOk);
   const auto& p = std::get<Plank>(doc.scenario().terrain[1]);
   EXPECT_NEAR((p.end - p.start).norm(), 3.0, 1e-12);
   EXPECT_NEAR(p.start.x(), 1.5, 1e-12);
   const std::int64_t before = doc.revision();
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"remove","id":")" + box + "\"}").revision, before + 1);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"remove","id":")" + box + "\"}").revision, before + 1);
   EXPECT_TRUE(doc.scenario().obstacles.size() == 2u);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"set_start","pose":[-1,-1,0.3]})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"set_start","pose":[-1,-1,0.3]})").status, EditStatus::kOk);
   EXPECT_EQ(doc.scenario().robot.start, Eigen::Vector3d(-1, -1, 0.3));
 }
 
@@ -109,7 +109,7 @@ class ScenarioDocumentRejects : public ::testing::TestWithParam<Rejected> {};
 TEST_P(ScenarioDocumentRejects, ChangesNothing) {
   ScenarioDocument doc = indoor();
   const std::string yaml = scenario_to_yaml(doc.scenario());
-  const EditResult r = apply(&doc, GetParam().text);
+  const EditResult r = run_op(&doc, GetParam().text);
   EXPECT_EQ(r.status, GetParam().status) << r.error;
   EXPECT_NE(r.error.find(GetParam().error), std::string::npos) << "error: " << r.error;
   EXPECT_EQ(r.revision, 0);
@@ -154,15 +154,15 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ScenarioDocument, AnObstacleMayNotLandOnTheRunningRobot) {
   ScenarioDocument doc = indoor();
   doc.set_robot(Eigen::Vector2d(-5, -8), 0.35);
-  EditResult r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
+  EditResult r = run_op(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kConflict);
   EXPECT_NE(r.error.find("on the robot"), std::string::npos) << r.error;
   EXPECT_EQ(doc.revision(), 0);
   // elsewhere is fine, and the walls the robot may brush do not block other edits
-  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-3,-8,0.5],"size":[0.5,0.5,1]}})");
+  r = run_op(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-3,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kOk) << r.error;
   doc.set_robot(std::nullopt, 0.0);
-  r = apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
+  r = run_op(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[-5.2,-8,0.5],"size":[0.5,0.5,1]}})");
   EXPECT_EQ(r.status, EditStatus::kOk) << r.error;
 }
 
@@ -200,11 +200,11 @@ TEST(ScenarioDocument, UndoRedoRestoresExactlyOverRandomEdits) {
     const std::string edited = scenario_to_yaml(doc.scenario());
     const nlohmann::json edited_json = doc.to_json()["scenario"];
     ASSERT_NE(edited, original);
-    for (int i = 0; i < n; ++i) ASSERT_EQ(apply(&doc, R"({"v":1,"op":"undo"})").status, EditStatus::kOk) << i;
+    for (int i = 0; i < n; ++i) ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"undo"})").status, EditStatus::kOk) << i;
     EXPECT_EQ(scenario_to_yaml(doc.scenario()), original) << "seed " << seed;
     EXPECT_FALSE(doc.dirty());
-    EXPECT_EQ(apply(&doc, R"({"v":1,"op":"undo"})").status, EditStatus::kConflict);
-    for (int i = 0; i < n; ++i) ASSERT_EQ(apply(&doc, R"({"v":1,"op":"redo"})").status, EditStatus::kOk) << i;
+    EXPECT_EQ(run_op(&doc, R"({"v":1,"op":"undo"})").status, EditStatus::kConflict);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"redo"})").status, EditStatus::kOk) << i;
     EXPECT_EQ(scenario_to_yaml(doc.scenario()), edited) << "seed " << seed;
     EXPECT_EQ(doc.to_json()["scenario"], edited_json) << "ids restored too";
   }
@@ -213,29 +213,29 @@ TEST(ScenarioDocument, UndoRedoRestoresExactlyOverRandomEdits) {
 TEST(ScenarioDocument, SaveLoadRoundTripsAndClearsDirty) {
   const fs::path dir = temp_folder("save");
   ScenarioDocument doc = ScenarioDocument::empty(dir.string());
-  EXPECT_EQ(apply(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kBadRequest);  // no file yet
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1],"yaw":0.25}})").status, EditStatus::kOk);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"add","kind":"goal","value":[5,5,1.5]})").status, EditStatus::kOk);
+  EXPECT_EQ(run_op(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kBadRequest);  // no file yet
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1],"yaw":0.25}})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"add","kind":"goal","value":[5,5,1.5]})").status, EditStatus::kOk);
   EXPECT_TRUE(doc.dirty());
-  EditResult r = apply(&doc, R"({"v":1,"op":"save","path":"sub/../mine.yaml"})");
+  EditResult r = run_op(&doc, R"({"v":1,"op":"save","path":"sub/../mine.yaml"})");
   ASSERT_EQ(r.status, EditStatus::kOk) << r.error;
   EXPECT_FALSE(doc.dirty());
   EXPECT_EQ(r.revision, 2);
   const Scenario saved = load_scenario((dir / "mine.yaml").string());
   EXPECT_EQ(saved, doc.scenario());
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"new"})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"new"})").status, EditStatus::kOk);
   EXPECT_TRUE(doc.scenario().obstacles.empty());
-  r = apply(&doc, R"({"v":1,"op":"load","path":"mine.yaml"})");
+  r = run_op(&doc, R"({"v":1,"op":"load","path":"mine.yaml"})");
   ASSERT_EQ(r.status, EditStatus::kOk) << r.error;
   EXPECT_EQ(doc.scenario(), saved);
   EXPECT_FALSE(doc.dirty());
   // an edit and a plain save go back to the same file
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"move","id":")" + doc.ids().obstacles[0] + R"(","position":[2,2]})").status, EditStatus::kOk);
-  ASSERT_EQ(apply(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"move","id":")" + doc.ids().obstacles[0] + R"(","position":[2,2]})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kOk);
   EXPECT_EQ(load_scenario((dir / "mine.yaml").string()), doc.scenario());
   // a refused save leaves the file as it was
   const std::string before = scenario_to_yaml(load_scenario((dir / "mine.yaml").string()));
-  EXPECT_EQ(apply(&doc, R"({"v":1,"op":"save","path":"../mine.yaml"})").status, EditStatus::kForbidden);
+  EXPECT_EQ(run_op(&doc, R"({"v":1,"op":"save","path":"../mine.yaml"})").status, EditStatus::kForbidden);
   EXPECT_FALSE(fs::exists(dir.parent_path() / "mine.yaml"));
   EXPECT_EQ(scenario_to_yaml(load_scenario((dir / "mine.yaml").string())), before);
 }
@@ -245,14 +245,14 @@ TEST(ScenarioDocument, ASymlinkOutOfTheFolderIsRefused) {
   const fs::path outside = temp_folder("link_outside");
   fs::create_directory_symlink(outside, dir / "out");
   ScenarioDocument doc = ScenarioDocument::empty(dir.string());
-  EXPECT_EQ(apply(&doc, R"({"v":1,"op":"save","path":"out/x.yaml"})").status, EditStatus::kForbidden);
+  EXPECT_EQ(run_op(&doc, R"({"v":1,"op":"save","path":"out/x.yaml"})").status, EditStatus::kForbidden);
   EXPECT_FALSE(fs::exists(outside / "x.yaml"));
 }
 
 TEST(ScenarioDocument, UndoDepthIsBounded) {
   ScenarioDocument doc = ScenarioDocument::empty(temp_folder("depth").string());
   for (std::size_t i = 0; i < kUndoDepth + 20; ++i) {
-    ASSERT_EQ(apply(&doc, fmt::format(R"({{"v":1,"op":"set_start","pose":[{},0,0]}})", 0.01 * static_cast<double>(i))).status, EditStatus::kOk);
+    ASSERT_EQ(run_op(&doc, fmt::format(R"({{"v":1,"op":"set_start","pose":[{},0,0]}})", 0.01 * static_cast<double>(i))).status, EditStatus::kOk);
   }
   EXPECT_EQ(doc.undo_depth(), kUndoDepth);
 }

@@ -18,6 +18,7 @@
 
 #include "app/editor/edit_session.hpp"
 #include "app/rerun/live_server.hpp"
+#include "tests/test_support.hpp"
 
 namespace ptnav::app::net {
 namespace {
@@ -226,6 +227,7 @@ TEST_F(ControlChannelTest, EveryPageGetsEveryChange) {
 }
 
 TEST_F(ControlChannelTest, AWebSocketFromAnotherOriginIsRefused) {
+  testing::AllowLogWarnings allow;  // the refusal is logged
   WsPage evil;
   EXPECT_FALSE(evil.open(port_, "http://evil.example"));
 }
