@@ -12,7 +12,7 @@
 #include "app/config/scenario_io.hpp"
 #include "app/editor/edit_session.hpp"
 #include "app/editor/scenario_viewer.hpp"
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 #include "app/net/control_channel.hpp"
 #include "app/rerun/live_server.hpp"
 #include "app/rerun/sink_options.hpp"

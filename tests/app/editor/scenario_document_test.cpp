@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/config/asset_paths.hpp"
 #include "app/config/scenario_io.hpp"
 
 namespace ptnav::app::editor {
@@ -33,7 +34,7 @@ fs::path temp_folder(const std::string& name) {
   return dir;
 }
 
-ScenarioDocument indoor() { return ScenarioDocument::open(std::string(PTNAV_SOURCE_DIR) + "/config/scenarios/indoor.yaml"); }
+ScenarioDocument indoor() { return ScenarioDocument::open(source_path("config/scenarios/indoor.yaml")); }
 
 TEST(ScenarioDocument, LoadedItemsGetStableIds) {
   ScenarioDocument doc = indoor();

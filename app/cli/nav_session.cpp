@@ -1,4 +1,4 @@
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 
 #include <chrono>
 #include <memory>
@@ -18,6 +18,17 @@
 #include "app/rerun/entities.hpp"
 
 namespace ptnav::app {
+
+namespace {
+
+// The link poses of the simulated A1 for the viewer (empty source for other backends).
+LinkPoseSource link_pose_source(RobotBackend* backend) {
+  auto* sim = dynamic_cast<SimBackend*>(backend);
+  if (!sim) return {};
+  return [sim] { return link_poses(sim->simulation()); };
+}
+
+}  // namespace
 
 int exit_code_for(const RunResult& r) {
   switch (r.outcome) {
@@ -91,6 +102,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (rec != nullptr) {
     if (session && session->server()) out.viewer_url = session->server()->url();
     viewer = std::make_unique<RerunNavViewer>(rec, link_pose_source(backend.get()));
+    viewer->set_scenario_file(path);
     if (const auto* sim = dynamic_cast<const SimBackend*>(backend.get())) {
       log_robot_visuals(rec, sim->simulation().model());
       viewer->set_articulated(true);
@@ -112,8 +124,8 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   out.report = run_report_json(info, out.result, out.exit_code);
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
-  if (session) session->finish();
-  if (extra_rec) extra_rec->close();  // the file appears; a live page lingers
+  if (session) session->finish();  // the file appears; a live page lingers
+  if (extra_rec) extra_rec->close();
   return out;
 }
 
