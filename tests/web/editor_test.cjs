@@ -90,6 +90,13 @@ async function main() {
             `the box sits at the clicked point on the 0.25 m grid (${box.box.center} vs picked ${item.position})`);
       check(added.s.revision === 1 && added.s.dirty === true, 'revision 1, dirty');
       log(`click -> in /api/scenario: ${added.t - tClick} ms`);
+      // in the page: the viewer's selection_change -> ptnav's answer over the WebSocket
+      const pageMs = await page.evaluate(() => {
+        const ev = window.ptnavEvents.filter((e) => e.name === 'selection_change').pop();
+        const ans = window.ptnavEditor.answers.find((a) => a.ok && a.id && a.id.startsWith('box-'));
+        return ev && ans ? ans.t - ev.t : null;
+      });
+      log(`page: selection_change -> add answered: ${pageMs && pageMs.toFixed(1)} ms`);
     }
     // the box drawn in the viewer at the clicked spot
     let visibleAt = 0;
