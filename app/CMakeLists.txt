@@ -15,11 +15,11 @@
 #   app/render    the off-screen renderer of recordings (after viz)
 add_subdirectory(config)
 add_subdirectory(rerun)
-# add_subdirectory(net)
+add_subdirectory(net)
 add_subdirectory(backends)
 add_subdirectory(nav)
 add_subdirectory(viz)
-# add_subdirectory(editor)
+add_subdirectory(editor)
 add_subdirectory(render)
 add_subdirectory(cli)
 

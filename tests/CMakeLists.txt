@@ -247,3 +247,14 @@ set_tests_properties(a1_backend_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_
 add_test(NAME a1_independent_peer_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
          $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml)
 set_tests_properties(a1_independent_peer_test PROPERTIES LABELS integration TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The scenario editor (issue 11): the live document, the control protocol and channel.
+add_ptnav_test(scenario_document_test app/editor/scenario_document_test.cpp)
+add_ptnav_test(control_protocol_test app/net/control_protocol_test.cpp)
+add_ptnav_test(control_channel_test app/net/control_channel_test.cpp LIBS ptnav_app civetweb::civetweb)
+# The editor page in the real viewer: box tool, click on the ground, the box in /api/scenario and
+# drawn at the spot; Ctrl+Z / Ctrl+Shift+Z. About 40-60 s on the 2-core machine (serial: SwiftShader).
+add_test(NAME editor_browser
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/editor_test.cjs --ptnav $<TARGET_FILE:ptnav>
+                 --out ${PROJECT_BINARY_DIR}/browser-test-output)
+set_tests_properties(editor_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include "app/backends/a1/udp_socket.hpp"
 #include "app/rerun/live_server.hpp"
 #include "app/cli/version.hpp"
+#include "app/cli/commands/edit_command.hpp"
 
 namespace ptnav::app {
 
@@ -82,6 +83,7 @@ int run_cli(int argc, char** argv) {
   add_render_command(&app, &ctx);
   add_experiments_command(&app, &ctx);
   add_fake_a1_command(&app, &ctx);
+  add_edit_command(&app, &ctx);
 
   try {
     app.parse(argc, argv);

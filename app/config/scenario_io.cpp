@@ -1,5 +1,6 @@
 #include "app/config/scenario_io.hpp"
 #include "app/config/asset_paths.hpp"
+#include "app/config/scenario_items.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -200,6 +201,19 @@ int scenario_field_line(const std::string& path, const std::string& field) {
   } catch (const std::exception&) {
     return 0;
   }
+}
+
+Goal parse_goal_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_goal(node, file, where);
+}
+Obstacle parse_obstacle_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_obstacle(node, file, where);
+}
+TerrainFeature parse_terrain_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_terrain(node, file, where);
+}
+Disturbance parse_disturbance_item(const YAML::Node& node, const std::string& file, const std::string& where) {
+  return read_disturbance(node, file, where);
 }
 
 Scenario load_scenario(const std::string& path) {

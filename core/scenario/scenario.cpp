@@ -1,4 +1,5 @@
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -161,15 +162,25 @@ std::string validate(const Scenario& s) {
       PTNAV_CHECK(coords(f + ".box.center", b->center));
       for (int k = 0; k < 3; ++k) PTNAV_CHECK(range(f + ".box.size", b->size[k], 0.0, L.size, "m", true));
       PTNAV_CHECK(range(f + ".box.yaw", b->yaw, -L.yaw, L.yaw, "rad"));
+      if (!inside(b->center.head<2>())) return fail(f + ".box.center", "outside the bounds");
     } else if (const auto* c = std::get_if<CylinderObstacle>(&s.obstacles[i])) {
       PTNAV_CHECK(coords(f + ".cylinder.center", c->center));
       PTNAV_CHECK(range(f + ".cylinder.radius", c->radius, 0.0, L.size / 2, "m", true));
       PTNAV_CHECK(range(f + ".cylinder.height", c->height, 0.0, L.size, "m", true));
+      if (!inside(c->center)) return fail(f + ".cylinder.center", "outside the bounds");
     } else if (const auto* m = std::get_if<MeshObstacle>(&s.obstacles[i])) {
       if (m->file.empty()) return fail(f + ".mesh.file", "must not be empty");
       PTNAV_CHECK(coords(f + ".mesh.position", m->position));
       PTNAV_CHECK(range(f + ".mesh.yaw", m->yaw, -L.yaw, L.yaw, "rad"));
       PTNAV_CHECK(range(f + ".mesh.scale", m->scale, 0.0, L.mesh_scale, "", true));
+      if (!inside(m->position.head<2>())) return fail(f + ".mesh.position", "outside the bounds");
+    }
+  }
+  for (std::size_t g = 0; g < s.goals.size(); ++g) {
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      if (footprint_contains(s.obstacles[i], s.goals[g].position, 0.0)) {
+        return fail("goals[" + std::to_string(g) + "]", "the goal is in collision with obstacles[" + std::to_string(i) + "]");
+      }
     }
   }
   for (std::size_t i = 0; i < s.terrain.size(); ++i) {
@@ -180,18 +191,21 @@ std::string validate(const Scenario& s) {
       if ((r->end - r->start).norm() <= 0.0) return fail(f + ".ramp", "start and end must be finite and distinct");
       PTNAV_CHECK(range(f + ".ramp.width", r->width, 0.0, L.size, "m", true));
       PTNAV_CHECK(range(f + ".ramp.height", r->height, 0.0, L.terrain_height, "m"));
+      if (!inside(r->start) || !inside(r->end)) return fail(f + ".ramp", "outside the bounds");
     } else if (const auto* p = std::get_if<Plank>(&s.terrain[i])) {
       PTNAV_CHECK(coords(f + ".plank.start", p->start));
       PTNAV_CHECK(coords(f + ".plank.end", p->end));
       if ((p->end - p->start).norm() <= 0.0) return fail(f + ".plank", "start and end must be finite and distinct");
       PTNAV_CHECK(range(f + ".plank.width", p->width, 0.0, L.size, "m", true));
       PTNAV_CHECK(range(f + ".plank.height", p->height, 0.0, L.terrain_height, "m", true));
+      if (!inside(p->start) || !inside(p->end)) return fail(f + ".plank", "outside the bounds");
     } else if (const auto* g = std::get_if<Rough>(&s.terrain[i])) {
       PTNAV_CHECK(coords(f + ".rough.min", g->min));
       PTNAV_CHECK(coords(f + ".rough.max", g->max));
       if (!(g->max.array() > g->min.array()).all()) return fail(f + ".rough", "max must exceed min");
       PTNAV_CHECK(range(f + ".rough.amplitude", g->amplitude, 0.0, L.rough_amplitude, "m"));
       PTNAV_CHECK(range(f + ".rough.wavelength", g->wavelength, 0.0, L.size, "m", true));
+      if (!inside(g->min) || !inside(g->max)) return fail(f + ".rough", "outside the bounds");
     }
   }
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
@@ -210,6 +224,20 @@ std::string validate(const Scenario& s) {
   }
 #undef PTNAV_CHECK
   return {};
+}
+
+bool footprint_contains(const Obstacle& obstacle, const Eigen::Vector2d& p, double margin) {
+  if (const auto* b = std::get_if<BoxObstacle>(&obstacle)) {
+    if (b->center.z() - 0.5 * b->size.z() > kGoalClearHeight) return false;  // overhead
+    const Eigen::Vector2d d = p - b->center.head<2>();
+    const double c = std::cos(b->yaw), s = std::sin(b->yaw);
+    const double lx = c * d.x() + s * d.y();
+    const double ly = -s * d.x() + c * d.y();
+    return std::abs(lx) <= 0.5 * b->size.x() + margin && std::abs(ly) <= 0.5 * b->size.y() + margin;
+  }
+  if (const auto* c = std::get_if<CylinderObstacle>(&obstacle)) return (p - c->center).norm() <= c->radius + margin;
+  const auto& m = std::get<MeshObstacle>(obstacle);
+  return (p - m.position.head<2>()).norm() <= margin;
 }
 
 }  // namespace ptnav

@@ -138,6 +138,9 @@ double rough_height(const Rough& rough, double x, double y);
 //   (0, 1000]; ramp heights in [0, 10] m, plank heights in (0, 10] m; rough amplitude in [0, 2] m;
 //   disturbance times in [0, 1e5] s; kick impulses <= 500 N*s; drag forces <= 5000 N. Returns an empty string when valid, else the
 // first problem as "field: reason" (e.g. "obstacles[2].box.size: must be positive").
+// Also: obstacles and terrain items must lie inside the bounds (their reference point: a box's
+// or cylinder's centre, a mesh's origin, a ramp's or plank's ends, a rough patch's corners), and
+// no goal may lie inside the footprint of an obstacle that reaches below kGoalClearHeight.
 std::string validate(const Scenario& scenario);
 
 }  // namespace ptnav
