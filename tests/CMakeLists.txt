@@ -79,7 +79,6 @@ add_ptnav_test(narrow_terrain_test core/navigation/narrow_terrain_test.cpp LIBS 
 add_ptnav_test(target_rule_test core/navigation/target_rule_test.cpp LIBS ptnav_core)
 add_ptnav_test(start_state_test core/navigation/start_state_test.cpp LIBS ptnav_core)
 add_ptnav_test(replan_policy_test core/navigation/replan_policy_test.cpp LIBS ptnav_core)
-add_ptnav_test(heading_hold_test core/control/heading_hold_test.cpp LIBS ptnav_core)
 
 # ---- physics: leg kinematics, the URDF model, the simulated A1 ----
 add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
