@@ -19,13 +19,13 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     const int base = static_cast<int>(out->vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = X * mesh->mVertices[v];
-      out->vertices.emplace_back(p.x, p.y, p.z);
+      out->vertices.emplace_back(p.x, p.y, p.z);  // float -> double: exact
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out->triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                                  base + static_cast<int>(face.mIndices[2]));
+      out->indices.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                base + static_cast<int>(face.mIndices[2]));
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], X, out);
@@ -44,8 +44,8 @@ TriangleMesh load_mesh(const std::string& path, const std::string& field) {
   }
   TriangleMesh mesh;
   collect(scene, scene->mRootNode, aiMatrix4x4(), &mesh);
-  if (mesh.triangles.empty()) throw InputError(path, field, "mesh has no triangles");
-  for (const Eigen::Vector3f& v : mesh.vertices) {
+  if (mesh.indices.empty()) throw InputError(path, field, "mesh has no triangles");
+  for (const Eigen::Vector3d& v : mesh.vertices) {
     if (!v.allFinite()) throw InputError(path, field, "mesh has a non-finite vertex");
   }
   return mesh;

@@ -94,6 +94,7 @@ struct Simulation::Impl {
   Eigen::Vector3d drift{0.0, 0.0, 0.0};
   long next_scan_step{0};
   std::optional<LidarScan> pending_scan;
+  std::int64_t scans_taken{0};  // scheduled revolutions so far (numbers LidarScan::sequence)
   std::vector<bool> kick_done;
   std::vector<Eigen::Vector3f> ray_dirs;  // sensor-frame unit ray directions, beam-major
 
@@ -303,11 +304,9 @@ struct Simulation::Impl {
         const std::string file = resolve_mesh(m->file, field);
         const TriangleMesh tm = load_mesh(file, (paths.scenario_file.empty() ? std::string("<scenario>") : paths.scenario_file) + ": " + field);
         auto tri = std::make_unique<btTriangleMesh>(true, false);
-        for (const Eigen::Vector3i& t : tm.triangles) {
-          auto v = [&](int k) {
-            const Eigen::Vector3f& p = tm.vertices[static_cast<std::size_t>(k)];
-            return btVector3(p.x(), p.y(), p.z());
-          };
+        for (const Eigen::Vector3i& t : tm.indices) {
+          // bt() gives back the file's float vertex (load_mesh stored it exactly as double).
+          auto v = [&](int k) { return bt(tm.vertices[static_cast<std::size_t>(k)]); };
           tri->addTriangle(v(t[0]), v(t[1]), v(t[2]), true);
         }
         auto shape = std::make_unique<btBvhTriangleMeshShape>(tri.get(), true);
@@ -329,8 +328,8 @@ struct Simulation::Impl {
         case Shape::Kind::kSphere: return keep(std::make_unique<btSphereShape>(static_cast<btScalar>(s.size.x())));
         case Shape::Kind::kMesh: {
           auto hull = std::make_unique<btConvexHullShape>();
-          for (const Eigen::Vector3f& v : s.mesh.vertices) {
-            hull->addPoint(bt(Eigen::Vector3d(v.cast<double>().cwiseProduct(s.mesh_scale))), false);
+          for (const Eigen::Vector3d& v : s.mesh.vertices) {
+            hull->addPoint(bt(Eigen::Vector3d(v.cwiseProduct(s.mesh_scale))), false);
           }
           hull->recalcLocalAabb();
           return keep(std::move(hull));
@@ -579,6 +578,7 @@ struct Simulation::Impl {
     update_estimate();
     if (params.lidar.enabled && steps >= next_scan_step) {
       pending_scan = scan();
+      pending_scan->sequence = ++scans_taken;
       next_scan_step = steps + std::max<long>(1, std::lround(1.0 / (params.lidar.rate_hz * h())));
     }
   }
@@ -613,16 +613,16 @@ struct Simulation::Impl {
   LidarScan scan() const {
     const LidarParams& lp = params.lidar;
     LidarScan s;
-    s.time = state.time;
+    s.stamp = state.time;
     const Eigen::Matrix3d R = state.q_WB.toRotationMatrix();
-    s.origin = state.p_WB + R * Eigen::Vector3d(lp.mount_x, lp.mount_y, lp.mount_z);
-    s.orientation = state.q_WB;
+    s.origin_W = state.p_WB + R * Eigen::Vector3d(lp.mount_x, lp.mount_y, lp.mount_z);
+    s.R_WS = state.q_WB;
     s.beams = lp.beams;
     s.samples_per_rev = lp.samples_per_rev;
     s.ranges.resize(ray_dirs.size());
-    s.points.reserve(ray_dirs.size());
+    s.points_W.reserve(ray_dirs.size());
     const Eigen::Matrix3f Rf = R.cast<float>();
-    const Eigen::Vector3f o = s.origin.cast<float>();
+    const Eigen::Vector3f o = s.origin_W.cast<float>();
     for (std::size_t i = 0; i < ray_dirs.size(); ++i) {
       const Eigen::Vector3f d = Rf * ray_dirs[i];
       const Eigen::Vector3f a = o + d * static_cast<float>(lp.range_min);
@@ -634,7 +634,7 @@ struct Simulation::Impl {
       if (std::isfinite(r)) {
         const double range = r + lp.range_min;
         s.ranges[i] = static_cast<float>(range);
-        s.points.push_back(o + d * static_cast<float>(range));
+        s.points_W.push_back((o + d * static_cast<float>(range)).cast<double>());  // float sum, stored exactly
       } else {
         s.ranges[i] = std::numeric_limits<float>::infinity();
       }

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/mapping/lidar_scan.hpp"
 #include "core/scenario/scenario.hpp"
 #include "physics/leg_kinematics.hpp"
 #include "physics/robot_model.hpp"
@@ -75,17 +76,6 @@ struct RobotState {
   BaseEstimate estimate;                                   // ground truth plus the noise model
 };
 
-// One LiDAR revolution, taken at one instant.
-struct LidarScan {
-  double time{0.0};                          // [s]
-  Eigen::Vector3d origin{0.0, 0.0, 0.0};     // sensor origin in W [m]
-  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  // sensor (= trunk) orientation
-  std::vector<Eigen::Vector3f> points;       // hits in W [m]; rays without a hit are left out
-  std::vector<float> ranges;                 // per ray (beam-major: beam b, azimuth k at b*samples+k); +inf if none [m]
-  int beams{0};                              // rows of `ranges`
-  int samples_per_rev{0};                    // columns of `ranges`
-};
-
 // What set_command did with its arguments.
 enum class CommandStatus { kAccepted, kClamped, kRejected };
 
@@ -109,8 +99,10 @@ class Simulation final {
   // Simulated time [s].
   double time() const;
   // The newest LiDAR revolution taken during step() since the last call, if any (LiDAR enabled).
+  // Its sequence is the revolution's number on the schedule (1 for the first); ranges, beams and
+  // samples_per_rev are filled; points are computed in float (as the ray cast) and stored exactly.
   std::optional<LidarScan> lidar_scan();
-  // Takes a scan now, whatever the schedule (also when the LiDAR is disabled).
+  // Takes a scan now, whatever the schedule (also when the LiDAR is disabled); sequence 0.
   LidarScan scan_now() const;
   // Casts one ray against the world (not the robot); distance to the first hit or +inf.
   double cast_ray(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;

@@ -74,8 +74,9 @@ add_ptnav_test(grid_planning_map_test core/mapping/grid_planning_map_test.cpp LI
 add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_core)
 add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 
-# ---- physics: leg kinematics, the URDF model, the simulated A1 ----
+# ---- physics: leg kinematics, mesh files, the URDF model, the simulated A1 ----
 add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
+add_ptnav_test(mesh_io_test physics/mesh_io_test.cpp LIBS ptnav_physics)
 add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 # simulation_test loads scenario files and resolves meshes through app/config.
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)

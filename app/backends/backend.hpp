@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/mapping/lidar_scan.hpp"
+
 namespace ptnav::app {
 
 // What a backend can do; the navigator adapts to it (e.g. no LiDAR -> only the exact map).
@@ -25,14 +27,6 @@ struct BackendCapabilities {
   bool has_contacts{false};            // collisions with obstacles are detected and reported
   std::string name;                    // for logs and the report ("sim-a1", "kinematic", "a1-udp")
   bool operator==(const BackendCapabilities&) const = default;
-};
-
-// One LiDAR sweep in W, with the sensor origin for ray insertion into the occupancy map.
-struct LidarScan {
-  double stamp{0.0};                       // time of the sweep [s, backend clock]
-  Eigen::Vector3d origin_W{0, 0, 0};       // sensor origin in W [m]
-  std::vector<Eigen::Vector3d> points_W;   // returns in W [m]
-  std::int64_t sequence{0};                // increments with every new sweep; 0 = none yet
 };
 
 // A body-frame velocity command for the locomotion controller.
@@ -55,7 +49,7 @@ struct BackendState {
   std::int64_t collision_events{0};                          // new robot–obstacle contacts since the run started
   bool fallen{false};                                        // trunk tilted beyond the threshold or on the ground
   std::string fault;                                         // backend-side fault in words ("" = none)
-  LidarScan scan;                                            // the latest sweep (if has_lidar)
+  LidarScan scan;                                            // the latest sweep in W, backend clock (if has_lidar)
 
   double yaw() const;                 // heading of B's x axis in W, CCW [rad]
   Eigen::Vector2d position2() const { return p_WB.head<2>(); }  // (x, y) in W [m]

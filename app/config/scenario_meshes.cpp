@@ -16,13 +16,10 @@ std::vector<TriangleMesh> load_scenario_meshes(const Scenario& sc, const std::st
     const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
     if (!m) continue;
     const std::string field = fmt::format("obstacles[{}].mesh.file", i);
-    const physics::TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
+    TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
     const Eigen::Matrix3d R = Eigen::AngleAxisd(m->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    TriangleMesh w;
-    w.vertices.reserve(mesh.vertices.size());
-    for (const Eigen::Vector3f& v : mesh.vertices) w.vertices.push_back(m->position + R * (m->scale * v.cast<double>()));
-    w.indices = mesh.triangles;
-    out.push_back(std::move(w));
+    for (Eigen::Vector3d& v : mesh.vertices) v = m->position + R * (m->scale * v);  // file frame -> W
+    out.push_back(std::move(mesh));
   }
   return out;
 }

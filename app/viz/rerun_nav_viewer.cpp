@@ -113,11 +113,11 @@ void log_robot_visuals(rr::RecordingStream* rec, const physics::RobotModel& mode
           std::vector<rr::Vec3f> v;
           std::vector<rr::TriangleIndices> f;
           if (sh.kind == physics::Shape::Kind::kMesh) {
-            for (const Eigen::Vector3f& p : sh.mesh.vertices) {
-              const Eigen::Vector3d w = X * (sh.mesh_scale.cwiseProduct(p.cast<double>()));
+            for (const Eigen::Vector3d& p : sh.mesh.vertices) {
+              const Eigen::Vector3d w = X * (sh.mesh_scale.cwiseProduct(p));
               v.push_back(v3(w.x(), w.y(), w.z()));
             }
-            for (const Eigen::Vector3i& tri : sh.mesh.triangles)
+            for (const Eigen::Vector3i& tri : sh.mesh.indices)
               f.push_back({static_cast<std::uint32_t>(tri.x()), static_cast<std::uint32_t>(tri.y()),
                            static_cast<std::uint32_t>(tri.z())});
           } else {  // a 12-sided prism along the shape's z

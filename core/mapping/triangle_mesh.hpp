@@ -1,7 +1,9 @@
 #pragma once
-// A triangle soup already placed in the world frame W: how mesh obstacles reach core. Loading the
-// file (OBJ/STL/glTF via assimp) and applying the scenario's position/yaw/scale happen in app or
-// physics (STYLE.md §2); core only rasterises the triangles.
+// An indexed triangle mesh: the one mesh type. physics::load_mesh reads a file (OBJ/STL/glTF via
+// assimp) into it in the file's own frame; app places a scenario's meshes in the world frame W
+// (position, yaw, scale: app/config/scenario_meshes.hpp) before core rasterises them into the maps
+// (core never reads files). Vertices are double; assimp's float positions convert
+// exactly, and converting back to float for Bullet gives the same numbers again.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,9 +13,10 @@
 
 namespace ptnav {
 
-// Triangles in W [m]; triangle k has corners vertices[indices[k](0..2)].
+// Triangles in one frame (the file's, or W once placed) [m]; triangle k has corners
+// vertices[indices[k](0..2)], counter-clockwise seen from outside.
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;  // corner positions in W [m]
+  std::vector<Eigen::Vector3d> vertices;  // corner positions [m]
   std::vector<Eigen::Vector3i> indices;   // one row of three vertex indices per triangle
   bool operator==(const TriangleMesh&) const = default;
 };

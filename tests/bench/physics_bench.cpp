@@ -56,8 +56,8 @@ void lidar_scan(benchmark::State& state, const char* name, const Eigen::Vector3d
   std::size_t points = 0;
   for (auto _ : state) {
     const auto scan = sim.scan_now();
-    points = scan.points.size();
-    benchmark::DoNotOptimize(scan.points.data());
+    points = scan.points_W.size();
+    benchmark::DoNotOptimize(scan.points_W.data());
   }
   state.counters["rays"] = static_cast<double>(sim.params().lidar.beams * sim.params().lidar.samples_per_rev);
   state.counters["points"] = static_cast<double>(points);

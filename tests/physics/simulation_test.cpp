@@ -229,7 +229,7 @@ TEST(Simulation, LidarRangesMatchTheAnalyticRayBoxDistance) {
   const LidarScan scan = sim.scan_now();
   const LidarParams& lp = sim.params().lidar;
   ASSERT_EQ(scan.ranges.size(), static_cast<std::size_t>(lp.beams * lp.samples_per_rev));
-  const Eigen::Matrix3d R = scan.orientation.toRotationMatrix();
+  const Eigen::Matrix3d R = scan.R_WS.toRotationMatrix();
   int compared = 0;
   double worst = 0.0;
   for (int b = 0; b < lp.beams; ++b) {
@@ -237,8 +237,8 @@ TEST(Simulation, LidarRangesMatchTheAnalyticRayBoxDistance) {
     for (int k = 0; k < lp.samples_per_rev; ++k) {
       const double az = 2.0 * M_PI * k / lp.samples_per_rev;
       const Eigen::Vector3d d = R * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      const double t_box = ray_box(scan.origin, d, box.center - 0.5 * box.size, box.center + 0.5 * box.size);
-      const double t_ground = d.z() < 0.0 ? -scan.origin.z() / d.z() : INFINITY;
+      const double t_box = ray_box(scan.origin_W, d, box.center - 0.5 * box.size, box.center + 0.5 * box.size);
+      const double t_ground = d.z() < 0.0 ? -scan.origin_W.z() / d.z() : INFINITY;
       const double expect = std::min(t_box, t_ground);
       const float got = scan.ranges[static_cast<std::size_t>(b * lp.samples_per_rev + k)];
       if (!(t_box < t_ground) || t_box > lp.range_max) continue;  // compare the rays that meet the box
@@ -250,7 +250,7 @@ TEST(Simulation, LidarRangesMatchTheAnalyticRayBoxDistance) {
   EXPECT_GT(compared, 100);
   std::printf("[ lidar ] %d rays on the box, worst range error %.3g m\n", compared, worst);
   EXPECT_LT(worst, 1e-3) << "worst LiDAR range error " << worst << " m over " << compared << " rays";
-  EXPECT_EQ(scan.points.size(), static_cast<std::size_t>(std::count_if(scan.ranges.begin(), scan.ranges.end(),
+  EXPECT_EQ(scan.points_W.size(), static_cast<std::size_t>(std::count_if(scan.ranges.begin(), scan.ranges.end(),
                                                                       [](float r) { return std::isfinite(r); })));
 }
 
@@ -258,11 +258,20 @@ TEST(Simulation, LidarScansArriveAtTheConfiguredRate) {
   const Scenario s = flat();
   Simulation sim(s, SimParams{}, 1, paths_for());
   int scans = 0;
+  double last_stamp = -1.0;
   for (int i = 0; i < 1000; ++i) {
     sim.step(0.001);
-    if (sim.lidar_scan()) ++scans;
+    if (auto scan = sim.lidar_scan()) {
+      ++scans;
+      EXPECT_EQ(scan->sequence, scans) << "revolutions are numbered from 1 on the schedule";
+      EXPECT_GT(scan->stamp, last_stamp);
+      EXPECT_LE(scan->stamp, sim.time() + 1e-12) << "taken in this step";
+      EXPECT_GT(scan->stamp, sim.time() - 0.001 - 1e-12) << "taken in this step";
+      last_stamp = scan->stamp;
+    }
   }
   EXPECT_EQ(scans, 10);
+  EXPECT_EQ(sim.scan_now().sequence, 0) << "a scan off the schedule has no number";
 }
 
 TEST(Simulation, NanCommandIsRejectedAndCountedAndNeverApplied) {
@@ -358,7 +367,7 @@ TEST(Simulation, ExposesTheModelForTheViewer) {
   }
   int with_mesh = 0;
   for (const RobotLink& l : m.links) {
-    for (const Shape& v : l.visuals) with_mesh += (v.kind == Shape::Kind::kMesh && !v.mesh.triangles.empty()) ? 1 : 0;
+    for (const Shape& v : l.visuals) with_mesh += (v.kind == Shape::Kind::kMesh && !v.mesh.indices.empty()) ? 1 : 0;
   }
   EXPECT_EQ(with_mesh, 17);
 }

@@ -42,14 +42,7 @@ void SimBackend::refresh() {
   state_.obstacle_contacts = s.obstacle_contact ? 1 : 0;
   state_.collision_events = s.collisions;
   state_.fallen = s.fallen;
-  if (auto scan = sim_->lidar_scan()) {
-    state_.scan.stamp = scan->time;
-    state_.scan.origin_W = scan->origin;
-    state_.scan.points_W.clear();
-    state_.scan.points_W.reserve(scan->points.size());
-    for (const Eigen::Vector3f& p : scan->points) state_.scan.points_W.push_back(p.cast<double>());
-    ++state_.scan.sequence;
-  }
+  if (auto scan = sim_->lidar_scan()) state_.scan = std::move(*scan);  // sequence: the revolution's number (from 1)
 }
 
 std::unique_ptr<RobotBackend> make_sim_backend(const Scenario& scenario, const std::string& scenario_file,
@@ -66,11 +59,11 @@ std::vector<FootprintDisc> mesh_footprints(const Scenario& scenario, const std::
     d.center = m->position.head<2>();
     try {
       const std::string field = "obstacles[" + std::to_string(i) + "].mesh.file";
-      const physics::TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
+      const TriangleMesh mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
       double r = 0.0;
-      for (const Eigen::Vector3f& v : mesh.vertices) {
+      for (const Eigen::Vector3d& v : mesh.vertices) {
         if (m->position.z() + m->scale * v.z() > 0.6) continue;  // above the body: cannot be hit
-        r = std::max(r, m->scale * std::hypot(static_cast<double>(v.x()), static_cast<double>(v.y())));
+        r = std::max(r, m->scale * std::hypot(v.x(), v.y()));
       }
       d.radius = r;
     } catch (const std::exception& e) {
