@@ -80,8 +80,9 @@ add_ptnav_test(target_rule_test core/navigation/target_rule_test.cpp LIBS ptnav_
 add_ptnav_test(start_state_test core/navigation/start_state_test.cpp LIBS ptnav_core)
 add_ptnav_test(replan_policy_test core/navigation/replan_policy_test.cpp LIBS ptnav_core)
 
-# ---- physics: leg kinematics, the URDF model, the simulated A1 ----
+# ---- physics: leg kinematics, mesh files, the URDF model, the simulated A1 ----
 add_ptnav_test(leg_kinematics_test physics/leg_kinematics_test.cpp LIBS ptnav_physics)
+add_ptnav_test(mesh_io_test physics/mesh_io_test.cpp LIBS ptnav_physics)
 add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 # simulation_test loads scenario files and resolves meshes through app/config.
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)

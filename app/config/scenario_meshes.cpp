@@ -18,7 +18,7 @@ std::vector<TriangleMesh> load_scenario_meshes(const Scenario& sc, const std::st
     const auto* m = std::get_if<MeshObstacle>(&sc.obstacles[i]);
     if (!m) continue;
     const std::string field = fmt::format("obstacles[{}].mesh.file", i);
-    physics::TriangleMesh mesh;
+    TriangleMesh mesh;
     try {
       mesh = physics::load_mesh(resolve_scenario_file(m->file, scenario_file, field), field);
     } catch (const physics::InputError& e) {
@@ -31,11 +31,8 @@ std::vector<TriangleMesh> load_scenario_meshes(const Scenario& sc, const std::st
                       fmt::format("'{}': {}", m->file, directory ? "is a directory, not a mesh file" : e.reason()));
     }
     const Eigen::Matrix3d R = Eigen::AngleAxisd(m->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    TriangleMesh w;
-    w.vertices.reserve(mesh.vertices.size());
-    for (const Eigen::Vector3f& v : mesh.vertices) w.vertices.push_back(m->position + R * (m->scale * v.cast<double>()));
-    w.indices = mesh.triangles;
-    out.push_back(std::move(w));
+    for (Eigen::Vector3d& v : mesh.vertices) v = m->position + R * (m->scale * v);  // file frame -> W
+    out.push_back(std::move(mesh));
   }
   return out;
 }
