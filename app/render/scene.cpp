@@ -165,9 +165,9 @@ void add_robot(Builder* b, const physics::RobotModel& model, const std::vector<P
         case physics::Shape::Kind::kSphere: b->sphere(X.translation(), sh.size.x(), col); break;
         case physics::Shape::Kind::kCylinder: b->prism(X, sh.size.x(), -sh.size.z() / 2, sh.size.z() / 2, col, 12); break;
         case physics::Shape::Kind::kMesh:
-          for (const Eigen::Vector3i& t : sh.mesh.triangles) {
+          for (const Eigen::Vector3i& t : sh.mesh.indices) {
             const auto P = [&](int k) {
-              return Vec3(X * sh.mesh_scale.cwiseProduct(sh.mesh.vertices[static_cast<std::size_t>(t(k))].cast<double>()));
+              return Vec3(X * sh.mesh_scale.cwiseProduct(sh.mesh.vertices[static_cast<std::size_t>(t(k))]));
             };
             b->tri(P(0), P(1), P(2), col);
           }
