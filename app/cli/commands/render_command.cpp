@@ -13,7 +13,7 @@
 #include "app/cli/cli.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/config/scenario_meshes.hpp"
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 #include "app/render/camera.hpp"
 #include "app/render/offscreen_renderer.hpp"
 #include "app/render/run_capture.hpp"

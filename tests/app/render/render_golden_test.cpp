@@ -14,7 +14,7 @@
 #include "app/config/app_config.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/config/scenario_meshes.hpp"
-#include "app/nav/nav_session.hpp"
+#include "app/cli/nav_session.hpp"
 #include "app/render/camera.hpp"
 #include "app/render/run_capture.hpp"
 #include "tests/app/render/golden_support.hpp"
