@@ -57,6 +57,7 @@ struct PoseSample {
   double t{0.0};                  // sim time [s]
   Eigen::Vector3d p_W{0, 0, 0};   // trunk position in W [m]
   double yaw{0.0};                // trunk heading [rad]
+  bool operator==(const PoseSample&) const = default;
 };
 
 // Everything the report holds.

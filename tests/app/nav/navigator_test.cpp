@@ -136,7 +136,7 @@ TEST(Navigator, NonFiniteCommandNeverReachesTheBackend) {
 
 TEST(Navigator, FastModeIsDeterministicWhateverThePlannerTakes) {
   const Scenario s = open_field();
-  std::vector<Eigen::Vector3d> first;
+  std::vector<PoseSample> first;
   for (int run = 0; run < 2; ++run) {
     CheckingBackend b(s);
     auto p = std::make_unique<LinePlanner>();
