@@ -83,18 +83,12 @@ std::string write_file(const std::string& name, const std::string& text) {
 
 TEST(Cli, ErrorsSuggestTheFix) {
   // A misspelt key is reported as unknown, with the nearest valid key, before anything "missing".
-  const std::string centre = write_file("centre.yaml", "name: x
-obstacles:
-  - box: {centre: [1, 1, 0.5], size: [1, 1, 1]}
-");
+  const std::string centre = write_file("centre.yaml", "name: x\nobstacles:\n  - box: {centre: [1, 1, 0.5], size: [1, 1, 1]}\n");
   CommandResult r = run_command(bin() + " scenario check " + centre);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(centre + ":3: obstacles[0].box.centre: unknown key (did you mean `center`?)"), std::string::npos)
       << r.output;
-  const std::string obstacle = write_file("obstacle.yaml", "name: x
-obstacle:
-  - box: {center: [1, 1, 0.5], size: [1, 1, 1]}
-");
+  const std::string obstacle = write_file("obstacle.yaml", "name: x\nobstacle:\n  - box: {center: [1, 1, 0.5], size: [1, 1, 1]}\n");
   r = run_command(bin() + " scenario check " + obstacle);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(obstacle + ":2: obstacle: unknown key (did you mean `obstacles`?)"), std::string::npos) << r.output;
@@ -106,10 +100,7 @@ obstacle:
   r = run_command(bin() + " --config /nonexistent.yaml config show");
   EXPECT_NE(r.output.find("/nonexistent.yaml: no such file"), std::string::npos) << r.output;
   // A key given twice is an error naming both lines.
-  const std::string dup = write_file("dup.yaml", "name: x
-bounds: {min: [0, 0], max: [5, 5]}
-name: y
-");
+  const std::string dup = write_file("dup.yaml", "name: x\nbounds: {min: [0, 0], max: [5, 5]}\nname: y\n");
   r = run_command(bin() + " scenario check " + dup);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(dup + ":3: name: duplicate key (first given on line 1)"), std::string::npos) << r.output;
@@ -117,27 +108,19 @@ name: y
 
 TEST(Cli, CheckRunsTheRulesPlanAndRunApply) {
   // `check` used to say "ok" for a missing mesh, a directory and a physically absurd amplitude.
-  const std::string mesh = write_file("mesh.yaml", "name: x
-obstacles:
-  - mesh: {file: /tmp, position: [1, 1, 0]}
-");
+  const std::string mesh = write_file("mesh.yaml", "name: x\nobstacles:\n  - mesh: {file: /tmp, position: [1, 1, 0]}\n");
   CommandResult r = run_command(bin() + " scenario check " + mesh);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(mesh + ":3: obstacles[0].mesh.file: '/tmp': is a directory, not a mesh file"), std::string::npos)
       << r.output;
   const std::string rough = write_file(
-      "rough.yaml", "name: x
-terrain:
-  - rough: {min: [1, 1], max: [2, 2], amplitude: 1e30, wavelength: 1}
-");
+      "rough.yaml", "name: x\nterrain:\n  - rough: {min: [1, 1], max: [2, 2], amplitude: 1e30, wavelength: 1}\n");
   r = run_command(bin() + " scenario check " + rough);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(rough + ":3: terrain[0].rough.amplitude: must be in [0, 2] m, got 1e+30"), std::string::npos)
       << r.output;
   // Counts are pluralised.
-  const std::string one = write_file("one.yaml", "name: x
-goals: [[1, 1]]
-");
+  const std::string one = write_file("one.yaml", "name: x\ngoals: [[1, 1]]\n");
   r = run_command(bin() + " scenario check " + one);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("1 goal, 0 obstacles, 0 terrain features, 0 disturbances"), std::string::npos) << r.output;
@@ -145,14 +128,8 @@ goals: [[1, 1]]
 
 TEST(Cli, RunRefusesAStartInsideABoxBeforeSpawning) {
   const std::string s = write_file("start_in_box.yaml",
-                                   "name: x
-bounds: {min: [-5, -5], max: [5, 5]}
-robot: {start: [0, 0, 0]}
-"
-                                   "goals: [[4, 0]]
-obstacles:
-  - box: {center: [0, 0, 0.5], size: [1, 1, 1]}
-");
+                                   "name: x\nbounds: {min: [-5, -5], max: [5, 5]}\nrobot: {start: [0, 0, 0]}\n"
+                                   "goals: [[4, 0]]\nobstacles:\n  - box: {center: [0, 0, 0.5], size: [1, 1, 1]}\n");
   const std::string report = "/tmp/ptnav_cli_start_in_box_report.json";
   std::remove(report.c_str());
   CommandResult r = run_command(bin() + " run " + s + " --headless --fast --backend kinematic --report " + report);
