@@ -41,10 +41,7 @@ const Recorded& sweeps(const std::string& name) {
   while (sim.time() < 8.0) {
     sim.step(0.02);
     if (auto scan = sim.lidar_scan()) {
-      std::vector<Eigen::Vector3d> pts;
-      pts.reserve(scan->points.size());
-      for (const Eigen::Vector3f& p : scan->points) pts.push_back(p.cast<double>());
-      r.sweeps.push_back(std::move(pts));
+      r.sweeps.push_back(scan->points_W);
     }
   }
   return cache.emplace(name, std::move(r)).first->second;
