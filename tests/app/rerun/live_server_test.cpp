@@ -175,7 +175,7 @@ TEST(CheckRrdFile, RejectsOtherFilesNamingWhatWasFound) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not an .rrd recording"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(check_rrd_file("/nonexistent.rrd"), std::runtime_error);
+  EXPECT_THROW(check_rrd_file("/nonexistent.rrd"), std::invalid_argument);  // bad input (exit 2)
 }
 
 }  // namespace
