@@ -176,7 +176,7 @@ TEST(A1Backend, ReachesTheGoalAgainstTheFakeRobot) {
   EXPECT_EQ(r.report["a1_link"]["layout_bytes"].get<std::string>(), "265");
   EXPECT_EQ(r.report["a1_link"]["rejected_crc"].get<int>(), 0);
   std::printf("time to goal %.2f s; send period p50 %.3f ms p99 %.3f ms; jitter p50 %.3f ms p99 %.3f ms\n",
-              r.report["goals"][0]["time"].get<double>(), r.report["a1_link"]["send_period_p50_ms"].get<double>(),
+              r.report["goals"][0]["time_s"].get<double>(), r.report["a1_link"]["send_period_p50_ms"].get<double>(),
               r.report["a1_link"]["send_period_p99_ms"].get<double>(),
               r.report["a1_link"]["send_jitter_p50_ms"].get<double>(),
               r.report["a1_link"]["send_jitter_p99_ms"].get<double>());

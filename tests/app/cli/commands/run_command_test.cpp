@@ -121,7 +121,7 @@ TEST(RunCommandFaults, RecordingToAFullDiskIsAClearErrorAndTheDeviceStays) {
 TEST(RunCommandFaults, RecordingIntoAVanishedDirectoryFailsBeforeTheRun) {
   const auto dir = std::filesystem::temp_directory_path() / "ptnav_vanished_dir";
   std::filesystem::remove_all(dir);
-  const auto r = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --rrd " + (dir / "x.rrd").string() +
+  const auto r = testing::run_command(bin() + " run indoor --headless --fast --backend kinematic --map exact --rrd " + (dir / "x.rrd").string() +
                                       " --report " + (dir / "x.json").string());
   EXPECT_EQ(r.status, kExitIoError) << r.output;
   EXPECT_NE(r.output.find("cannot write recording '" + (dir / "x.rrd").string() + "'"), std::string::npos) << r.output;
