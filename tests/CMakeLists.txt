@@ -104,6 +104,8 @@ set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TAR
 # ---- app/nav: the latest-value handoff, the navigator loop ----
 add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
+# The navigation step alone, tick by tick (no thread, no clock).
+add_ptnav_test(nav_step_test app/nav/nav_step_test.cpp)
 # The run report against its format (app/nav/run_report.schema.json; validator tests/json_schema.hpp).
 add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
 # Two runs of two scenarios give identical reports apart from the wall-clock fields (issue 15).

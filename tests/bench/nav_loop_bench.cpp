@@ -1,12 +1,17 @@
 // Measured runs of the whole navigator (issue 6): the end-to-end real-time factor of
 // `ptnav run indoor --fast` (sensed map, simulated A1), and the control-loop period jitter in
 // real-time mode while the planner replans, against a baseline of the same loop with the
-// planner idle, in the same binary run. Each benchmark is one run (Iterations(1)); the figures
+// planner idle, in the same binary run; and the bare loop's period in real time with the simple
+// stand-in planner and law on the ideal robot (the run of navigator_test's
+// Navigator.RealTimeModeRunsAtTheControlRate, whose period is measured here, not asserted there).
+// Each benchmark is one run (Iterations(1)); the figures
 // are in the counters.
 //   ./build/release/tests/nav_loop_bench
 #include <benchmark/benchmark.h>
 
+#include "app/backends/kinematic/kinematic_backend.hpp"
 #include "app/cli/nav_session.hpp"
+#include "tests/app/nav/nav_stand_ins.hpp"
 
 namespace ptnav::app {
 namespace {
@@ -58,6 +63,36 @@ void BM_ControlLoopJitter(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ControlLoopJitter)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+// Real time, the bare loop: 0.5 m to one goal on the ideal robot with the stand-in planner and
+// P law (about 1 s at 500 Hz). Counters: the wall period between ticks (mean, std, max) against
+// the nominal 2000 us, and the late ticks (later than 1.5 periods).
+void BM_NavigatorRealTimeLoopPeriod(benchmark::State& state) {
+  for (auto _ : state) {
+    Scenario s;
+    s.name = "open";
+    s.robot.start = {0, 0, 0};
+    s.goals = {Goal{{0.5, 0}, std::nullopt}};
+    KinematicBackend b(s, KinematicBackendParams{}, make_clearance_model(s));
+    const NavigatorParams np;
+    Navigator nav(s, np, &b, std::make_unique<testing_parts::LinePlanner>(),
+                  std::make_unique<testing_parts::PController>(), nullptr);
+    RunOptions o;
+    o.fast = false;
+    o.timeout_s = 3.0;
+    const RunResult r = nav.run(o);
+    state.counters["sim_s"] = r.sim_time;
+    state.counters["wall_s"] = r.wall_time;
+    state.counters["ticks"] = static_cast<double>(r.ticks);
+    state.counters["period_nominal_us"] = 1e6 / np.control_rate_hz;
+    state.counters["period_mean_us"] = 1e6 * r.loop_period_s.mean();
+    state.counters["period_std_us"] = 1e6 * r.loop_period_s.stddev();
+    state.counters["period_max_us"] = r.loop_period_s.count ? 1e6 * r.loop_period_s.max : 0.0;
+    state.counters["late_ticks"] = static_cast<double>(r.loop_misses);
+    state.counters["goals_ok"] = r.outcome == RunOutcome::kAllGoalsReached ? 1 : 0;
+  }
+}
+BENCHMARK(BM_NavigatorRealTimeLoopPeriod)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace ptnav::app

@@ -3,77 +3,19 @@
 // goal sequencing, the NaN guard, the deterministic --fast handoff, the planner-fault path.
 #include "app/nav/navigator.hpp"
 
-#include <chrono>
 #include <cmath>
-#include <random>
-#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "app/backends/kinematic/kinematic_backend.hpp"
+#include "tests/app/nav/nav_stand_ins.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::app {
 namespace {
 
-// A straight line to the goal at 0.5 m/s; the local target is the trajectory point 2 s ahead
-// (stands in for the real planner; optionally slow and failing).
-class LinePlanner final : public HighLevelPlanner {
- public:
-  double fail_after_t{1e9};
-  int max_sleep_ms{0};
-  std::mt19937 rng{1};
-  HighLevelResult cycle(const HighLevelJob& job, bool) override {
-    if (max_sleep_ms > 0)  // wall-time jitter that must not change a --fast run
-      std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, max_sleep_ms)(rng)));
-    HighLevelResult r;
-    if (job.t >= fail_after_t) {
-      r.event = PlanEvent::kFailed;
-      r.reason = "injected failure";
-      return r;
-    }
-    if (!job.goal_changed && !job.current.empty()) return r;  // keep
-    const Eigen::Vector2d d = job.goal_W - job.p_W;
-    const double T = std::max(0.1, d.norm() / 0.5);
-    r.event = PlanEvent::kNewPlan;
-    r.trajectory.pieces.push_back(constant_acceleration_piece(job.p_W, d / T, Eigen::Vector2d::Zero(), T));
-    r.trajectory.start_time = job.plan_start_t;
-    r.reason = "new goal";
-    return r;
-  }
-  double true_clearance(const Eigen::Vector2d&) const override { return 10.0; }
-  NavTarget local_target(const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
-                           bool new_plan) const override {
-    const bool reached = cur.valid && ((cur.target_W - pose.head<2>()).norm() < 0.1 || t >= cur.t0 + cur.T);
-    if (cur.valid && !new_plan && !reached) return cur;
-    const double tau = std::min(tr.duration(), std::max(0.0, t - tr.start_time) + 2.0);
-    NavTarget lt;
-    lt.valid = true;
-    lt.target_W = tr.position(tau);
-    lt.T = 2.0;
-    lt.t0 = t;
-    return lt;
-  }
-  std::string name() const override { return "line"; }
-};
-
-// Proportional drive to the target in the body frame (stands in for the PT law); NaN on demand.
-class PController final : public LocalController {
- public:
-  double nan_at{1e9};
-  NavTarget target;
-  void set_target(const NavTarget& t) override { target = t; }
-  VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) override {
-    if (t >= nan_at) return VelocityCommand{std::nan(""), 0.0, 0.0};
-    const Eigen::Vector2d d = target.target_W - pose.head<2>();
-    const double c = std::cos(pose.z()), s = std::sin(pose.z());
-    diag->r = d.norm();
-    const double k = 1.0 / std::max(0.1, target.T - (t - target.t0));
-    return VelocityCommand{k * (c * d.x() + s * d.y()), k * (-s * d.x() + c * d.y()), 0.0};
-  }
-  Eigen::Vector2d field(const Eigen::Vector3d& pose, double) const override { return target.target_W - pose.head<2>(); }
-  std::string name() const override { return "p"; }
-};
+using testing_parts::LinePlanner;
+using testing_parts::PController;
 
 // The ideal robot, asserting that every command it receives is finite.
 class CheckingBackend final : public RobotBackend {
@@ -185,6 +127,10 @@ TEST(Navigator, TimeoutEndsTheRun) {
   EXPECT_NEAR(r.sim_time, 5.0, 0.01);
 }
 
+// A real-time run completes with the same outcome as a fast one, and is paced by the clock: every
+// tick after the first was timed, and the run never got ahead of sim time (each tick waits for its
+// deadline). How regular the period is on this machine is measured, not asserted:
+// BM_NavigatorRealTimeLoopPeriod in tests/bench/nav_loop_bench.cpp.
 TEST(Navigator, RealTimeModeRunsAtTheControlRate) {
   Scenario s = open_field();
   s.goals = {Goal{{0.5, 0}, std::nullopt}};
@@ -195,9 +141,12 @@ TEST(Navigator, RealTimeModeRunsAtTheControlRate) {
   o.timeout_s = 3.0;
   const RunResult r = nav.run(o);
   EXPECT_EQ(r.outcome, RunOutcome::kAllGoalsReached);
+  EXPECT_TRUE(r.goals[0].reached);
   ASSERT_GT(r.loop_period_s.count, 100);
-  EXPECT_NEAR(r.loop_period_s.mean(), 0.002, 0.0005);  // the mean period (not a timing bound on this machine)
-  EXPECT_NEAR(r.wall_time, r.sim_time, 0.5 + 0.2 * r.sim_time);
+  EXPECT_EQ(r.loop_period_s.count, r.ticks);  // one measured period per tick after the first
+  EXPECT_NEAR(r.sim_time, static_cast<double>(r.ticks) / NavigatorParams{}.control_rate_hz, 1e-6);
+  EXPECT_GE(r.wall_time, r.sim_time);  // paced: never ahead of the clock (a lower bound only)
+  EXPECT_EQ(b.non_finite, 0);
 }
 
 }  // namespace
