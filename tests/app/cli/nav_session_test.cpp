@@ -74,6 +74,7 @@ TEST(NavSession, Indoor) {
 }
 
 TEST(NavSession, DisturbancesRecovered) {
+  testing::AllowLogWarnings allow;  // a kick can leave the robot where one planning cycle finds no path (measured: 1 warning)
   const RunOutput out = run("disturbances");
   expect_success(out);
   EXPECT_EQ(out.result.disturbances, 5);
@@ -143,11 +144,16 @@ TEST(NavSessionFaults, GoalInsideAnObstacle) {
   testing::AllowLogWarnings allow;
   const std::string path = variant("indoor", [](Scenario* s) { s->goals = {Goal{{0.5, -6.5}, std::nullopt}}; },
                                    "goal-in-obstacle");
-  const RunOutput out = run(path, "exact", "ptc", 60.0);
-  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
-  EXPECT_EQ(out.exit_code, kExitPlannerFault);
-  EXPECT_FALSE(out.result.goals[0].reached);
-  expect_stopped(out);
+  // Refused when the scenario is loaded, before a backend exists (nothing moves), naming the goal,
+  // its line and the obstacle: the scenario rules of `scenario check`.
+  try {
+    (void)run(path, "exact", "ptc", 60.0);
+    FAIL() << "a goal inside an obstacle was accepted";
+  } catch (const std::runtime_error& e) {  // LoadError
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ":"), std::string::npos) << what;
+    EXPECT_NE(what.find("goals[0]: the goal is in collision with obstacles["), std::string::npos) << what;
+  }
 }
 
 TEST(NavSessionFaults, GoalUnreachableMidRun) {
