@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -69,6 +70,9 @@ struct Simulation::Impl {
   std::vector<std::vector<float>> heightfields;
   std::vector<std::unique_ptr<btMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> statics;
+  // Obstacle handle -> its body in `world` and its twin in `ray_world` (both owned above).
+  std::map<int, std::pair<btRigidBody*, btCollisionObject*>> obstacle_bodies;
+  int next_obstacle_handle{0};
   // The LiDAR's world: the same static geometry, boxes, cylinders and wedges as triangle meshes, so
   // ray casts are exact (plane/triangle intersections) and cheaper than GJK casts on convex shapes.
   std::unique_ptr<btCollisionDispatcher> ray_dispatcher;
@@ -181,7 +185,58 @@ struct Simulation::Impl {
     body_ptr->setUserIndex(kind);
     body_ptr->setUserIndex2(index);
     world->addRigidBody(body_ptr.get(), kGroupWorld, kGroupRobot | kGroupRay);
+    if (kind == kObstacle) obstacle_bodies[index] = {body_ptr.get(), ray_objects.back().get()};
     statics.push_back(std::move(body_ptr));
+  }
+
+  // Placement of an obstacle's body (its shape's frame) in W.
+  static btTransform obstacle_pose(const Obstacle& o) {
+    if (const auto* b = std::get_if<BoxObstacle>(&o)) return yaw_pose(b->center, b->yaw);
+    if (const auto* c = std::get_if<CylinderObstacle>(&o))
+      return yaw_pose(Eigen::Vector3d(c->center.x(), c->center.y(), 0.5 * c->height), 0.0);
+    const auto& m = std::get<MeshObstacle>(o);
+    return yaw_pose(m.position, m.yaw);
+  }
+
+  // Builds the body (and ray twin) of one obstacle under `handle`; `field` names it in errors.
+  void add_obstacle_body(const Obstacle& o, int handle, const std::string& field) {
+    if (const auto* b = std::get_if<BoxObstacle>(&o)) {
+      if (!(b->size.allFinite() && b->size.minCoeff() > 0 && b->center.allFinite() && std::isfinite(b->yaw)))
+        throw std::invalid_argument(field + ": box needs finite values and positive sizes");
+      auto box = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * b->size)));
+      box->setMargin(kStaticMargin);
+      add_static(keep(std::move(box)), obstacle_pose(o), kObstacle, handle, box_mesh(0.5 * b->size));
+    } else if (const auto* c = std::get_if<CylinderObstacle>(&o)) {
+      if (!(std::isfinite(c->radius) && c->radius > 0 && std::isfinite(c->height) && c->height > 0 && c->center.allFinite()))
+        throw std::invalid_argument(field + ": cylinder needs finite values and a positive radius and height");
+      auto cyl = std::make_unique<btCylinderShapeZ>(bt(Eigen::Vector3d(c->radius, c->radius, 0.5 * c->height)));
+      cyl->setMargin(kStaticMargin);
+      add_static(keep(std::move(cyl)), obstacle_pose(o), kObstacle, handle, cylinder_mesh(c->radius, 0.5 * c->height));
+    } else if (const auto* m = std::get_if<MeshObstacle>(&o)) {
+      if (!(m->position.allFinite() && std::isfinite(m->yaw) && std::isfinite(m->scale) && m->scale > 0))
+        throw std::invalid_argument(field + ": mesh needs finite values and a positive scale");
+      const std::string file = resolve_mesh(m->file, field + ".mesh.file");
+      const TriangleMesh tm = load_mesh(file, (paths.scenario_file.empty() ? std::string("<scenario>") : paths.scenario_file) + ": " + field + ".mesh.file");
+      auto tri = std::make_unique<btTriangleMesh>(true, false);
+      for (const Eigen::Vector3i& t : tm.indices) {
+        // bt() gives back the file's float vertex (load_mesh stored it exactly as double).
+        auto v = [&](int k) { return bt(tm.vertices[static_cast<std::size_t>(k)]); };
+        tri->addTriangle(v(t[0]), v(t[1]), v(t[2]), true);
+      }
+      auto shape = std::make_unique<btBvhTriangleMeshShape>(tri.get(), true);
+      const btScalar sc = static_cast<btScalar>(m->scale);
+      shape->setLocalScaling(btVector3(sc, sc, sc));
+      meshes.push_back(std::move(tri));
+      add_static(keep(std::move(shape)), obstacle_pose(o), kObstacle, handle);
+    }
+    next_obstacle_handle = std::max(next_obstacle_handle, handle + 1);
+  }
+
+  std::pair<btRigidBody*, btCollisionObject*> obstacle_body(int handle, const char* what) const {
+    const auto it = obstacle_bodies.find(handle);
+    if (it == obstacle_bodies.end())
+      throw std::invalid_argument(std::string("Simulation::") + what + ": no obstacle with handle " + std::to_string(handle));
+    return it->second;
   }
   static btTransform yaw_pose(const Eigen::Vector3d& p, double yaw) {
     return btTransform(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)), bt(p));
@@ -286,36 +341,9 @@ struct Simulation::Impl {
       }
     }
 
-    // Obstacles.
-    for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-      const Obstacle& o = scenario.obstacles[i];
-      const int idx = static_cast<int>(i);
-      if (const auto* b = std::get_if<BoxObstacle>(&o)) {
-        auto box = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * b->size)));
-        box->setMargin(kStaticMargin);
-        add_static(keep(std::move(box)), yaw_pose(b->center, b->yaw), kObstacle, idx, box_mesh(0.5 * b->size));
-      } else if (const auto* c = std::get_if<CylinderObstacle>(&o)) {
-        auto cyl = std::make_unique<btCylinderShapeZ>(bt(Eigen::Vector3d(c->radius, c->radius, 0.5 * c->height)));
-        cyl->setMargin(kStaticMargin);
-        add_static(keep(std::move(cyl)), yaw_pose(Eigen::Vector3d(c->center.x(), c->center.y(), 0.5 * c->height), 0.0), kObstacle, idx,
-                   cylinder_mesh(c->radius, 0.5 * c->height));
-      } else if (const auto* m = std::get_if<MeshObstacle>(&o)) {
-        const std::string field = "obstacles[" + std::to_string(i) + "].mesh.file";
-        const std::string file = resolve_mesh(m->file, field);
-        const TriangleMesh tm = load_mesh(file, (paths.scenario_file.empty() ? std::string("<scenario>") : paths.scenario_file) + ": " + field);
-        auto tri = std::make_unique<btTriangleMesh>(true, false);
-        for (const Eigen::Vector3i& t : tm.indices) {
-          // bt() gives back the file's float vertex (load_mesh stored it exactly as double).
-          auto v = [&](int k) { return bt(tm.vertices[static_cast<std::size_t>(k)]); };
-          tri->addTriangle(v(t[0]), v(t[1]), v(t[2]), true);
-        }
-        auto shape = std::make_unique<btBvhTriangleMeshShape>(tri.get(), true);
-        const btScalar s = static_cast<btScalar>(m->scale);
-        shape->setLocalScaling(btVector3(s, s, s));
-        meshes.push_back(std::move(tri));
-        add_static(keep(std::move(shape)), yaw_pose(m->position, m->yaw), kObstacle, idx);
-      }
-    }
+    // Obstacles (handle = index).
+    for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+      add_obstacle_body(scenario.obstacles[i], static_cast<int>(i), "obstacles[" + std::to_string(i) + "]");
   }
 
   // ---- the robot ----
@@ -744,6 +772,46 @@ void Simulation::step(double dt) {
 
 const RobotState& Simulation::state() const { return impl_->state; }
 double Simulation::time() const { return impl_->state.time; }
+
+int Simulation::add_obstacle(const Obstacle& obstacle) {
+  Impl& m = *impl_;
+  const int handle = m.next_obstacle_handle;
+  m.add_obstacle_body(obstacle, handle, "added obstacle " + std::to_string(handle));
+  return handle;
+}
+
+void Simulation::move_obstacle(int handle, const Obstacle& obstacle) {
+  Impl& m = *impl_;
+  const auto [body, twin] = m.obstacle_body(handle, "move_obstacle");
+  const btTransform X = Impl::obstacle_pose(obstacle);
+  const btVector3 o = X.getOrigin();
+  if (!(std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.z()) && std::isfinite(X.getRotation().w())))
+    throw std::invalid_argument("Simulation::move_obstacle: non-finite pose for handle " + std::to_string(handle));
+  body->setWorldTransform(X);
+  if (body->getMotionState() != nullptr) body->getMotionState()->setWorldTransform(X);
+  m.world->updateSingleAabb(body);
+  twin->setWorldTransform(X);
+  m.ray_world->updateSingleAabb(twin);
+  btVector3 lo, hi;
+  twin->getCollisionShape()->getAabb(X, lo, hi);
+  m.ray_z_max = std::max(m.ray_z_max, static_cast<double>(hi.z()));
+}
+
+void Simulation::remove_obstacle(int handle) {
+  Impl& m = *impl_;
+  const auto [body, twin] = m.obstacle_body(handle, "remove_obstacle");
+  m.world->removeRigidBody(body);
+  m.ray_world->removeCollisionObject(twin);
+  std::erase_if(m.statics, [b = body](const std::unique_ptr<btRigidBody>& p) { return p.get() == b; });
+  std::erase_if(m.ray_objects, [o = twin](const std::unique_ptr<btCollisionObject>& p) { return p.get() == o; });
+  m.obstacle_bodies.erase(handle);
+}
+
+std::vector<int> Simulation::obstacle_handles() const {
+  std::vector<int> out;
+  for (const auto& [h, bodies] : impl_->obstacle_bodies) out.push_back(h);
+  return out;
+}
 
 std::optional<LidarScan> Simulation::lidar_scan() {
   std::optional<LidarScan> out = std::move(impl_->pending_scan);

@@ -107,6 +107,21 @@ class Simulation final {
   // Casts one ray against the world (not the robot); distance to the first hit or +inf.
   double cast_ray(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
 
+  // Obstacles during a run (scenario edits), applied between two steps. Each obstacle has a
+  // handle: the scenario's obstacles get 0 .. n-1 at construction, add_obstacle() the next free
+  // one. Each call changes the physics world and the LiDAR's ray world together. A body added
+  // where the robot stands pushes it (the caller keeps obstacles off the robot).
+  // Adds a static obstacle body; returns its handle. Throws std::invalid_argument for an invalid
+  // obstacle (non-finite or non-positive sizes) and InputError for a mesh that cannot be loaded.
+  int add_obstacle(const Obstacle& obstacle);
+  // Moves obstacle `handle` to `obstacle`'s placement (same shape and size: only the pose is
+  // read). Throws std::invalid_argument for an unknown handle.
+  void move_obstacle(int handle, const Obstacle& obstacle);
+  // Removes obstacle `handle`. Throws std::invalid_argument for an unknown handle.
+  void remove_obstacle(int handle);
+  // Handles of the obstacles in the world now, ascending.
+  std::vector<int> obstacle_handles() const;
+
   // The robot description (link tree, visual meshes) and the world poses of its links now.
   const RobotModel& model() const;
   const LegGeometry& legs() const;

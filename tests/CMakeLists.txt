@@ -106,6 +106,8 @@ add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
 add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
 # The navigation step alone, tick by tick (no thread, no clock).
 add_ptnav_test(nav_step_test app/nav/nav_step_test.cpp)
+# Scenario edits reaching a run at a tick boundary (issue 11, item 6).
+add_ptnav_test(live_world_test app/nav/live_world_test.cpp)
 # The run report against its format (app/nav/run_report.schema.json; validator tests/json_schema.hpp).
 add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
 # Two runs of two scenarios give identical reports apart from the wall-clock fields (issue 15).

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "core/mapping/lidar_scan.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace ptnav::physics {
 struct RobotModel;  // physics/robot_model.hpp
@@ -80,6 +81,19 @@ class ArticulatedRobot {
   virtual const physics::RobotModel& robot_model() const = 0;
 };
 
+// Capability: a world whose obstacles can change during a run (the simulation; scenario edits,
+// app/nav/live_world.hpp). Same thread rules as the backend: called between two advance() calls.
+class EditableWorld {
+ public:
+  virtual ~EditableWorld() = default;
+  // Makes the world's obstacles `obstacles`, named by `ids` (same length, unique). The first call
+  // names the obstacles the world was built with (they must be the scenario's, in order); later
+  // calls remove the bodies of ids no longer listed, add new ids, and move (or rebuild, when the
+  // shape changed) those whose value changed. Returns the number of bodies changed. Throws
+  // std::invalid_argument for mismatched lengths or an invalid obstacle.
+  virtual int set_obstacles(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& ids) = 0;
+};
+
 // The interface. Not thread-safe: the navigator's control thread is its only user.
 class RobotBackend {
  public:
@@ -101,6 +115,8 @@ class RobotBackend {
   // Optional capabilities (nullptr: this backend does not offer it); owned by the backend.
   // Link poses and the robot model for drawing the robot.
   virtual const ArticulatedRobot* articulated() const { return nullptr; }
+  // Obstacles that can change during the run.
+  virtual EditableWorld* editable_world() { return nullptr; }
 };
 
 }  // namespace ptnav::app

@@ -5,6 +5,7 @@ target_sources(ptnav_app_cli PRIVATE
   version.cpp
   cli.cpp
   nav_session.cpp
+  run_channel.cpp
   commands/config_command.cpp
   commands/scenario_command.cpp
   commands/walk_command.cpp

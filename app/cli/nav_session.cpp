@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/run_channel.hpp"
 #include "app/nav/control_adapter.hpp"
 #include "app/backends/a1/a1_backend.hpp"
 #include "app/backends/kinematic/kinematic_backend.hpp"
@@ -67,6 +68,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (backend_kind == BackendKind::kA1 && map_source != MapSource::kExact)
     throw std::invalid_argument(fmt::format("--backend a1 needs --map exact: the A1's high-level state has no LiDAR "
                                             "(got --map {})", req.map));
+  if (req.edit && backend_kind == BackendKind::kA1)
+    throw std::invalid_argument("--edit: only a simulated run can be edited (got --backend a1)");
+  if (req.edit && req.headless) throw std::invalid_argument("--edit needs the live page (drop --headless)");
   if (!(req.timeout_s > 0)) throw std::invalid_argument(fmt::format("--timeout {}: must be positive", req.timeout_s));
 
   const std::string path = resolve_scenario_path(req.scenario);
@@ -100,6 +104,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty() || static_cast<bool>(req.observer) ||
               req.extra_sink;
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
+  HighLevelPlanner* planner_ptr = planner.get();  // edits reach its maps (the navigator owns it)
   std::unique_ptr<LocalController> controller = make_local_controller(controller_kind, config.reactive);
   const std::string planner_name = planner->name();
 
@@ -107,6 +112,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   RunOutput out;
   rerun::SinkOptions so = req.sinks;
   if (!req.headless && so.rrd_path.empty() && !req.extra_sink) so.serve = true;  // the default: watch it live
+  if (req.edit || req.on_channel) so.serve = true;  // the control channel lives on the page's server
   const std::string rec_name = fmt::format("run {} (seed {})", scenario.name, req.seed);
   std::unique_ptr<rerun::RecordingSession> session = rerun::RecordingSession::open(so, rec_name);
   // The editor's page: the run as its own recording on the page's stream.
@@ -133,8 +139,18 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
       log_robot_visuals(rec, articulated->robot_model());
       viewer->set_articulated(true);
     }
-    if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
+  // the control channel on the page's server (editing, other pages' operations)
+  std::unique_ptr<RunChannel> channel;
+  if (session && session->server() && (req.edit || req.on_channel)) {
+    RunChannelOptions co;
+    co.edit = req.edit;
+    co.scenario_file = path;
+    channel = std::make_unique<RunChannel>(session->server(), &session->rec(), co);
+    if (req.edit && viewer) viewer->set_items_drawn(false);  // the editor draws them, by id, as they change
+    if (req.edit) out.viewer_url += "editor.html";
+  }
+  if (rec != nullptr && !out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   NavViewer* viewer_ptr = viewer.get();
   std::unique_ptr<NavViewer> observer = req.observer ? req.observer(backend.get()) : nullptr;
   TeeViewer tee(viewer.get(), observer.get());
@@ -144,6 +160,13 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   NavigatorParams np = config.nav;
   np.control_rate_hz = config.reactive.control_rate_hz;  // one rate: the law is discretised at it
   Navigator nav(scenario, np, backend.get(), std::move(planner), std::move(controller), viewer_ptr);
+  if (channel) {
+    channel->attach(scenario, backend.get(), planner_ptr, [path](const Scenario& s) {
+      return make_clearance_model(s, mesh_footprints(s, path));
+    });
+    if (req.on_channel) req.on_channel(*channel);
+    nav.set_tick_hook(channel->tick_hook());
+  }
   RunOptions ro;
   ro.fast = req.fast;
   ro.timeout_s = req.timeout_s;
@@ -155,6 +178,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
   if (session) session->finish();  // the file appears; a live page lingers
+  channel.reset();                  // stops the page's server
   if (extra_rec) extra_rec->close();
   return out;
 }

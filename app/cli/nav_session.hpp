@@ -16,6 +16,8 @@
 
 namespace ptnav::app {
 
+class RunChannel;  // app/cli/run_channel.hpp
+
 // What to run and how (the options of `ptnav run`).
 struct RunRequest {
   std::string scenario;               // built-in name or path
@@ -33,6 +35,12 @@ struct RunRequest {
   // The editor: one more sink for the run's recording (its page's stream); the scenario is run
   // from this file instead of `scenario` when set (its folder resolves relative mesh paths).
   std::function<std::unique_ptr<rerun::RrdSink>()> extra_sink;
+  // --edit: the control channel with the editor on the run's page (app/cli/run_channel.hpp); the
+  // page is served (port from sinks.serve_port) and edits reach the running simulation.
+  bool edit{false};
+  // Called once the run's control channel exists, before the run starts (to add operations or
+  // tick actions: the supervision page, tests). Setting it also serves the channel without --edit.
+  std::function<void(RunChannel&)> on_channel;
   // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
   double planner_fault_after_s{-1.0}; // from this sim time on every planning cycle fails (< 0: never)
   // An extra observer of the run (the renderer's snapshots), made once the backend exists and fed

@@ -4,6 +4,7 @@ add_library(ptnav_app_nav)
 target_sources(ptnav_app_nav PRIVATE
   navigator.cpp
   nav_step.cpp
+  live_world.cpp
   run_report.cpp
   control_adapter.cpp
   planner_adapter.cpp

@@ -13,9 +13,11 @@
 
 #include "app/backends/backend.hpp"
 #include "core/mapping/terrain_snapshot.hpp"
+#include "core/navigation/clearance.hpp"
 #include "core/navigation/nav_target.hpp"
 #include "core/navigation/narrow_terrain.hpp"
 #include "core/planning/trajectory.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace ptnav::app {
 
@@ -73,6 +75,10 @@ class HighLevelPlanner {
                                    const NavTarget& current, bool new_plan) const = 0;
   // For logs ("ptnav", "direct").
   virtual std::string name() const = 0;
+  // The world changed during the run (a scenario edit, app/nav/live_world.hpp): the scenario as
+  // it is now and its true geometry. Called on the control thread between ticks; the exact map
+  // takes it at the start of the next planning cycle, true_clearance() at once. Default: ignored.
+  virtual void set_world(const Scenario& scenario, const ClearanceModel& truth) { (void)scenario, (void)truth; }
 };
 
 // Diagnostics of one controller step (for the viewer and the checks).

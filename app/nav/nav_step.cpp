@@ -39,6 +39,48 @@ void NavStep::fault(RunOutcome outcome, double t, const std::string& reason) {
   log_event(t, "error", reason + "; robot commanded to stop");
 }
 
+void NavStep::change_world(double t, const Scenario& scenario, const std::vector<int>& from, int goal_index) {
+  if (scenario.goals.empty()) throw std::invalid_argument("NavStep::change_world: a run needs at least one goal");
+  if (from.size() != scenario.goals.size())
+    throw std::invalid_argument(fmt::format("NavStep::change_world: {} goals but {} entries in from", scenario.goals.size(), from.size()));
+  if (goal_index < 0 || goal_index >= static_cast<int>(scenario.goals.size()))
+    throw std::invalid_argument(fmt::format("NavStep::change_world: goal_index {} outside [0, {})", goal_index, scenario.goals.size()));
+  const Goal old_goal = scenario_.goals[static_cast<std::size_t>(std::min<int>(goal_index_, static_cast<int>(scenario_.goals.size()) - 1))];
+  // The goals' results follow their goals.
+  std::vector<GoalResult> goals;
+  for (std::size_t i = 0; i < scenario.goals.size(); ++i) {
+    const int j = from[i];
+    if (j >= 0 && j < static_cast<int>(res_.goals.size())) goals.push_back(res_.goals[static_cast<std::size_t>(j)]);
+    else goals.push_back(GoalResult{});
+    goals.back().position = scenario.goals[i].position;
+    goals.back().yaw = scenario.goals[i].yaw;
+  }
+  res_.goals = std::move(goals);
+  const int old_index = goal_index_;
+  const bool same_goal = from[static_cast<std::size_t>(goal_index)] == old_index &&
+                         scenario.goals[static_cast<std::size_t>(goal_index)] == old_goal;
+  scenario_ = scenario;
+  res_.disturbances = static_cast<std::int64_t>(scenario_.disturbances.size());
+  goal_index_ = goal_index;
+  if (!same_goal) {
+    // A new or moved goal: plan for it at once (the policy plans on goal_changed); the old plan
+    // is followed until the new one is in.
+    goal_changed_ = true;
+    goal_start_t_ = t;
+    consecutive_failures_ = 0;
+    plan_now(t);
+    const Eigen::Vector2d g = scenario_.goals[static_cast<std::size_t>(goal_index_)].position;
+    log_event(t, "info", fmt::format("goal {} of {} is now ({:.2f}, {:.2f}) (edited)", goal_index_ + 1,
+                                     scenario_.goals.size(), g.x(), g.y()));
+  }
+}
+
+void NavStep::record_edit(EditEvent edit) {
+  log_event(edit.t, "info", fmt::format("edit r{}: {} {}{}", edit.revision, edit.op, edit.id.empty() ? "-" : edit.id,
+                                        edit.effect.empty() ? "" : " -> " + edit.effect));
+  res_.edits.push_back(std::move(edit));
+}
+
 void NavStep::begin(const BackendState& s, const std::string& backend_name, const RunOptions& options) {
   options_ = options;
   res_ = RunResult{};
@@ -89,6 +131,9 @@ void NavStep::adopt(const HighLevelResult& r, double t) {
       // runs with the same seed give the same events.
       log_event(t, "info", fmt::format("plan {} for goal {}: {} ({:.1f} s, {:.1f} m)", res_.replans, goal_index_ + 1,
                                        r.reason, trajectory_.duration(), trajectory_.length(0.05)));
+      for (EditEvent& e : res_.edits) {
+        if (!e.replan_t && in_flight_job_t_ + 1e-9 >= e.t) e.replan_t = t;
+      }
       if (viewer_) viewer_->plan(t, r);
       break;
     case PlanEvent::kFailed:
@@ -265,6 +310,7 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
       out.job = make_job(s, t);
       in_flight_ = true;
       in_flight_apply_t_ = t + params_.planner_latency_s;
+      in_flight_job_t_ = t;
       goal_changed_ = false;
     } else if (!options_.fast) {
       ++res_.planning_skipped;

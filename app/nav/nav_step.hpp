@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/nav/navigator.hpp"
 
@@ -55,6 +56,20 @@ class NavStep final {
   // After the final stop: final speed and position; the summary event when every goal was reached.
   void finish(const BackendState& state);
 
+  // Scenario edits during a run (app/nav/live_world.hpp), between two ticks:
+  // The world as it is now: obstacles, terrain and disturbances are taken as given; the goals are
+  // `scenario.goals`, with `from[i]` the index in the old goal list of new goal i (-1: new), and
+  // the robot drives on to goal `goal_index`. When that goal is new or moved, a plan for it is
+  // made at once. Throws std::invalid_argument for an empty goal list, a wrong `from` size or an
+  // index out of range.
+  void change_world(double t, const Scenario& scenario, const std::vector<int>& from, int goal_index);
+  // Asks for a planning job at the next tick (the world changed under the plan).
+  void plan_now(double t) { next_plan_t_ = std::min(next_plan_t_, t); }
+  // Records an edit; its replan_t is filled by the first new plan whose job was posted at or after it.
+  void record_edit(EditEvent edit);
+  // The scenario as the run sees it now.
+  const Scenario& scenario() const { return scenario_; }
+
   // A job was posted and its result not handed in yet.
   bool job_in_flight() const { return in_flight_; }
   // The sim time at which the job in flight is to be adopted in fast mode (its t + L) [s].
@@ -76,7 +91,7 @@ class NavStep final {
   bool disturbed_at(double t) const;
   void field_grid(const Eigen::Vector3d& pose, double t, NavFrame* f) const;
 
-  const Scenario& scenario_;
+  Scenario scenario_;                  // a copy: edits during the run change it
   NavigatorParams params_;
   const HighLevelPlanner* planner_;
   LocalController* controller_;
@@ -94,6 +109,7 @@ class NavStep final {
   int consecutive_failures_{0};
   bool in_flight_{false};              // a job posted and not adopted yet
   double in_flight_apply_t_{0.0};      // fast mode: adopt at the first tick >= this [s]
+  double in_flight_job_t_{0.0};        // sim time the job in flight was posted at [s]
   double next_plan_t_{0.0};            // the next planning job is due at this sim time [s]
   double next_viewer_t_{0.0};          // the next viewer frame at this sim time [s]
   double next_sample_t_{0.0};          // the next trajectory sample at this sim time [s]

@@ -60,6 +60,17 @@ struct PoseSample {
   bool operator==(const PoseSample&) const = default;
 };
 
+// One scenario edit that reached the run (app/nav/live_world.hpp).
+struct EditEvent {
+  double t{0.0};                    // sim time at which it took effect (a control-tick boundary) [s]
+  std::string op;                   // the operation ("add", "move", "remove", "undo", …)
+  std::string id;                   // the item acted on ("" when none)
+  std::int64_t revision{0};         // the scenario's revision after it
+  std::string effect;               // what changed in the run, in words ("2 bodies, exact map, goals")
+  std::optional<double> replan_t;   // sim time of the first new plan made after it [s] (none: no new plan)
+  bool operator==(const EditEvent&) const = default;
+};
+
 // Everything the report holds.
 struct RunResult {
   RunOutcome outcome{RunOutcome::kStopped};
@@ -79,6 +90,7 @@ struct RunResult {
   std::int64_t saturated_ticks{0};         // ticks where the limits scaled the command
   std::int64_t ticks{0};                   // control ticks
   std::vector<std::string> events;         // replans and goal events, "t=12.30 s: …"
+  std::vector<EditEvent> edits;            // scenario edits applied during the run, in order
   ArrivalTracker arrival;                  // local-target arrival-time error
   SampleStats planner_total_s;             // wall time per planning cycle that planned [s]
   SampleStats planner_search_s;            // … of the search [s]

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
@@ -79,7 +80,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
  public:
   PtnavHighLevel(const Scenario& sc, const std::string& scenario_file, const AppConfig& config,
                  const ClearanceModel& truth, const PlannerSetup& setup)
-      : setup_(setup), truth_(truth), k_r_(config.reactive.pt.k_r), m_(config.reactive.pt.m) {
+      : setup_(setup), truth_(truth), scenario_file_(scenario_file), k_r_(config.reactive.pt.k_r), m_(config.reactive.pt.m) {
     read_params(config);
     const auto t0 = Clock::now();
     if (setup.sensed) {
@@ -98,8 +99,9 @@ class PtnavHighLevel final : public HighLevelPlanner {
   HighLevelResult cycle(const HighLevelJob& job, bool want_visuals) override {
     HighLevelResult r;
     ++cycles_;
-    // 1. the maps
+    // 1. the maps (an edited world first: the exact maps are rebuilt from the scenario as it is now)
     const auto t_map = Clock::now();
+    apply_pending_world();
     if (setup_.sensed && job.scan && !job.scan->points_W.empty()) {
       map_->insert_point_cloud(job.scan->points_W);
       // The OctoMap is the 3-D record the viewer draws; ray insertion costs tens of ms per sweep
@@ -180,7 +182,19 @@ class PtnavHighLevel final : public HighLevelPlanner {
     return r;
   }
 
-  double true_clearance(const Eigen::Vector2d& p) const override { return clearance(truth_, p); }
+  double true_clearance(const Eigen::Vector2d& p) const override {
+    std::lock_guard<std::mutex> lock(truth_mutex_);
+    return clearance(truth_, p);
+  }
+
+  void set_world(const Scenario& scenario, const ClearanceModel& truth) override {
+    {
+      std::lock_guard<std::mutex> lock(truth_mutex_);
+      truth_ = truth;
+    }
+    std::lock_guard<std::mutex> lock(world_mutex_);
+    pending_world_ = scenario;
+  }
 
   NavTarget local_target(const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
                          bool new_plan) const override {
@@ -206,6 +220,29 @@ class PtnavHighLevel final : public HighLevelPlanner {
     while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
   }
 
+  // The sensed map learns an edit from the LiDAR (the simulated world changed); the exact maps
+  // are rebuilt here from the edited scenario (worker thread).
+  void apply_pending_world() {
+    std::optional<Scenario> sc;
+    {
+      std::lock_guard<std::mutex> lock(world_mutex_);
+      sc.swap(pending_world_);
+    }
+    if (!sc || setup_.sensed) return;
+    const auto t0 = Clock::now();
+    try {
+      const std::vector<TriangleMesh> meshes = load_scenario_meshes(*sc, scenario_file_);
+      auto map = std::make_unique<GridPlanningMap>(GridPlanningMap::from_scenario(*sc, meshes, mapping_));
+      auto octo = std::make_unique<OccupancyMap>(mapping_.resolution);
+      octo->insert_scenario(*sc, meshes);
+      map_ = std::move(map);
+      octo_ = std::move(octo);
+      spdlog::info("exact maps rebuilt after an edit in {:.1f} ms", 1e3 * since(t0));
+    } catch (const std::exception& e) {
+      spdlog::warn("the edited world could not be mapped (the map stays as it was): {}", e.what());
+    }
+  }
+
   void fill_visuals(HighLevelResult* r) const {
     r->terrain = std::make_shared<const TerrainSnapshot>(snapshot_terrain(map_->elevation()));
     r->voxel_size = static_cast<float>(octo_->resolution());
@@ -220,7 +257,11 @@ class PtnavHighLevel final : public HighLevelPlanner {
   }
 
   PlannerSetup setup_;
+  mutable std::mutex truth_mutex_;       // truth_ (set_world on the control thread)
   ClearanceModel truth_;
+  std::string scenario_file_;            // resolves the scenario's mesh files
+  std::mutex world_mutex_;               // pending_world_
+  std::optional<Scenario> pending_world_;  // an edited world for the next cycle
   double k_r_;
   int m_;
   MappingParams mapping_;

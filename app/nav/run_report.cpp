@@ -98,6 +98,11 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
   j["control_loop"] = {{"ticks", r.ticks}, {"period_s", stats(r.loop_period_s)}, {"misses", r.loop_misses},
                        {"tick_compute_s", stats(r.tick_compute_s)}};
   j["events"] = r.events;
+  json edits = json::array();
+  for (const EditEvent& e : r.edits)
+    edits.push_back({{"t_s", num(e.t)}, {"op", e.op}, {"id", e.id}, {"revision", e.revision}, {"effect", e.effect},
+                     {"replan_t_s", e.replan_t ? num(*e.replan_t) : json(nullptr)}});
+  j["edits"] = edits;
   j["trajectory_columns"] = {"t_s", "x_m", "y_m", "z_m", "yaw_rad"};
   json traj = json::array();
   for (const PoseSample& p : r.trajectory) traj.push_back({p.t, p.p_W.x(), p.p_W.y(), p.p_W.z(), p.yaw});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include <civetweb.h>
@@ -14,6 +15,7 @@ namespace ptnav::app::net {
 
 struct ControlChannel::Impl {
   ControlHandlers handlers;
+  std::map<std::string, OpHandler, std::less<>> extra_ops;  // add_op(); guarded by handler_m
   int port{0};
   std::mutex handler_m;               // one message at a time
   mutable std::mutex pages_m;         // the page set and every WebSocket write
@@ -41,13 +43,18 @@ struct ControlChannel::Impl {
 
   // Handles one message text; the answer carries v, type and req.
   std::pair<int, nlohmann::json> handle(std::string_view text) {
+    if (auto extra = handle_extra(text)) return *extra;
     const ParseResult parsed = parse_edit_message(text);
     ControlReply reply;
-    if (parsed.status != ParseStatus::kOk) {
+    if (parsed.status == ParseStatus::kOk && !handlers.on_message) {
+      reply.http_status = 409;
+      reply.answer = {{"ok", false}, {"error", fmt::format("op: '{}' is not available here (no editor in this session)",
+                                                           op_name(parsed.message.op))}};
+    } else if (parsed.status != ParseStatus::kOk) {
       reply.http_status = parsed.status == ParseStatus::kTooLarge ? 413 : 400;
       reply.answer = {{"ok", false}, {"error", parsed.error}};
       std::lock_guard lock(handler_m);
-      reply.answer["revision"] = handlers.snapshot().value("revision", 0);
+      if (handlers.snapshot) reply.answer["revision"] = handlers.snapshot().value("revision", 0);
     } else {
       std::lock_guard lock(handler_m);
       reply = handlers.on_message(parsed.message);
@@ -57,6 +64,31 @@ struct ControlChannel::Impl {
     if (parsed.req) reply.answer["req"] = *parsed.req;
     if (reply.event) broadcast(*reply.event);
     return {reply.http_status, reply.answer};
+  }
+
+  // A message whose op was registered with add_op: its handler's answer; nullopt for every other
+  // text (the editor's parser answers those, including the errors).
+  std::optional<std::pair<int, nlohmann::json>> handle_extra(std::string_view text) {
+    if (text.size() > kMaxMessageBytes) return std::nullopt;
+    OpHandler handler;
+    nlohmann::json message = nlohmann::json::parse(text, nullptr, false);
+    if (message.is_discarded() || !message.is_object()) return std::nullopt;
+    const auto op = message.find("op");
+    if (op == message.end() || !op->is_string()) return std::nullopt;
+    const auto v = message.find("v");
+    if (v == message.end() || !v->is_number_integer() || v->get<std::int64_t>() != kProtocolVersion) return std::nullopt;
+    ControlReply reply;
+    {
+      std::lock_guard lock(handler_m);
+      const auto it = extra_ops.find(op->get<std::string>());
+      if (it == extra_ops.end()) return std::nullopt;
+      reply = it->second(message);
+    }
+    reply.answer["v"] = kProtocolVersion;
+    reply.answer["type"] = "answer";
+    if (const auto req = message.find("req"); req != message.end() && req->is_number_integer()) reply.answer["req"] = *req;
+    if (reply.event) broadcast(*reply.event);
+    return std::pair{reply.http_status, reply.answer};
   }
 
   void send(mg_connection* conn, const std::string& text) {
@@ -103,10 +135,10 @@ int scenario_handler(mg_connection* conn, void* cbdata) {
   if (std::strcmp(info->request_method, "GET") != 0) {
     return reply_json(conn, 405, error_body("method: use GET /api/scenario")), 405;
   }
-  nlohmann::json body;
+  nlohmann::json body = nlohmann::json::object();
   {
     std::lock_guard lock(impl->handler_m);
-    body = impl->handlers.snapshot();
+    if (impl->handlers.snapshot) body = impl->handlers.snapshot();
   }
   body["v"] = kProtocolVersion;
   body["type"] = "scenario";
@@ -167,10 +199,10 @@ int ws_connect(const mg_connection* conn, void* cbdata) {
 
 void ws_ready(mg_connection* conn, void* cbdata) {
   auto* impl = static_cast<Impl*>(cbdata);
-  nlohmann::json hello;
+  nlohmann::json hello = nlohmann::json::object();
   {
     std::lock_guard lock(impl->handler_m);
-    hello = impl->handlers.snapshot();
+    if (impl->handlers.snapshot) hello = impl->handlers.snapshot();
   }
   hello["v"] = kProtocolVersion;
   hello["type"] = "hello";
@@ -212,6 +244,17 @@ ControlChannel::ControlChannel(rerun::LiveServer* server, ControlHandlers handle
 // civetweb calls into impl_ from its threads until it stops: stopping it first is the only way
 // to be sure no callback is still running.
 ControlChannel::~ControlChannel() { server_->stop(); }
+
+void ControlChannel::add_op(const std::string& op, OpHandler handler) {
+  const std::string probe = nlohmann::json{{"v", kProtocolVersion}, {"op", op}}.dump();
+  const ParseResult parsed = parse_edit_message(probe);
+  if (parsed.status == ParseStatus::kOk || parsed.error.rfind("op: unknown", 0) != 0)
+    throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' is an editor operation", op));
+  if (!handler) throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' has no handler", op));
+  std::lock_guard lock(impl_->handler_m);
+  if (!impl_->extra_ops.emplace(op, std::move(handler)).second)
+    throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' is registered already", op));
+}
 
 void ControlChannel::broadcast(nlohmann::json event) { impl_->broadcast(std::move(event)); }
 

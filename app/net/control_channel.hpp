@@ -10,7 +10,9 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <map>
 #include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -31,11 +33,18 @@ struct ControlReply {
   std::optional<nlohmann::json> event;  // pushed to every page when set (e.g. the new scenario)
 };
 
-// The application side of the channel.
+// The application side of the channel: the editor protocol's operations (app/net/control_protocol.hpp).
+// Either may be empty: then the editor's operations are refused (409) and the snapshot is {}.
 struct ControlHandlers {
   std::function<ControlReply(const EditMessage&)> on_message;  // a parsed message
   std::function<nlohmann::json()> snapshot;                    // GET /api/scenario and the hello of a new page
 };
+
+// One more operation beside the editor's (e.g. a supervisor's "estop", "arm", "heartbeat"): the
+// message object in (already checked: a JSON object within kMaxMessageBytes, "v" is
+// kProtocolVersion, "op" is this op's name; the handler checks its own fields), the reply out.
+// Called one message at a time, like ControlHandlers::on_message.
+using OpHandler = std::function<ControlReply(const nlohmann::json& message)>;
 
 class ControlChannel final {
  public:
@@ -46,6 +55,11 @@ class ControlChannel final {
   ControlChannel(const ControlChannel&) = delete;
   ControlChannel& operator=(const ControlChannel&) = delete;
 
+  // Registers `op` (answered by `handler` over both POST /api/edit and /api/ws). Another set of
+  // operations is added beside the editor's this way without touching it; ops nobody registered
+  // stay refused with "op: unknown operation …". Throws std::invalid_argument when `op` is one of
+  // the editor protocol's ops or already registered. Thread-safe.
+  void add_op(const std::string& op, OpHandler handler);
   // Sends `event` (gets "v" and "type" if missing) to every connected WebSocket page.
   void broadcast(nlohmann::json event);
   // WebSocket pages connected now.

@@ -158,13 +158,15 @@ void RerunNavViewer::set_time(double t, std::int64_t step) {
   rec_->set_time_duration_secs(rr::timelines::kSimTime, t);
 }
 
-void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc, const std::string& scenario_file) {
+void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc, const std::string& scenario_file, bool items) {
   rec->log_static(ent::kWorld, rr::ViewCoordinates::right_hand_z_up());
+  Scenario none;
+  const Scenario& shown = items ? sc : none;  // the obstacles and goals drawn here
   // obstacles
   std::vector<rr::Vec3f> half, centers;
   std::vector<rr::Quaternion> quats;
   int n_cyl = 0, n_mesh = 0;
-  for (const Obstacle& o : sc.obstacles) {
+  for (const Obstacle& o : shown.obstacles) {
     if (const auto* b = std::get_if<BoxObstacle>(&o)) {
       half.push_back(v3(b->size.x() / 2, b->size.y() / 2, b->size.z() / 2));
       centers.push_back(v3(b->center.x(), b->center.y(), b->center.z()));
@@ -198,12 +200,12 @@ void log_scenario_world(rr::RecordingStream* rec, const Scenario& sc, const std:
   // goals
   std::vector<rr::Vec3f> goals;
   std::vector<std::string> labels;
-  for (std::size_t i = 0; i < sc.goals.size(); ++i) {
-    const Eigen::Vector2d g = sc.goals[i].position;
+  for (std::size_t i = 0; i < shown.goals.size(); ++i) {
+    const Eigen::Vector2d g = shown.goals[i].position;
     goals.push_back(v3(g.x(), g.y(), terrain_height(sc, g.x(), g.y()) + 0.05));
     labels.push_back(fmt::format("goal {}", i + 1));
   }
-  rec->log_static(ent::kGoals, rr::Points3D(goals).with_radii({0.15f}).with_colors({col::kGoal}).with_labels(labels));
+  if (items) rec->log_static(ent::kGoals, rr::Points3D(goals).with_radii({0.15f}).with_colors({col::kGoal}).with_labels(labels));
 }
 
 void RerunNavViewer::begin(const Scenario& sc) {
@@ -217,7 +219,7 @@ void RerunNavViewer::begin(const Scenario& sc) {
                                                 "ground that costs: pale yellow (cheap) to deep orange (h = 1), "
                                                 "crimson where the robot may not stand (slope or step too large).",
                                                 sc.name, sc.description, sc.goals.size(), sc.obstacles.size())));
-  log_scenario_world(rec_, sc, scenario_file_);
+  log_scenario_world(rec_, sc, scenario_file_, items_drawn_);
   // the robot's trunk (A1: 0.267 × 0.194 × 0.114 m, assets/a1/README.md) unless its links are drawn,
   // and its heading, in the base frame
   if (!articulated_)

@@ -39,7 +39,9 @@ void log_link_poses(rerun::RecordingStream* rec, const std::vector<LinkPose>& li
 // as a height field over the bounds, and the goals. Shared by `ptnav run`, `walk` and `plan`.
 // Mesh files resolve as everywhere else (app/config/asset_paths.hpp), next to `scenario_file`
 // first ("" for none); a mesh that cannot be loaded is left out of the drawing.
-void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario, const std::string& scenario_file = "");
+// `items` false: obstacles and goals are left out (the editor draws them, by id, during `run --edit`).
+void log_scenario_world(rerun::RecordingStream* rec, const Scenario& scenario, const std::string& scenario_file = "",
+                        bool items = true);
 // Logs the kinodynamic (front-end) path at world/plan/kinodynamic (nothing if < 2 points).
 void log_kinodynamic_path(rerun::RecordingStream* rec, const std::vector<Eigen::Vector2d>& path);
 // Logs the trajectory at world/plan/trajectory in short segments coloured by speed (blue slow →
@@ -58,6 +60,8 @@ class RerunNavViewer final : public NavViewer {
   void set_articulated(bool articulated) { articulated_ = articulated; }
   // The file the scenario came from, so that its mesh files resolve next to it ("" for none).
   void set_scenario_file(std::string scenario_file) { scenario_file_ = std::move(scenario_file); }
+  // Obstacles and goals are drawn by someone else (the editor's ScenarioViewer, which follows edits).
+  void set_items_drawn(bool drawn) { items_drawn_ = drawn; }
   void begin(const Scenario& scenario) override;
   void frame(const NavFrame& frame) override;
   void plan(double t, const HighLevelResult& result) override;
@@ -68,6 +72,7 @@ class RerunNavViewer final : public NavViewer {
  private:
   void set_time(double t, std::int64_t step);
   rerun::RecordingStream* rec_;
+  bool items_drawn_{true};
   LinkPoseSource links_;
   std::vector<rerun::Vec3f> path_;     // robot path so far
   double last_path_log_t_{-1e9};

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "app/config/asset_paths.hpp"
@@ -18,11 +19,67 @@ SimBackend::SimBackend(const Scenario& scenario, const std::string& scenario_fil
   paths.resolve_mesh = scenario_file_resolver(scenario_file);
   sim_ = std::make_unique<physics::Simulation>(scenario, params, seed, paths);
   lidar_ = params.lidar.enabled;
+  obstacles_ = scenario.obstacles;
+  obstacle_handles_ = sim_->obstacle_handles();
   state_.foot_contacts.assign(4, false);
   refresh();
 }
 
 BackendCapabilities SimBackend::capabilities() const { return BackendCapabilities{lidar_, true, true, true, "sim-a1"}; }
+
+int SimBackend::set_obstacles(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& ids) {
+  if (obstacles.size() != ids.size())
+    throw std::invalid_argument(fmt::format("SimBackend::set_obstacles: {} obstacles but {} ids", obstacles.size(), ids.size()));
+  // The first call names the obstacles the world was built with.
+  if (obstacle_ids_.empty() && !obstacles_.empty()) {
+    if (ids.size() != obstacles_.size())
+      throw std::invalid_argument(fmt::format("SimBackend::set_obstacles: the first call names the {} obstacles of the "
+                                              "scenario, got {}", obstacles_.size(), ids.size()));
+    obstacle_ids_ = ids;
+  }
+  std::map<std::string, std::size_t> now;  // id -> index in obstacles_
+  for (std::size_t i = 0; i < obstacle_ids_.size(); ++i) now[obstacle_ids_[i]] = i;
+  std::vector<int> handles(ids.size(), -1);
+  int changed = 0;
+  // kept (moved or rebuilt) and new ones
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const auto it = now.find(ids[i]);
+    if (it == now.end()) {
+      handles[i] = sim_->add_obstacle(obstacles[i]);
+      ++changed;
+      continue;
+    }
+    const std::size_t j = it->second;
+    now.erase(it);
+    handles[i] = obstacle_handles_[j];
+    const Obstacle& before = obstacles_[j];
+    if (before == obstacles[i]) continue;
+    ++changed;
+    // Only the placement changed: move the body; otherwise rebuild it.
+    const bool same_shape = before.index() == obstacles[i].index() && std::visit([&](const auto& a) {
+      using T = std::decay_t<decltype(a)>;
+      const T& b = std::get<T>(obstacles[i]);
+      if constexpr (std::is_same_v<T, BoxObstacle>) return a.size == b.size;
+      else if constexpr (std::is_same_v<T, CylinderObstacle>) return a.radius == b.radius && a.height == b.height;
+      else return a.file == b.file && a.scale == b.scale;
+    }, before);
+    if (same_shape) {
+      sim_->move_obstacle(handles[i], obstacles[i]);
+    } else {
+      sim_->remove_obstacle(handles[i]);
+      handles[i] = sim_->add_obstacle(obstacles[i]);
+    }
+  }
+  // ids no longer listed
+  for (const auto& [id, j] : now) {
+    sim_->remove_obstacle(obstacle_handles_[j]);
+    ++changed;
+  }
+  obstacles_ = obstacles;
+  obstacle_ids_ = ids;
+  obstacle_handles_ = std::move(handles);
+  return changed;
+}
 
 void SimBackend::send(const VelocityCommand& c) { (void)sim_->set_command(c.v_x, c.v_y, c.omega); }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The simulated A1 (physics::Simulation, Bullet) as a RobotBackend: ground-truth state, foot
 // contacts, robot–obstacle contacts, `fallen`, LiDAR sweeps; commands clamped by the simulation.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 
 namespace ptnav::app {
 
-class SimBackend final : public RobotBackend, public ArticulatedRobot {
+class SimBackend final : public RobotBackend, public ArticulatedRobot, public EditableWorld {
  public:
   // Builds the world of `scenario` (loaded from `scenario_file`) with the A1 at its start.
   SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
@@ -24,6 +25,8 @@ class SimBackend final : public RobotBackend, public ArticulatedRobot {
   const ArticulatedRobot* articulated() const override { return this; }
   std::vector<LinkPose> link_poses() const override;
   const physics::RobotModel& robot_model() const override { return sim_->model(); }
+  EditableWorld* editable_world() override { return this; }
+  int set_obstacles(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& ids) override;
   // The simulation.
   const physics::Simulation& simulation() const { return *sim_; }
 
@@ -31,6 +34,9 @@ class SimBackend final : public RobotBackend, public ArticulatedRobot {
   void refresh();
   std::unique_ptr<physics::Simulation> sim_;
   bool lidar_{false};
+  std::vector<Obstacle> obstacles_;  // the world's obstacles now (set_obstacles)
+  std::vector<std::string> obstacle_ids_;  // their ids ("" until the first set_obstacles)
+  std::vector<int> obstacle_handles_;      // their physics::Simulation handles
   BackendState state_;
 };
 

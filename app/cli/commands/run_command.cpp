@@ -57,6 +57,9 @@ int print_summary(const RunOutput& out) {
 void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_flag("--headless", req->headless, "no live viewer page (a --rrd file is still written)");
   cmd->add_flag("--fast", req->fast, "as fast as the machine allows (deterministic planner handoff), not real time");
+  cmd->add_flag("--edit", req->edit,
+                "serve the scenario editor with the run (page editor.html): edits reach the running simulation "
+                "(goals, obstacles; simulated backends)");
   cmd->add_option("--seed", req->seed, "seed of the simulation's noise and the rough terrain (same seed, same run)");
   cmd->add_option("--map", req->map, "exact (scenario geometry) or sensed (LiDAR into the maps)")
       ->check(CLI::IsMember(enum_spellings<MapSource>()));
@@ -134,8 +137,10 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
   CLI::App* demo = app->add_subcommand("demo", "run `indoor` live in the viewer page and print its URL");
   static int demo_port = 9090;
   static bool demo_fast = false;
+  static bool demo_edit = true;
   demo->add_option("--port", demo_port, "port of the viewer page");
   demo->add_flag("--fast", demo_fast, "do not pace to real time");
+  demo->add_flag("--edit,!--no-edit", demo_edit, "with the scenario editor (default on): edits reach the running robot");
   demo->callback([ctx] {
     guarded(ctx, [&] {
       RunRequest r;
@@ -143,6 +148,7 @@ void add_run_command(CLI::App* app, CliContext* ctx) {
       r.sinks.serve = true;
       r.sinks.port = demo_port;
       r.fast = demo_fast;
+      r.edit = demo_edit;
       install_stop_handlers();
       const RunOutput out = run_navigation(
           r, ctx->config(),
