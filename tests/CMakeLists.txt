@@ -86,6 +86,8 @@ add_ptnav_test(mesh_io_test physics/mesh_io_test.cpp LIBS ptnav_physics)
 add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 # simulation_test loads scenario files and resolves meshes through app/config.
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
+# Obstacles added, moved and removed during a run (issue 11, item 6).
+add_ptnav_test(simulation_edit_test physics/simulation_edit_test.cpp)
 
 # ---- app/config: AppConfig, scenario files, strict YAML, the checks every command applies ----
 add_ptnav_test(scenario_io_test app/config/scenario_io_test.cpp)
@@ -129,6 +131,8 @@ add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL inte
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.
 add_ptnav_test(nav_session_test app/cli/nav_session_test.cpp LABEL integration TIMEOUT 1800)
+# `run --edit`: an obstacle added on the path during the run (issue 11, item 7).
+add_ptnav_test(run_channel_test app/cli/run_channel_test.cpp LABEL integration TIMEOUT 300)
 
 # ---- app/render: off-screen rendering and screenshot regression: the comparison and PNG (unit, no GL),
 # `ptnav render` and the must-show checks (integration), the goldens (golden; tests/golden/README.md) ----

@@ -5,6 +5,7 @@
 #include "app/nav/live_world.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -54,7 +55,7 @@ Scenario open_field() {
 }
 
 // The runner's part: ideal robot, planning jobs run at once and handed in at t + L.
-struct Run {
+struct LiveRun {
   Scenario scenario = open_field();
   NavigatorParams params;
   WorldPlanner planner;
@@ -67,7 +68,7 @@ struct Run {
   std::vector<HighLevelJob> jobs;
   std::int64_t k{0};
 
-  Run() {
+  LiveRun() {
     state.p_WB = {0, 0, 0.3};
     RunOptions o;
     o.fast = true;
@@ -99,14 +100,14 @@ struct Run {
 };
 
 TEST(LiveWorld, NamesTheBackendsObstaclesAtTheStart) {
-  Run r;
+  LiveRun r;
   ASSERT_EQ(r.world.calls.size(), 1u);
   EXPECT_EQ(r.world.calls[0], std::vector<std::string>{"box-3"});
   EXPECT_TRUE(r.planner.worlds.empty());  // nothing changed yet
 }
 
 TEST(LiveWorld, AnEditQueuedFromAnotherThreadWaitsForTheTickBoundary) {
-  Run r;
+  LiveRun r;
   r.ticks(100);
   WorldEdit e = r.edit("add", "box-9", 1);
   e.scenario.obstacles.push_back(BoxObstacle{{2, 0, 0.5}, {0.4, 0.4, 1}, 0.0});
@@ -139,7 +140,7 @@ TEST(LiveWorld, AnEditQueuedFromAnotherThreadWaitsForTheTickBoundary) {
 }
 
 TEST(LiveWorld, AMovedGoalIsPlannedForAtOnceAndTheReplanIsRecorded) {
-  Run r;
+  LiveRun r;
   r.ticks(200);
   ASSERT_EQ(r.step.goal_index(), 0);
   WorldEdit e = r.edit("move", "goal-1", 2);
@@ -162,7 +163,7 @@ TEST(LiveWorld, AMovedGoalIsPlannedForAtOnceAndTheReplanIsRecorded) {
 }
 
 TEST(LiveWorld, RemovingTheCurrentGoalDrivesOnToTheNextAndAnEmptyListIsKept) {
-  Run r;
+  LiveRun r;
   r.ticks(50);
   WorldEdit e = r.edit("remove", "goal-1", 3);
   e.scenario.goals.erase(e.scenario.goals.begin());
@@ -183,7 +184,7 @@ TEST(LiveWorld, RemovingTheCurrentGoalDrivesOnToTheNextAndAnEmptyListIsKept) {
 }
 
 TEST(LiveWorld, TerrainEditsAreRecordedAsNotAppliedDuringTheRun) {
-  Run r;
+  LiveRun r;
   r.tick();
   WorldEdit e = r.edit("add", "ramp-7", 5);
   e.scenario.terrain.push_back(Ramp{});

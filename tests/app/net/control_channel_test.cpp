@@ -232,5 +232,36 @@ TEST_F(ControlChannelTest, AWebSocketFromAnotherOriginIsRefused) {
   EXPECT_FALSE(evil.open(port_, "http://evil.example"));
 }
 
+// A second set of operations (a supervisor's) is added beside the editor's without touching it:
+// its ops are answered by its handler, the editor's still work, unknown ops are still refused.
+TEST_F(ControlChannelTest, AddedOperationsSitBesideTheEditors) {
+  int estops = 0;
+  channel_->add_op("estop", [&](const nlohmann::json& m) {
+    ControlReply r;
+    ++estops;
+    r.answer = {{"ok", true}, {"stopped", true}, {"reason", m.value("reason", "")}};
+    r.event = nlohmann::json{{"type", "estop"}};
+    return r;
+  });
+  Response r = edit(R"({"v":1,"req":4,"op":"estop","reason":"test"})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.json()["stopped"], true);
+  EXPECT_EQ(r.json()["reason"], "test");
+  EXPECT_EQ(r.json()["req"], 4);
+  EXPECT_EQ(r.json()["type"], "answer");
+  EXPECT_EQ(estops, 1);
+  // the editor's ops are untouched
+  EXPECT_EQ(edit(R"({"v":1,"op":"add","kind":"box","value":{"center":[1,2,0.5],"size":[1,1,1]}})").status, 200);
+  // a wrong version does not reach the handler; an unknown op is refused as before
+  EXPECT_EQ(edit(R"({"v":2,"op":"estop"})").status, 400);
+  EXPECT_EQ(estops, 1);
+  r = edit(R"({"v":1,"op":"arm"})");
+  EXPECT_EQ(r.status, 400);
+  EXPECT_NE(r.json()["error"].get<std::string>().find("op: unknown operation 'arm'"), std::string::npos) << r.body;
+  // an editor op or a second registration is misuse
+  EXPECT_THROW(channel_->add_op("undo", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
+  EXPECT_THROW(channel_->add_op("estop", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ptnav::app::net
