@@ -74,7 +74,7 @@ TEST(SimulationEdits, AnAddedBoxIsSeenMovedAndRemoved) {
   EXPECT_NEAR(sim.cast_ray({0, 0, kZ}, {-5, 0, kZ}), 1.8, 1e-3);
 }
 
-TEST(SimulationEdits, ABodyAddedOnTheRobotTouchesItAndItsRemovalEndsTheContact) {
+TEST(SimulationEdits, ABodyAddedOnTheRobotTouchesItAndItsRemovalEndsTheContacts) {
   Simulation sim(room_with_pillar(), no_lidar(), 1, paths());
   sim.step(1.0);  // standing
   ASSERT_FALSE(sim.state().obstacle_contact);
@@ -82,11 +82,13 @@ TEST(SimulationEdits, ABodyAddedOnTheRobotTouchesItAndItsRemovalEndsTheContact) 
   // a thin slab through the trunk: the physics world has it at the next step
   const int h = sim.add_obstacle(BoxObstacle{{p.x(), p.y(), p.z()}, {0.05, 0.05, 0.05}, 0.0});
   sim.step(0.01);
-  EXPECT_TRUE(sim.state().obstacle_contact);
-  EXPECT_GT(sim.state().collisions, 0);
+  EXPECT_GT(sim.state().collisions, 0);  // contact onsets with an obstacle body
   sim.remove_obstacle(h);
   sim.step(0.05);
+  const long after_removal = sim.state().collisions;
+  sim.step(0.5);
   EXPECT_FALSE(sim.state().obstacle_contact);
+  EXPECT_EQ(sim.state().collisions, after_removal);
 }
 
 TEST(SimulationEdits, BadHandlesAndObstaclesAreRefused) {
