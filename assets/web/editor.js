@@ -15,12 +15,12 @@ const ANGLE = Math.PI / 12;        // snapping angle (15°) [rad]
 const TOOL_KEYS = { g: "goal", b: "box", c: "cylinder", r: "ramp", p: "plank", t: "start", m: "measure", x: "delete" };
 const HINTS = {
   select: "Click an item to select it; Shift+click the ground to move the selected item there; Del removes it.",
-  goal: "Click the goal's position, then click again for its heading (same spot: no heading).",
+  goal: "Click the goal's position (it is added at once), then click again for its heading (optional).",
   box: "Click the ground to place a 1 m box.",
   cylinder: "Click the ground to place a cylinder.",
   ramp: "Click the low end, then the high end.",
   plank: "Click one end, then the other.",
-  start: "Click the robot's start, then click again for its heading.",
+  start: "Click the robot's start (set at once), then click again for its heading (optional).",
   measure: "Click two points.",
   delete: "Click an item to delete it.",
 };
@@ -254,21 +254,39 @@ async function onPick(item) {
     await answer(p, { op: "add", kind: "box", value: { center: [x, y, 0.5], size: [1, 1, 1], yaw: 0 } }, "added");
   } else if (tool === "cylinder") {
     await answer(p, { op: "add", kind: "cylinder", value: { center: [x, y], radius: 0.3, height: 1.2 } }, "added");
-  } else if (tool === "goal" || tool === "start" || tool === "ramp" || tool === "plank" || tool === "measure") {
+  } else if (tool === "goal" || tool === "start") {
+    // The first click places the item at once; the heading click is optional, so a second click
+    // that the viewer does not report (a click on the very same spot gives no new selection_change)
+    // loses nothing.
+    if (state.pending && state.pending.tool === tool) {
+      const { x0, y0, id } = state.pending;
+      const dx = x - x0, dy = y - y0;
+      if (Math.hypot(dx, dy) > 0.2) {
+        state.pending = null;
+        const yaw = snapAngle(Math.atan2(dy, dx));
+        if (tool === "goal") await answer(p, { op: "rotate", id, yaw }, "heading of");
+        else await answer(p, { op: "set_start", pose: [x0, y0, yaw] }, "start heading set");
+        return;
+      }
+      state.pending = null;  // the same spot: no heading
+      status(tool === "goal" ? `${id}: no heading` : "start: heading kept");
+      return;
+    }
+    const yaw0 = tool === "start" ? (state.scenario?.scenario?.robot?.start?.[2] ?? 0) : 0;
+    const a = tool === "goal" ? await answer(p, { op: "add", kind: "goal", value: [x, y] }, "added")
+                              : await answer(p, { op: "set_start", pose: [x, y, yaw0] }, "start set");
+    state.pending = a.ok ? { tool, x0: x, y0: y, id: a.id } : null;
+    if (a.ok) status(`${tool === "goal" ? `added ${a.id}` : "start set"}; click again for its heading (optional)`);
+  } else if (tool === "ramp" || tool === "plank" || tool === "measure") {
     if (!state.pending) {
       state.pending = [x, y, p[2]];
-      status(tool === "goal" || tool === "start" ? "now click the heading (same spot: none)" : "now click the other end");
+      status("now click the other end");
       return;
     }
     const [x0, y0, z0] = state.pending;
     state.pending = null;
     const dx = x - x0, dy = y - y0, far = Math.hypot(dx, dy) > 0.2;
-    const yaw = far ? snapAngle(Math.atan2(dy, dx)) : null;
-    if (tool === "goal") {
-      await answer(p, { op: "add", kind: "goal", value: yaw === null ? [x0, y0] : [x0, y0, yaw] }, "added");
-    } else if (tool === "start") {
-      await answer(p, { op: "set_start", pose: [x0, y0, yaw ?? 0] }, "start set");
-    } else if (tool === "measure") {
+    if (tool === "measure") {
       const d = Math.hypot(p[0] - x0, p[1] - y0, p[2] - z0);
       $("measure").textContent = `distance ${d.toFixed(3)} m`;
       send({ op: "measure", from: [x0, y0, z0], to: [x, y, p[2]] });

@@ -131,6 +131,40 @@ async function main() {
     await sleep(1000);
     const redone = await getJson(`${base}api/scenario`);
     check(redone.scenario.obstacles.length === 1 && redone.revision === 3, 'Ctrl+Shift+Z redoes it');
+    // goal tool: the first click adds the goal at once, a second click elsewhere gives its heading
+    const clickAt = async (x, y) => {
+      await page.mouse.move(x - 5, y - 5);
+      await sleep(300);
+      await page.mouse.move(x, y, { steps: 5 });
+      await sleep(1500);
+      await page.mouse.click(x, y);
+    };
+    await page.click('[data-tool="goal"]');
+    const gx = ground.x, gy = Math.min(780, ground.y + 70);
+    let goal = null;
+    for (let attempt = 0; attempt < 3 && !goal; attempt++) {
+      await clickAt(gx + 15 * attempt, gy);
+      for (let i = 0; i < 30 && !goal; i++) {
+        await sleep(100);
+        const s = await getJson(`${base}api/scenario`);
+        if (s.scenario.goals.length === 2) goal = s.scenario.goals[1];
+      }
+    }
+    check(goal !== null && goal.yaw === null, `the goal is added at the first click, without a heading (${JSON.stringify(goal)})`);
+    let headed = null;
+    if (goal) {
+      for (let attempt = 0; attempt < 3 && !headed; attempt++) {
+        await clickAt(Math.min(970, gx + 90 + 10 * attempt), gy);
+        for (let i = 0; i < 30 && !headed; i++) {
+          await sleep(100);
+          const s = await getJson(`${base}api/scenario`);
+          const g = s.scenario.goals.find((x) => x.id === goal.id);
+          if (g && g.yaw !== null) headed = g;
+        }
+      }
+    }
+    check(headed !== null && Math.abs(headed.position[0] - goal.position[0]) < 1e-9,
+          `the second click gives the goal its heading and keeps its place (${JSON.stringify(headed)})`);
     await page.keyboard.press('Escape');
     check(await page.evaluate(() => window.ptnavEditor.tool) === 'select', 'Esc goes back to the select tool');
     check(consoleErrors.length === 0, `no error in the console (${consoleErrors.slice(0, 3).join(' | ')})`);
