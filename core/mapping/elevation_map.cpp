@@ -37,6 +37,31 @@ bool disc_overlaps_cell(const Eigen::Vector2d& center, double r, const Eigen::Ve
 
 }  // namespace
 
+std::vector<CellBox> cover_union(const std::vector<CellBox>& boxes, int grow, int nx, int ny, int tile) {
+  std::vector<CellBox> out;
+  if (nx <= 0 || ny <= 0 || tile <= 0) return out;
+  const int tx = (nx + tile - 1) / tile, ty = (ny + tile - 1) / tile;
+  std::vector<std::uint8_t> mark(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
+  for (const CellBox& b : boxes) {
+    if (b.empty()) continue;
+    const int i0 = std::max(0, b.i0 - grow), j0 = std::max(0, b.j0 - grow);
+    const int i1 = std::min(nx - 1, b.i1 + grow), j1 = std::min(ny - 1, b.j1 + grow);
+    if (i0 > i1 || j0 > j1) continue;
+    for (int tj = j0 / tile; tj <= j1 / tile; ++tj)
+      for (int ti = i0 / tile; ti <= i1 / tile; ++ti) mark[static_cast<std::size_t>(tj * tx + ti)] = 1;
+  }
+  for (int tj = 0; tj < ty; ++tj) {
+    for (int ti = 0; ti < tx; ++ti) {
+      if (!mark[static_cast<std::size_t>(tj * tx + ti)]) continue;
+      int t1 = ti;
+      while (t1 + 1 < tx && mark[static_cast<std::size_t>(tj * tx + t1 + 1)]) ++t1;
+      out.push_back({ti * tile, tj * tile, std::min(nx - 1, (t1 + 1) * tile - 1), std::min(ny - 1, (tj + 1) * tile - 1)});
+      ti = t1;
+    }
+  }
+  return out;
+}
+
 ElevationMap::ElevationMap(const Eigen::Vector2d& min_corner, const Eigen::Vector2d& max_corner,
                            const MappingParams& params)
     : params_(params), origin_(min_corner), res_(params.resolution) {
@@ -153,19 +178,25 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
   }
   CellBox box{nx_, ny_, -1, -1};
   if (!any) return box;
-  // Layers over each run of dirty tiles along a tile row (every input is fused above, so the
-  // order does not matter; overlapping dilations only recompute a cell twice).
+  // The layers over the dirty tiles as update_layers dilates them, each stage over the union of
+  // its dilated regions (disjoint cover boxes, so a cell is recomputed once per stage): the
+  // terrain layers first everywhere, then h, which reads them (every input is fused above).
+  std::vector<CellBox> tiles;
   for (int b = 0; b < ty; ++b) {
     for (int a = 0; a < tx; ++a) {
       if (!dirty[static_cast<std::size_t>(b * tx + a)]) continue;
       int a1 = a;
       while (a1 + 1 < tx && dirty[static_cast<std::size_t>(b * tx + a1 + 1)]) ++a1;
-      const CellBox r = update_layers({a * kTile, b * kTile, std::min(nx_ - 1, (a1 + 1) * kTile - 1),
-                                       std::min(ny_ - 1, (b + 1) * kTile - 1)});
+      tiles.push_back({a * kTile, b * kTile, std::min(nx_ - 1, (a1 + 1) * kTile - 1), std::min(ny_ - 1, (b + 1) * kTile - 1)});
       a = a1;
-      if (regions) regions->push_back(r);
-      box = {std::min(box.i0, r.i0), std::min(box.j0, r.j0), std::max(box.i1, r.i1), std::max(box.j1, r.j1)};
     }
+  }
+  const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
+  for (const CellBox& c : cover_union(tiles, 2, nx_, ny_, kCoverTile)) update_terrain(c);
+  for (const CellBox& c : cover_union(tiles, 2 + fr, nx_, ny_, kCoverTile)) {
+    update_cost(c);
+    if (regions) regions->push_back(c);
+    box = {std::min(box.i0, c.i0), std::min(box.j0, c.j0), std::max(box.i1, c.i1), std::max(box.j1, c.j1)};
   }
   return box;
 }
@@ -176,6 +207,15 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
     return CellBox{std::max(0, b.i0 - grow), std::max(0, b.j0 - grow), std::min(nx_ - 1, b.i1 + grow),
                    std::min(ny_ - 1, b.j1 + grow)};
   };
+  const CellBox r1 = clip(region, 2);
+  update_terrain(r1);
+  const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
+  const CellBox r2 = clip(r1, fr);
+  update_cost(r2);
+  return r2;
+}
+
+void ElevationMap::update_terrain(const CellBox& r1) {
   // Slope and roughness from a least-squares plane over the known cells of the 3 x 3 window,
   // step from the 8-neighbour differences (see the header).
   // Gaps of one cell (a cell lower by more than step_critical than both cells opposite it across
@@ -196,7 +236,6 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
     }
     return fill;
   };
-  const CellBox r1 = clip(region, 2);
   for (int j = r1.j0; j <= r1.j1; ++j) {
     for (int i = r1.i0; i <= r1.i1; ++i) {
       const auto k = static_cast<std::size_t>(index(i, j));
@@ -254,9 +293,11 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
       if (!mask_[k]) trav_[k] = 0.0;
     }
   }
+}
+
+void ElevationMap::update_cost(const CellBox& r2) {
   // h = 1 - mean traversability over the footprint disc.
   const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
-  const CellBox r2 = clip(r1, fr);
   for (int j = r2.j0; j <= r2.j1; ++j) {
     for (int i = r2.i0; i <= r2.i1; ++i) {
       double sum = 0.0;
@@ -271,7 +312,6 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
       cost_[static_cast<std::size_t>(index(i, j))] = std::clamp(1.0 - sum / n, 0.0, 1.0);
     }
   }
-  return r2;
 }
 
 }  // namespace ptnav
