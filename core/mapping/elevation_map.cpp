@@ -236,6 +236,14 @@ void ElevationMap::update_terrain(const CellBox& r1) {
     }
     return fill;
   };
+  // The bridged height of every cell the windows read (box grown by one), computed once each.
+  const CellBox rb{std::max(0, r1.i0 - 1), std::max(0, r1.j0 - 1), std::min(nx_ - 1, r1.i1 + 1), std::min(ny_ - 1, r1.j1 + 1)};
+  const int bw = rb.i1 - rb.i0 + 1;
+  std::vector<double> bridged_(static_cast<std::size_t>(bw) * static_cast<std::size_t>(rb.j1 - rb.j0 + 1));
+  for (int j = rb.j0; j <= rb.j1; ++j)
+    for (int i = rb.i0; i <= rb.i1; ++i)
+      bridged_[static_cast<std::size_t>((j - rb.j0) * bw + (i - rb.i0))] = known(i, j) ? bridged(i, j) : 0.0;
+  const auto bridged_at = [&](int i, int j) { return bridged_[static_cast<std::size_t>((j - rb.j0) * bw + (i - rb.i0))]; };
   for (int j = r1.j0; j <= r1.j1; ++j) {
     for (int i = r1.i0; i <= r1.i1; ++i) {
       const auto k = static_cast<std::size_t>(index(i, j));
@@ -245,9 +253,7 @@ void ElevationMap::update_terrain(const CellBox& r1) {
         mask_[k] = 1;
         continue;
       }
-      const double zc = bridged(i, j);
-      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+      const double zc = bridged_at(i, j);
       double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin, step = 0.0;
       int n = 0;
       double pts[9][3];
@@ -255,12 +261,9 @@ void ElevationMap::update_terrain(const CellBox& r1) {
         for (int di = -1; di <= 1; ++di) {
           if (!contains(i + di, j + dj) || !known(i + di, j + dj)) continue;
           const double z = ground(i + di, j + dj);
-          const Eigen::Vector3d row(1.0, di * res_, dj * res_);
-          ata += row * row.transpose();
-          atb += row * z;
           zmin = std::min(zmin, z);
           zmax = std::max(zmax, z);
-          step = std::max(step, std::abs(bridged(i + di, j + dj) - zc));
+          step = std::max(step, std::abs(bridged_at(i + di, j + dj) - zc));
           pts[n][0] = di * res_;
           pts[n][1] = dj * res_;
           pts[n][2] = z;
@@ -271,6 +274,14 @@ void ElevationMap::update_terrain(const CellBox& r1) {
       // three known cells, or all in a line, define no plane (slope and roughness 0 then).
       Eigen::Vector3d coef(zc, 0.0, 0.0);
       if (zmax - zmin >= 1e-12 && n >= 3) {
+        // Normal equations of the plane z = c0 + c1·x + c2·y over the window's known cells.
+        Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+        for (int q = 0; q < n; ++q) {
+          const Eigen::Vector3d row(1.0, pts[q][0], pts[q][1]);
+          ata += row * row.transpose();
+          atb += row * pts[q][2];
+        }
         Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
         const Eigen::Vector3d c = ldlt.solve(atb);
         if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 1e-9 * n * res_ * res_ &&

@@ -115,7 +115,7 @@ void GridPlanningMap::update_collision(const CellBox& region, std::vector<int>* 
   // rises above g + step) and, for unknown cells, the highest known walkable ground (their g). A
   // disc is a stack of symmetric row spans, so each maximum is the largest of one row-span
   // maximum per disc row, and the row-span maxima of every half-width w come from those of w - 1
-  // (span w at i = max(span w-1 at i-1, span w-1 at i+1)). Per cell: ~2·(2r+1) lookups instead of
+  // (span w at i = max(span w-1 at i-1, span w-1 at i+1) for w >= 2). Per cell: ~2·(2r+1) lookups instead of
   // two loops over the ~110 disc cells; max is exact, so the result is the disc loops' bit for bit.
   constexpr double kLow = -std::numeric_limits<double>::infinity();  // "no such cell"
   const double step = elevation_.params().step_critical;
@@ -145,12 +145,18 @@ void GridPlanningMap::update_collision(const CellBox& region, std::vector<int>* 
       span_ground_[q] = elevation_.traversable(i, j) ? elevation_.ground(i, j) : kLow;
     }
   }
+  // Half-width 1: three cells; w >= 2: the spans w - 1 either side overlap and cover [i - w, i + w].
   for (int w = 1; w <= r; ++w) {
     for (int row = 0; row < h_rows; ++row) {
       for (int col = w; col <= w_cols - 1 - w; ++col) {
-        span_surface_[at(w, row, col)] =
-            std::max(span_surface_[at(w - 1, row, col - 1)], span_surface_[at(w - 1, row, col + 1)]);
-        span_ground_[at(w, row, col)] = std::max(span_ground_[at(w - 1, row, col - 1)], span_ground_[at(w - 1, row, col + 1)]);
+        double s = std::max(span_surface_[at(w - 1, row, col - 1)], span_surface_[at(w - 1, row, col + 1)]);
+        double g = std::max(span_ground_[at(w - 1, row, col - 1)], span_ground_[at(w - 1, row, col + 1)]);
+        if (w == 1) {
+          s = std::max(s, span_surface_[at(0, row, col)]);
+          g = std::max(g, span_ground_[at(0, row, col)]);
+        }
+        span_surface_[at(w, row, col)] = s;
+        span_ground_[at(w, row, col)] = g;
       }
     }
   }
