@@ -161,9 +161,8 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
   }
   // Fuse; a cell is dirty only when something the layers read (ground, surface, span, known) changed.
-  const int tx = (nx_ + kTile - 1) / kTile, ty = (ny_ + kTile - 1) / kTile;
-  std::vector<std::uint8_t> dirty(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
   bool any = false;
+  std::vector<CellBox> fused;  // the cells whose heights, span or known flag changed
   for (const auto& [k, v] : hits) {
     const auto u = static_cast<std::size_t>(k);
     const double z = known_[u] ? std::max(ground_[u], v.second) : v.second;
@@ -173,28 +172,42 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     ground_[u] = z;
     known_[u] = 1;
     span_[u] = span;
-    dirty[static_cast<std::size_t>((k / nx_) / kTile * tx + (k % nx_) / kTile)] = 1;
+    fused.push_back({k % nx_, k / nx_, k % nx_, k / nx_});
     any = true;
   }
   CellBox box{nx_, ny_, -1, -1};
   if (!any) return box;
-  // The layers over the dirty tiles as update_layers dilates them, each stage over the union of
-  // its dilated regions (disjoint cover boxes, so a cell is recomputed once per stage): the
-  // terrain layers first everywhere, then h, which reads them (every input is fused above).
-  std::vector<CellBox> tiles;
-  for (int b = 0; b < ty; ++b) {
-    for (int a = 0; a < tx; ++a) {
-      if (!dirty[static_cast<std::size_t>(b * tx + a)]) continue;
-      int a1 = a;
-      while (a1 + 1 < tx && dirty[static_cast<std::size_t>(b * tx + a1 + 1)]) ++a1;
-      tiles.push_back({a * kTile, b * kTile, std::min(nx_ - 1, (a1 + 1) * kTile - 1), std::min(ny_ - 1, (b + 1) * kTile - 1)});
-      a = a1;
-    }
-  }
+  // Each stage over the union of the cells whose inputs changed, grown by what the stage reads
+  // (disjoint kCoverTile-aligned boxes, so a cell is recomputed once): the terrain layers within
+  // their window (2 cells) of a fused cell; h only around the cells whose traversability actually
+  // changed (it reads nothing else); the collision grid's inputs (GridPlanningMap grows them by its
+  // disc) are the fused cells and those whose traversable flag changed. The same layers as
+  // update_layers(all()): every other cell's inputs are as they were.
+  const std::vector<CellBox> terrain = cover_union(cover_union(fused, 0, nx_, ny_, kCoverTile), 2, nx_, ny_, kCoverTile);
+  std::vector<double> trav_before;
+  std::vector<std::uint8_t> mask_before;
+  for (const CellBox& c : terrain)
+    for (int j = c.j0; j <= c.j1; ++j)
+      for (int i = c.i0; i <= c.i1; ++i) {
+        trav_before.push_back(trav_[static_cast<std::size_t>(index(i, j))]);
+        mask_before.push_back(mask_[static_cast<std::size_t>(index(i, j))]);
+      }
+  for (const CellBox& c : terrain) update_terrain(c);
+  std::vector<CellBox> trav_changed, inputs = std::move(fused);
+  std::size_t q = 0;
+  for (const CellBox& c : terrain)
+    for (int j = c.j0; j <= c.j1; ++j)
+      for (int i = c.i0; i <= c.i1; ++i, ++q) {
+        const auto k = static_cast<std::size_t>(index(i, j));
+        if (trav_[k] != trav_before[q]) trav_changed.push_back({i, j, i, j});
+        if (mask_[k] != mask_before[q]) inputs.push_back({i, j, i, j});
+      }
   const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
-  for (const CellBox& c : cover_union(tiles, 2, nx_, ny_, kCoverTile)) update_terrain(c);
-  for (const CellBox& c : cover_union(tiles, 2 + fr, nx_, ny_, kCoverTile)) {
+  for (const CellBox& c : cover_union(cover_union(trav_changed, 0, nx_, ny_, kCoverTile), fr, nx_, ny_, kCoverTile)) {
     update_cost(c);
+    box = {std::min(box.i0, c.i0), std::min(box.j0, c.j0), std::max(box.i1, c.i1), std::max(box.j1, c.j1)};
+  }
+  for (const CellBox& c : cover_union(inputs, 0, nx_, ny_, kCoverTile)) {
     if (regions) regions->push_back(c);
     box = {std::min(box.i0, c.i0), std::min(box.j0, c.j0), std::max(box.i1, c.i1), std::max(box.j1, c.j1)};
   }

@@ -67,10 +67,10 @@ class ElevationMap final {
   // more than body_height above the lowest point of that cell in this scan (ground = surface), or
   // keeps its earlier height when that was higher; hit cells become known.
   // Incremental: only the cells whose heights, span or known flag actually changed are dirty; the
-  // layers are recomputed in the kTile x kTile tiles holding them (each dilated as update_layers
-  // does), which gives the same layers as update_layers(all()) (tests/core/mapping). Returns the
-  // bounding box of the recomputed regions (empty when the scan changed nothing) and, when
-  // `regions` is given, appends each recomputed (dilated) region to it.
+  // terrain layers are recomputed within 2 cells of them, h around cells whose traversability
+  // changed: the same layers as update_layers(all()) (tests/core/mapping). Returns the bounding
+  // box of the recomputed regions (empty when the scan changed nothing) and, when `regions` is
+  // given, appends boxes covering the cells whose heights, known or traversable flag changed.
   CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points, std::vector<CellBox>* regions = nullptr);
   // Side of the dirty tiles of insert_point_cloud [cells].
   static constexpr int kTile = 16;
