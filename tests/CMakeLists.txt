@@ -245,6 +245,7 @@ endif()
 add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
 add_ptnav_test(a1_link_supervisor_test app/backends/a1/a1_link_supervisor_test.cpp)
 add_ptnav_test(a1_backend_test app/backends/a1/a1_backend_test.cpp LABEL integration TIMEOUT 300)
+add_ptnav_test(fake_a1_test app/backends/a1/fake_a1_test.cpp LABEL integration TIMEOUT 120)
 set_tests_properties(a1_backend_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_test(NAME a1_independent_peer_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
          $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml)
@@ -259,4 +260,16 @@ add_test(NAME editor_browser
          COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/editor_test.cjs --ptnav $<TARGET_FILE:ptnav>
                  --out ${PROJECT_BINARY_DIR}/browser-test-output)
 set_tests_properties(editor_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Tele-supervision (issue 12, item 4): the operator's rules with an injected clock.
+add_ptnav_test(operator_supervisor_test app/supervision/operator_supervisor_test.cpp)
+add_ptnav_test(supervision_session_test app/supervision/supervision_session_test.cpp LABEL integration TIMEOUT 60)
+# The supervision panel in a real browser during `ptnav run --backend a1` against `ptnav fake-a1`
+# over UDP on loopback: e-stop press -> first zero HighCmd <= 20 ms, latched until reset, the
+# heartbeat stop 1 s after the last check-in, STALE link values. About 60 s (serial: SwiftShader).
+add_test(NAME supervise_browser
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/web/supervise_test.cjs --ptnav $<TARGET_FILE:ptnav>
+                 --out ${PROJECT_BINARY_DIR}/browser-test-output)
+set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 # Run by ctest (layering_test); by hand: cmake -DROOT=. -P tests/layering_check.cmake
 # Ranks, lowest first. A folder may include its own headers and those of lower ranks; app/config may
 # also include the `*_params.hpp` value headers of any app folder (plain structs, no app includes).
-# A new folder gets a rank here (app/net, app/editor, app/render and app/backends/a1 have theirs).
+# A new folder gets a rank here (app/net, app/editor, app/render, app/supervision and app/backends/a1 have theirs).
 set(ranks
   "core" 0
   "physics" 1
@@ -14,6 +14,7 @@ set(ranks
   "app/viz" 7
   "app/editor" 8
   "app/render" 8
+  "app/supervision" 8
   "app/cli" 9)
 
 function(rank_of path out)

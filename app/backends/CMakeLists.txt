@@ -4,6 +4,7 @@
 add_library(ptnav_app_backends)
 target_link_libraries(ptnav_app_backends PUBLIC ptnav_app_config ptnav_physics ptnav_core spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json Threads::Threads)
+target_sources(ptnav_app_backends PRIVATE operator_gate.cpp)
 ptnav_warnings(ptnav_app_backends)
 
 add_subdirectory(kinematic)

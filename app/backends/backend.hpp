@@ -6,7 +6,8 @@
 //
 // What only some backends offer is an optional capability: an interface of its own that a backend
 // hands out through a RobotBackend virtual (nullptr: not offered), so callers never cast. Today:
-// ArticulatedRobot (link poses and the robot model, for drawing the legs).
+// ArticulatedRobot (link poses and the robot model, for drawing the legs) and Supervisable (the
+// operator's gate and the link's health, operator_gate.hpp).
 //
 // Frames: W is the world frame (x forward, y left, z up), B the trunk (x forward, y left, z up).
 // X_WB is the trunk pose in W; v_WB_W its linear velocity in W; the body-frame planar twist is
@@ -19,6 +20,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "app/backends/operator_gate.hpp"
 #include "core/mapping/lidar_scan.hpp"
 
 namespace ptnav::physics {
@@ -101,6 +103,8 @@ class RobotBackend {
   // Optional capabilities (nullptr: this backend does not offer it); owned by the backend.
   // Link poses and the robot model for drawing the robot.
   virtual const ArticulatedRobot* articulated() const { return nullptr; }
+  // The operator's gate and the link's health (operator_gate.hpp), for the supervision page.
+  virtual Supervisable* supervisable() { return nullptr; }
 };
 
 }  // namespace ptnav::app

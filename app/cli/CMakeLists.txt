@@ -18,7 +18,7 @@ target_sources(ptnav_app_cli PRIVATE
   commands/fake_a1_command.cpp
   commands/edit_command.cpp
 )
-target_link_libraries(ptnav_app_cli PUBLIC ptnav_app_render ptnav_app_editor ptnav_app_net ptnav_app_viz ptnav_app_nav ptnav_app_backends ptnav_app_rerun
+target_link_libraries(ptnav_app_cli PUBLIC ptnav_app_render ptnav_app_editor ptnav_app_supervision ptnav_app_net ptnav_app_viz ptnav_app_nav ptnav_app_backends ptnav_app_rerun
   ptnav_app_config ptnav_physics ptnav_core CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json
   Threads::Threads)
 ptnav_warnings(ptnav_app_cli)

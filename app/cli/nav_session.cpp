@@ -15,6 +15,9 @@
 #include "app/config/enum_names.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/backends/sim/sim_backend.hpp"
+#include "app/editor/scenario_document.hpp"
+#include "app/net/control_channel.hpp"
+#include "app/supervision/supervision_session.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
 #include "app/rerun/entities.hpp"
 
@@ -73,6 +76,10 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   const Scenario scenario = load_scenario(path);
   const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
 
+  // Is the live page served? Then it carries the supervision (sim and a1).
+  const bool page_served = req.sinks.serve || (!req.headless && req.sinks.rrd_path.empty() && !req.extra_sink);
+  const bool supervised = page_served && (backend_kind == BackendKind::kSim || backend_kind == BackendKind::kA1);
+
   // backend
   std::unique_ptr<RobotBackend> backend;
   a1::A1Backend* live_a1 = nullptr;  // the live robot's link statistics go into the report
@@ -82,6 +89,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     a1::A1BackendOptions ao;
     ao.address = req.a1_address;
     ao.local_port = req.a1_local_port;
+    ao.auto_arm = !supervised;  // with a page, only the page arms the robot
     auto b = std::make_unique<a1::A1Backend>(scenario, config.a1, ao);
     live_a1 = b.get();
     backend = std::move(b);
@@ -135,10 +143,45 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     }
     if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
+  // supervision: the control channel on the run's page and the operator's rules over the backend
+  std::unique_ptr<net::ControlChannel> channel;
+  std::unique_ptr<supervision::SupervisionSession> supervise;
+  std::unique_ptr<NavViewer> supervise_observer;
+  if (supervised && session && session->server()) {
+    const nlohmann::json doc = editor::ScenarioDocument::open(path).to_json();
+    net::ControlHandlers handlers;
+    handlers.snapshot = [doc] { return doc; };
+    handlers.on_message = [doc](const net::EditMessage& m) {
+      net::ControlReply r;
+      if (m.op == net::Op::kGet || m.op == net::Op::kSelect || m.op == net::Op::kMeasure) {
+        r.answer = doc;
+        r.answer["ok"] = true;
+        return r;
+      }
+      r.http_status = 409;
+      r.answer = {{"ok", false}, {"error", fmt::format("op: '{}' edits the scenario; this run's page supervises only",
+                                                       net::op_name(m.op))},
+                  {"revision", doc.value("revision", 0)}};
+      return r;
+    };
+    channel = std::make_unique<net::ControlChannel>(session->server(), handlers);
+    supervision::OperatorParams op;
+    op.arm_from_page = req.arm_from_page || backend_kind == BackendKind::kA1;
+    net::ControlChannel* ch = channel.get();
+    supervise = std::make_unique<supervision::SupervisionSession>(op, backend.get(),
+                                                                  [ch](nlohmann::json e) { ch->broadcast(std::move(e)); });
+    channel->set_extra_ops([s = supervise.get()](const nlohmann::json& m) { return s->handle(m); });
+    supervise_observer = supervise->make_observer();
+    spdlog::info("supervision: {}editor.html (e-stop, arm{}, lease, link health)", out.viewer_url,
+                 op.arm_from_page ? "; the robot stands until armed there" : "");
+  }
+
   NavViewer* viewer_ptr = viewer.get();
   std::unique_ptr<NavViewer> observer = req.observer ? req.observer(backend.get()) : nullptr;
   TeeViewer tee(viewer.get(), observer.get());
   if (observer) viewer_ptr = &tee;
+  TeeViewer tee2(viewer_ptr, supervise_observer.get());
+  if (supervise_observer) viewer_ptr = &tee2;
 
   // run
   NavigatorParams np = config.nav;
@@ -155,6 +198,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
   if (session) session->finish();  // the file appears; a live page lingers
+  if (channel) channel->set_extra_ops({});
+  supervise.reset();
+  channel.reset();
   if (extra_rec) extra_rec->close();
   return out;
 }

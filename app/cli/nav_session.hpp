@@ -33,6 +33,9 @@ struct RunRequest {
   // The editor: one more sink for the run's recording (its page's stream); the scenario is run
   // from this file instead of `scenario` when set (its folder resolves relative mesh paths).
   std::function<std::unique_ptr<rerun::RrdSink>()> extra_sink;
+  // Supervision (app/supervision): when the live page is served, the run's page carries the control
+  // channel and the supervision panel (e-stop, arm, lease, link health) for the sim and a1 backends.
+  bool arm_from_page{false};          // --arm-from-page: the robot stands until a page arms it (always so for --backend a1)
   // Fault injection (tests; `--set`-free so a user cannot trip it by accident):
   double planner_fault_after_s{-1.0}; // from this sim time on every planning cycle fails (< 0: never)
   // An extra observer of the run (the renderer's snapshots), made once the backend exists and fed

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <shared_mutex>
 #include <string>
 
 #include <civetweb.h>
@@ -19,6 +20,8 @@ struct ControlChannel::Impl {
   mutable std::mutex pages_m;         // the page set and every WebSocket write
   std::set<mg_connection*> pages;
   bool closed{false};
+  std::shared_mutex extra_m;          // guards extra; held (shared) while one of its calls runs
+  ControlChannel::ExtraOps extra;
 
   // The request comes from this machine and, if a browser says so, from our own page.
   bool allowed(const mg_connection* conn, std::string* why) const {
@@ -41,6 +44,20 @@ struct ControlChannel::Impl {
 
   // Handles one message text; the answer carries v, type and req.
   std::pair<int, nlohmann::json> handle(std::string_view text) {
+    std::shared_lock extra_lock(extra_m);  // set_extra_ops waits for this call to end
+    if (extra && text.size() <= kMaxMessageBytes) {
+      const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+      if (j.is_object()) {
+        if (std::optional<ControlReply> r = extra(j)) {
+          r->answer["v"] = kProtocolVersion;
+          r->answer["type"] = "answer";
+          if (j.contains("req") && j["req"].is_number_integer()) r->answer["req"] = j["req"];
+          if (r->event) broadcast(*r->event);
+          return {r->http_status, r->answer};
+        }
+      }
+    }
+    extra_lock.unlock();
     const ParseResult parsed = parse_edit_message(text);
     ControlReply reply;
     if (parsed.status != ParseStatus::kOk) {
@@ -214,6 +231,11 @@ ControlChannel::ControlChannel(rerun::LiveServer* server, ControlHandlers handle
 ControlChannel::~ControlChannel() { server_->stop(); }
 
 void ControlChannel::broadcast(nlohmann::json event) { impl_->broadcast(std::move(event)); }
+
+void ControlChannel::set_extra_ops(ExtraOps ops) {
+  std::unique_lock lock(impl_->extra_m);
+  impl_->extra = std::move(ops);
+}
 
 int ControlChannel::pages() const {
   std::lock_guard lock(impl_->pages_m);

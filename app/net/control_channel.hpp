@@ -46,6 +46,11 @@ class ControlChannel final {
   ControlChannel(const ControlChannel&) = delete;
   ControlChannel& operator=(const ControlChannel&) = delete;
 
+  // Ops of another handler set (the run's supervision, app/supervision): called with each message
+  // parsed as JSON before the editor's parser, without the edit lock (an e-stop never waits for a
+  // save), from any of civetweb's threads; nullopt: not its op. Empty function: none. Thread-safe.
+  using ExtraOps = std::function<std::optional<ControlReply>(const nlohmann::json& message)>;
+  void set_extra_ops(ExtraOps ops);
   // Sends `event` (gets "v" and "type" if missing) to every connected WebSocket page.
   void broadcast(nlohmann::json event);
   // WebSocket pages connected now.

@@ -120,7 +120,7 @@ void A1Backend::advance(double dt_s) {
   const std::uint32_t severe = latched & (kStopLinkLost | kStopMismatch | kStopTilt);
   if (severe) {
     state_.fault = describe_stops(latched, params_);
-  } else if (options_.auto_arm && latched &&
+  } else if (options_.auto_arm && !gate_ && latched &&
              !(latched == kStopStateTimeout && t - supervisor_.status().last_state_t > params_.state_timeout_s)) {
     // (a silence alone waits for link loss or the state's return; held at zero meanwhile)
     state_.fault = describe_stops(latched, params_) + " (latched; no supervision page to reset it)";
@@ -166,6 +166,7 @@ void A1Backend::handle_state(double t, const HighState& s, StateLayout layout) {
   for (std::size_t i = 0; i < 4; ++i) shared_.foot_contacts[i] = s.foot_force[i] > kFootContactCounts;
   stats_.layout = layout == StateLayout::kV331 ? "265" : "1025";
   stats_.mode_reported = s.mode;
+  for (std::size_t i = 0; i < 4; ++i) foot_force_[i] = s.foot_force[i];
   supervisor_.on_state(t, roll_of(q_OB), pitch_of(q_OB));
 }
 
@@ -229,23 +230,50 @@ void A1Backend::io_loop() {
       } else {
         ++stats_.lost_cycles;
       }
-      // 2. the supervisor decides what goes out this cycle
-      if (options_.auto_arm && supervisor_.status().have_state && !supervisor_.status().armed &&
+      // 2. the operator's gate (read every cycle: a stop goes out in this very cycle)
+      if (gate_) {
+        const std::uint32_t rs = gate_->reset_seq.load(std::memory_order_acquire);
+        if (rs != reset_seen_) {
+          reset_seen_ = rs;
+          (void)supervisor_.reset(t);  // what is still wrong stays latched (shown on the page)
+          gate_seen_ = GateLevel::kStand;
+        }
+        const GateLevel g = gate_->get();
+        if (g != gate_seen_) {
+          switch (g) {
+            case GateLevel::kWalk: supervisor_.arm(t); break;
+            case GateLevel::kStand: supervisor_.disarm(t); break;
+            case GateLevel::kStop: supervisor_.estop(t, EstopLevel::kStop); zero_pending_ = true; break;
+            case GateLevel::kSettle: supervisor_.estop(t, EstopLevel::kSettle); zero_pending_ = true; break;
+          }
+          gate_seen_ = g;
+        }
+      }
+      // 3. the supervisor decides what goes out this cycle
+      if (options_.auto_arm && !gate_ && supervisor_.status().have_state && !supervisor_.status().armed &&
           supervisor_.status().latched == kStopNone && !ever_armed_) {
         supervisor_.arm(t);
         ever_armed_ = true;
       }
       out = supervisor_.tick(t);
     }
-    // 3. exactly one HighCmd per cycle
+    // 4. exactly one HighCmd per cycle
     send_cmd(out);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_out_ = out;
+      if (zero_pending_ && !out.moving()) {
+        zero_pending_ = false;
+        first_zero_epoch_us_ = epoch_us_now();
+      }
+    }
     next += period;
     const auto wake = Clock::now();
     // late by a few cycles (scheduling): catch up, so the rate holds; suspended for longer: resume
     if (next < wake - 10 * period) next = wake;
     std::this_thread::sleep_until(next);
   }
-  // 4. the stop burst: mode 0, zero velocity, for stop_burst_s, then the socket may close
+  // 5. the stop burst: mode 0, zero velocity, for stop_burst_s, then the socket may close
   //    (at least that many cycles' worth of datagrams, and that long plus a 20 ms margin on the
   //    clock, so a receiver that stamps late still sees >= stop_burst_s of them)
   const int n = static_cast<int>(std::ceil(params_.stop_burst_s * params_.rate_hz)) + 1;
@@ -298,6 +326,46 @@ nlohmann::json A1Backend::link_stats_json() const {
                         {"send_jitter_p50_ms", s.send_jitter_p50_ms},
                         {"send_jitter_p99_ms", s.send_jitter_p99_ms},
                         {"stops", s.stops}};
+}
+
+}  // namespace ptnav::app::a1
+
+namespace ptnav::app::a1 {
+
+void A1Backend::set_operator_gate(std::shared_ptr<OperatorGate> gate) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  gate_ = std::move(gate);
+  gate_seen_ = GateLevel::kStand;
+  if (gate_) {
+    reset_seen_ = gate_->reset_seq.load();
+    supervisor_.disarm(now());  // from now on only the gate arms
+  }
+}
+
+LinkHealth A1Backend::link_health() const {
+  const A1LinkStats s = link_stats();
+  LinkHealth h;
+  h.backend = "a1-udp";
+  h.state_rate_hz = s.state_rate_hz;
+  h.state_age_ms = s.state_age_ms;
+  h.rejected_crc = s.rejected_crc;
+  h.rejected_length = s.rejected_length;
+  h.rejected_level = s.rejected_level;
+  h.lost_cycles = s.lost_cycles;
+  h.send_jitter_p50_ms = s.send_jitter_p50_ms;
+  h.send_jitter_p99_ms = s.send_jitter_p99_ms;
+  h.mode_sent = s.mode_sent;
+  h.mode_reported = s.mode_reported;
+  h.stops = s.stops;
+  std::lock_guard<std::mutex> lock(mutex_);
+  h.gait = last_out_.gait_type;
+  if (supervisor_.status().have_state) h.foot_force = foot_force_;
+  h.walking_allowed = supervisor_.status().armed && supervisor_.status().latched == kStopNone;
+  h.first_zero_after_stop_epoch_us = first_zero_epoch_us_;
+  h.commanded_vx = last_out_.v_x;
+  h.commanded_vy = last_out_.v_y;
+  h.commanded_yaw_speed = last_out_.yaw_speed;
+  return h;
 }
 
 }  // namespace ptnav::app::a1

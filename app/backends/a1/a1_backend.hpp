@@ -14,6 +14,7 @@
 // Every exit path (the run's end, a fault, Ctrl-C, an exception unwinding through the owner)
 // ends in the destructor, which sends stop_burst_s of mode-0 zero-velocity commands before the
 // socket closes.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -66,7 +67,7 @@ struct A1LinkStats {
 // Asks for SCHED_FIFO priority for the calling thread; false when not permitted.
 bool request_realtime_priority();
 
-class A1Backend final : public RobotBackend {
+class A1Backend final : public RobotBackend, public Supervisable {
  public:
   // Binds the socket and starts the I/O thread, then waits (up to connect_timeout_s) for the
   // first valid HighState to align the odometry. Throws UdpError if the port is taken,
@@ -91,6 +92,12 @@ class A1Backend final : public RobotBackend {
   A1LinkStats link_stats() const;
   nlohmann::json link_stats_json() const;
 
+  // Supervisable: the I/O thread reads the gate every cycle (a stop goes out on the next 2 ms
+  // cycle); once a gate is installed the backend never arms itself.
+  Supervisable* supervisable() override { return this; }
+  void set_operator_gate(std::shared_ptr<OperatorGate> gate) override;
+  LinkHealth link_health() const override;
+
  private:
   void io_loop();
   void handle_state(double t, const HighState& s, StateLayout layout);
@@ -113,6 +120,14 @@ class A1Backend final : public RobotBackend {
   double odom_yaw0_{0.0};
   std::vector<double> send_periods_;   // [s]
   std::vector<double> state_times_;    // arrival times of the last second [s]
+
+  std::shared_ptr<OperatorGate> gate_;  // the operator's (null: none; auto_arm rules)
+  GateLevel gate_seen_{GateLevel::kStand};  // the level the supervisor was last told (I/O thread)
+  std::uint32_t reset_seen_{0};
+  bool zero_pending_{false};           // a gate stop came; the first zero command is still to be stamped
+  std::int64_t first_zero_epoch_us_{0};
+  LinkOutput last_out_;                // the newest command sent
+  std::array<int, 4> foot_force_{};    // raw footForce of the newest state
 
   std::atomic<bool> running_{true};
   std::thread io_;

@@ -109,6 +109,7 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
   const auto wall0 = Clock::now();
   std::optional<Clock::time_point> first_cmd;
+  std::uint64_t sequence = 0;  // HighStates numbered (in `reserve`), from 1
   bool restarted = false;  // the reboot began
   bool rebooted = false;   // ... and ended
   auto next = wall0;
@@ -136,7 +137,9 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
           ++sum.walking;
       }
       if (log) {
-        nlohmann::json j{{"t", rel(at)}, {"size", r->size}, {"crc_ok", ok || d.status == DecodeStatus::kBadLevelFlag},
+        const double wall_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+        nlohmann::json j{{"t", rel(at)}, {"wall_ms", wall_ms}, {"size", r->size}, {"crc_ok", ok || d.status == DecodeStatus::kBadLevelFlag},
                          {"level_flag", r->size > 0 ? buf[0] : -1}};
         if (ok) {
           j["mode"] = d.cmd.mode;
@@ -174,8 +177,9 @@ FakeA1Summary run_fake_a1(const Scenario& scenario, const std::string& scenario_
       if (o.layout_bytes == 256) {
         d = v32_datagram(cmd.mode);
       } else {
-        d = encode_high_state(to_high_state(sim->state(), odo, cmd.mode, cmd.gait_type),
-                              o.layout_bytes == 265 ? StateLayout::kV331 : StateLayout::kV334);
+        HighState h = to_high_state(sim->state(), odo, cmd.mode, cmd.gait_type);
+        h.reserve = static_cast<std::uint32_t>(++sequence);  // the fake numbers its HighStates (tests: order)
+        d = encode_high_state(h, o.layout_bytes == 265 ? StateLayout::kV331 : StateLayout::kV334);
       }
       if (o.corrupt_crc > 0 && u01(rng) < o.corrupt_crc) d.back() ^= 0x5A;
       if (o.short_datagrams > 0 && u01(rng) < o.short_datagrams)

@@ -7,7 +7,9 @@
 // starts at (0, 0) heading 0 wherever the scenario puts the robot).
 //
 // Faults can be injected to exercise the client's defences. Times count from the first HighCmd.
-// Everything it received can be logged as JSON lines for tests to assert on.
+// Everything it received can be logged as JSON lines for tests to assert on (`t` from the first
+// HighCmd, `wall_ms` on the system clock, ms since 1970, comparable with other processes). Each
+// HighState carries its sequence number (from 1) in `reserve`, so a client can see reordering.
 #include <cstdint>
 #include <functional>
 #include <string>

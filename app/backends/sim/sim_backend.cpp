@@ -1,5 +1,6 @@
 #include "app/backends/sim/sim_backend.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -24,11 +25,71 @@ SimBackend::SimBackend(const Scenario& scenario, const std::string& scenario_fil
 
 BackendCapabilities SimBackend::capabilities() const { return BackendCapabilities{lidar_, true, true, true, "sim-a1"}; }
 
-void SimBackend::send(const VelocityCommand& c) { (void)sim_->set_command(c.v_x, c.v_y, c.omega); }
+void SimBackend::send(const VelocityCommand& c) {
+  wanted_ = c;
+  apply_command();
+}
+
+void SimBackend::apply_command() {
+  const GateLevel g = gate_ ? gate_->get() : GateLevel::kWalk;
+  const VelocityCommand c = g != GateLevel::kWalk ? VelocityCommand{} : wanted_;
+  (void)sim_->set_command(c.v_x, c.v_y, c.omega);
+  std::lock_guard lock(health_m_);
+  applied_ = c;
+  if (g >= GateLevel::kStop) {
+    const std::int64_t stop = gate_->stop_epoch_us.load();
+    if (stop != stop_seen_) {  // the first zero command under this stop
+      stop_seen_ = stop;
+      first_zero_epoch_us_ = epoch_us_now();
+    }
+  }
+}
 
 void SimBackend::advance(double dt_s) {
+  if (gate_) apply_command();  // the gate as it is now, before the physics step
   sim_->step(dt_s);
   refresh();
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard lock(health_m_);
+  const double t = std::chrono::duration<double>(now - t0_).count();
+  if (last_advance_ != std::chrono::steady_clock::time_point{})
+    advances_.emplace_back(t, std::abs(std::chrono::duration<double>(now - last_advance_).count() - dt_s));
+  while (!advances_.empty() && advances_.front().first < t - 2.0) advances_.pop_front();
+  last_advance_ = now;
+  trotting_ = sim_->state().trotting;
+}
+
+void SimBackend::set_operator_gate(std::shared_ptr<OperatorGate> gate) { gate_ = std::move(gate); }
+
+LinkHealth SimBackend::link_health() const {
+  LinkHealth h;
+  h.backend = "sim-a1";
+  std::lock_guard lock(health_m_);
+  const auto now = std::chrono::steady_clock::now();
+  const double t = std::chrono::duration<double>(now - t0_).count();
+  std::vector<double> jitter;
+  for (const auto& [at, j] : advances_) {
+    if (at >= t - 1.0) {
+      h.state_rate_hz += 1.0;
+      jitter.push_back(j);
+    }
+  }
+  if (last_advance_ != std::chrono::steady_clock::time_point{})
+    h.state_age_ms = std::chrono::duration<double, std::milli>(now - last_advance_).count();
+  std::sort(jitter.begin(), jitter.end());
+  if (!jitter.empty()) {
+    h.send_jitter_p50_ms = jitter[jitter.size() / 2] * 1e3;
+    h.send_jitter_p99_ms = jitter[std::min(jitter.size() - 1, jitter.size() * 99 / 100)] * 1e3;
+  }
+  h.mode_sent = applied_ == VelocityCommand{} ? 1 : 2;
+  h.mode_reported = trotting_ ? 2 : 1;
+  h.gait = trotting_ ? 1 : 0;
+  h.walking_allowed = !gate_ || gate_->get() == GateLevel::kWalk;
+  h.first_zero_after_stop_epoch_us = first_zero_epoch_us_;
+  h.commanded_vx = applied_.v_x;
+  h.commanded_vy = applied_.v_y;
+  h.commanded_yaw_speed = applied_.omega;
+  return h;
 }
 
 void SimBackend::refresh() {

@@ -1,7 +1,10 @@
 #pragma once
 // The simulated A1 (physics::Simulation, Bullet) as a RobotBackend: ground-truth state, foot
 // contacts, robot–obstacle contacts, `fallen`, LiDAR sweeps; commands clamped by the simulation.
+#include <chrono>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -12,7 +15,7 @@
 
 namespace ptnav::app {
 
-class SimBackend final : public RobotBackend, public ArticulatedRobot {
+class SimBackend final : public RobotBackend, public ArticulatedRobot, public Supervisable {
  public:
   // Builds the world of `scenario` (loaded from `scenario_file`) with the A1 at its start.
   SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
@@ -26,12 +29,29 @@ class SimBackend final : public RobotBackend, public ArticulatedRobot {
   const physics::RobotModel& robot_model() const override { return sim_->model(); }
   // The simulation.
   const physics::Simulation& simulation() const { return *sim_; }
+  // Supervisable: send() and every advance() read the gate; held, the simulated robot gets a zero
+  // command before the next physics step.
+  Supervisable* supervisable() override { return this; }
+  void set_operator_gate(std::shared_ptr<OperatorGate> gate) override;
+  LinkHealth link_health() const override;
 
  private:
   void refresh();
+  void apply_command();  // the navigator's command through the gate, to the simulation
   std::unique_ptr<physics::Simulation> sim_;
   bool lidar_{false};
   BackendState state_;
+
+  std::shared_ptr<OperatorGate> gate_;          // null: no operator
+  VelocityCommand wanted_;                      // the navigator's newest command
+  mutable std::mutex health_m_;                 // guards what link_health() reads
+  std::int64_t stop_seen_{0};                   // the gate stop the zero command was stamped for
+  std::int64_t first_zero_epoch_us_{0};
+  VelocityCommand applied_;                     // what the simulation walks on
+  bool trotting_{false};
+  std::chrono::steady_clock::time_point last_advance_{};
+  std::deque<std::pair<double, double>> advances_;  // (wall time [s], |period - dt| [s]) of the last ~2 s
+  std::chrono::steady_clock::time_point t0_{std::chrono::steady_clock::now()};
 };
 
 // Makes the sim backend for `ptnav run`.

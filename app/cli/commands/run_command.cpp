@@ -70,6 +70,9 @@ void add_run_options(CLI::App* cmd, RunRequest* req) {
   cmd->add_option("--a1-local-port", req->a1_local_port, "--backend a1: local UDP port to bind")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  cmd->add_flag("--arm-from-page", req->arm_from_page,
+                "the robot stands until the supervision page (editor.html on the live page) arms it "
+                "(always so with --backend a1 and a served page)");
   rerun::add_sink_options(cmd, &req->sinks);
   cmd->add_option("--report", req->report, "write the JSON report to FILE ('-' for stdout)");
   cmd->add_option("--timeout", req->timeout_s, "give up after S seconds of sim time [s]");

@@ -1,0 +1,170 @@
+#!/usr/bin/env node
+// Real-browser test of the supervision panel (assets/web/supervise.js on editor.html) during
+// `ptnav run --backend a1` against `ptnav fake-a1` over real UDP on 127.0.0.1: Debian's chromium +
+// playwright-core. The page takes the lease and arms the robot (it stood until then); a real
+// pointer press on the E-STOP button must give the first zero-velocity HighCmd within 20 ms
+// (from the page's event timestamp to the fake's receive time, both on the system clock); the stop
+// stays latched (arming refused) until the holder resets it; a page that stops checking in stops
+// the robot 1 s after its last check-in; a robot gone quiet shows its link values greyed STALE.
+// Prints each latency.
+//
+//   node tests/web/supervise_test.cjs --ptnav build/release/app/ptnav [--out DIR]
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { root, arg, log, sleep, Ptnav, launchChromium, openRecording } = require('./browser_support.cjs');
+
+const ptnav = path.resolve(arg('ptnav', path.join(root, 'build/release/app/ptnav')));
+const outDir = path.resolve(arg('out', path.join(root, 'build', 'browser-test-output')));
+const procs = new Ptnav(ptnav);
+
+// The HighCmds the fake received so far (its --log JSON lines).
+function received(file) {
+  if (!fs.existsSync(file)) return [];
+  return fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.startsWith('{"')).map((l) => JSON.parse(l))
+    .filter((j) => j.size === 113 && j.mode !== undefined);
+}
+const moving = (c) => c.vx !== 0 || c.vy !== 0 || c.yaw_speed !== 0;
+
+async function waitFor(what, f, ms = 15000) {
+  const t0 = Date.now();
+  for (;;) {
+    const v = await f();
+    if (v) return v;
+    if (Date.now() - t0 > ms) throw new Error(`timed out waiting for ${what}`);
+    await sleep(50);
+  }
+}
+
+async function main() {
+  fs.mkdirSync(outDir, { recursive: true });
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'ptnav-supervise-'));
+  const fakeLog = path.join(tmp, 'fake.jsonl');
+  const port = 20000 + Math.floor(Math.random() * 20000);
+  // a long straight course: the robot keeps walking while we test
+  const scenario = path.join(tmp, 'long.yaml');
+  fs.writeFileSync(scenario, 'name: supervise-long\nbounds: {min: [-2, -10], max: [40, 10]}\n' +
+                             'robot: {start: [0, 0, 0]}\ngoals: [[30, 0]]\nobstacles: []\nterrain: []\n');
+  const fake = procs.spawn(['--log-level', 'warn', 'fake-a1', '--port', String(port), '--log', fakeLog, '--duration', '200']);
+  await sleep(2000);
+  const run = procs.spawn(['run', scenario, '--backend', 'a1', '--a1-address', `127.0.0.1:${port}`, '--a1-local-port', '0',
+                           '--map', 'exact', '--serve', '0', '--serve-linger', '0', '--timeout', '150']);
+  const url = await waitFor('the supervision page', () => {
+    const m = run.err.match(/supervision: (http:\/\/[0-9.]+:[0-9]+\/)editor\.html/);
+    if (run.exited) throw new Error(`ptnav run exited ${run.code}:\n${run.err}`);
+    return m && m[1];
+  }, 30000);
+  log(`supervision page ${url}editor.html`);
+  const browser = await launchChromium({ width: 1280, height: 800 });
+  const { page, consoleErrors } = browser;
+  const failures = [];
+  const figures = {};
+  const check = (ok, what) => { if (!ok) failures.push(what); log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); };
+  page.on('dialog', (d) => d.accept());  // the take-over confirm
+  try {
+    await openRecording(browser, `${url}editor.html`);
+    await waitFor('the supervision panel', () => page.evaluate(() => !document.getElementById('supervise').hidden));
+    await waitFor('fresh telemetry', () => page.evaluate(() => document.getElementById('sv-age').dataset.stale === '0'));
+    check(true, 'link health fresh (not STALE) while the fake answers');
+    check((await page.textContent('#sv-gate')) === 'STAND', 'the robot stands until armed');
+    const before = received(fakeLog);
+    check(before.length > 200 && !before.some(moving), `no moving HighCmd before arming (${before.length} received)`);
+
+    // take control, arm: the robot walks
+    await page.click('#sv-take');
+    await waitFor('the lease', () => page.evaluate(() => !!window.ptnavSupervise.lease));
+    await page.click('#sv-arm');
+    await waitFor('WALK', async () => (await page.textContent('#sv-gate')) === 'WALK');
+    await waitFor('walking commands', () => received(fakeLog).slice(-5).some(moving), 20000);
+    check(true, 'armed: the robot walks (mode 2 moving commands)');
+    await sleep(500);
+
+    // e-stop: a real pointer press on the big button
+    const box = await page.locator('#sv-estop').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.up();
+    const stop = await waitFor('the e-stop answer', () => page.evaluate(() => window.ptnavSupervise.estops[0]?.answer));
+    check(stop.ok && stop.gate === 'stop', `e-stop answered ${JSON.stringify(stop)}`);
+    const tClick = await page.evaluate(() => window.ptnavSupervise.estops[0].t_page_ms);
+    await sleep(300);
+    let cmds = received(fakeLog);
+    const firstZero = cmds.find((c) => c.wall_ms >= tClick && !moving(c));
+    const latency = firstZero ? firstZero.wall_ms - tClick : Infinity;
+    figures.estop_click_to_zero_ms = latency;
+    log(`e-stop press -> first zero HighCmd at the fake: ${latency.toFixed(2)} ms (server latched it ${(stop.server_epoch_ms - tClick).toFixed(2)} ms after the press)`);
+    check(latency <= 20, `e-stop press -> first zero command within 20 ms (${latency.toFixed(2)} ms)`);
+    check(!cmds.some((c) => firstZero && c.wall_ms > firstZero.wall_ms && moving(c)), 'no moving command after the stop');
+
+    // latched: arming is refused until the holder resets
+    const armAgain = await page.evaluate(() => window.ptnavSupervise.arm());
+    check(!armAgain.ok && /latched/.test(armAgain.error), `arming while stopped refused (${armAgain.error})`);
+    check(await page.isDisabled('#sv-arm'), 'the Arm button is disabled while a stop is latched');
+    await page.click('#sv-reset');
+    await waitFor('STAND after reset', async () => (await page.textContent('#sv-gate')) === 'STAND');
+    await page.click('#sv-arm');
+    await waitFor('WALK again', async () => (await page.textContent('#sv-gate')) === 'WALK');
+    await waitFor('walking again', () => received(fakeLog).slice(-5).some(moving), 20000);
+    check(true, 'reset by the holder, armed again: walking again');
+    await sleep(500);
+
+    // the Space key stops too
+    await page.keyboard.press('Space');
+    await waitFor('STOP by Space', async () => (await page.textContent('#sv-gate')) === 'STOP');
+    check(true, 'Space latches STOP');
+    await page.click('#sv-reset');
+    await waitFor('STAND', async () => (await page.textContent('#sv-gate')) === 'STAND');
+    await page.click('#sv-arm');
+    await waitFor('walking once more', () => received(fakeLog).slice(-5).some(moving), 20000);
+    await sleep(500);
+
+    // the page stops checking in: STOP 1 s after its last check-in
+    await page.evaluate(() => window.ptnavSupervise.stopHeartbeat());
+    await waitFor('the heartbeat STOP', async () => (await page.textContent('#sv-gate')) === 'STOP', 5000);
+    const lastBeat = await page.evaluate(() => window.ptnavSupervise.lastHeartbeatEpochMs);
+    await sleep(300);
+    cmds = received(fakeLog);
+    const hbZero = cmds.find((c) => c.wall_ms >= lastBeat + 500 && !moving(c));
+    const hbLatency = hbZero ? hbZero.wall_ms - lastBeat : Infinity;
+    figures.heartbeat_last_checkin_to_zero_ms = hbLatency;
+    const cause = await page.textContent('#sv-stop');
+    log(`last check-in -> first zero HighCmd: ${hbLatency.toFixed(1)} ms (${cause})`);
+    check(hbLatency >= 1000 && hbLatency <= 1000 + 60, `heartbeat loss: zero command 1 s after the last check-in (${hbLatency.toFixed(1)} ms)`);
+    check(/heartbeat/.test(cause), 'the page says why (heartbeat)');
+
+    // the robot goes quiet: the link values turn STALE (never a fresh zero)
+    process.kill(fake.pid, 'SIGSTOP');
+    const tQuiet = Date.now();
+    await waitFor('STALE link values', () => page.evaluate(() => document.getElementById('sv-age').dataset.stale === '1'), 3000);
+    const staleText = await page.textContent('#sv-age');
+    log(`STALE shown ${Date.now() - tQuiet} ms after the robot went quiet: "${staleText}"`);
+    check(/STALE/.test(staleText), `the state age reads STALE (${staleText})`);
+    const colour = await page.evaluate(() => getComputedStyle(document.getElementById('sv-rate')).color);
+    check(colour === 'rgb(93, 102, 105)', `stale values greyed (${colour})`);
+    // the link is lost after 1 s: the run ends as a robot fault
+    await waitFor('the run to end', () => run.exited, 10000);
+    check(run.code === 4, `the run ends with the robot-fault exit code when the link is lost (exit ${run.code})`);
+    process.kill(fake.pid, 'SIGCONT');
+    check(consoleErrors.filter((e) => !/WebSocket|ERR_CONNECTION|Failed to load/.test(e)).length === 0,
+          `no page errors (${consoleErrors.slice(0, 2).join(' | ')})`);
+    await page.screenshot({ path: path.join(outDir, 'supervise.png') });
+  } catch (e) {
+    failures.push(String(e.stack || e));
+    log(String(e.stack || e));
+    try { await page.screenshot({ path: path.join(outDir, 'supervise-failure.png') }); } catch (_) {}
+  } finally {
+    await browser.close();
+    try { process.kill(fake.pid, 'SIGCONT'); } catch (_) {}
+    procs.killAll();
+    fs.writeFileSync(path.join(outDir, 'supervise-run.log'), run.err);
+  }
+  log(`figures ${JSON.stringify(figures)}`);
+  if (failures.length) {
+    console.error(`FAILED:\n  ${failures.join('\n  ')}`);
+    process.exit(1);
+  }
+  log('supervision page: all checks passed');
+}
+
+main().catch((e) => { console.error(e); procs.killAll(); process.exit(1); });
