@@ -28,9 +28,9 @@ struct Fixture {
       events.push_back(std::move(e));
     });
   }
-  json ask(json m) {
-    m["v"] = 1;
-    const std::optional<net::ControlReply> r = session->handle(m);
+  json ask(json message) {
+    message["v"] = 1;
+    const std::optional<net::ControlReply> r = session->handle(message);
     if (!r) return json{{"not_ours", true}};
     json a = r->answer;
     a["status"] = r->http_status;

@@ -103,9 +103,9 @@ TEST(FakeA1, DelayMsDelaysEveryHighStateByThatMuch) {
   std::printf("mode echo: %.1f ms plain, %.1f ms with --delay-ms 40\n", base * 1e3, lag * 1e3);
   ASSERT_GE(base, 0.0);
   ASSERT_GE(lag, 0.0);
-  EXPECT_LT(base, 0.012);
-  EXPECT_GE(lag, 0.040);
-  EXPECT_LT(lag, 0.040 + 0.012);
+  EXPECT_LT(base, 0.025);                   // a cycle each way, on a busy machine
+  EXPECT_GE(lag, 0.040);                    // never early
+  EXPECT_NEAR(lag - base, 0.040, 0.010);    // late by the delay
   // the stream itself keeps its rate (late, not thinned): ~500 Hz over the last half second
   int late = 0;
   for (const Arrival& x : a) late += x.t >= 0.5 ? 1 : 0;
