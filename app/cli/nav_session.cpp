@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/run_channel.hpp"
 #include "app/nav/control_adapter.hpp"
 #include "app/backends/a1/a1_backend.hpp"
 #include "app/backends/kinematic/kinematic_backend.hpp"
@@ -15,8 +16,6 @@
 #include "app/config/enum_names.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/backends/sim/sim_backend.hpp"
-#include "app/editor/scenario_document.hpp"
-#include "app/net/control_channel.hpp"
 #include "app/supervision/supervision_session.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
 #include "app/rerun/entities.hpp"
@@ -70,6 +69,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (backend_kind == BackendKind::kA1 && map_source != MapSource::kExact)
     throw std::invalid_argument(fmt::format("--backend a1 needs --map exact: the A1's high-level state has no LiDAR "
                                             "(got --map {})", req.map));
+  if (req.edit && backend_kind == BackendKind::kA1)
+    throw std::invalid_argument("--edit: only a simulated run can be edited (got --backend a1)");
+  if (req.edit && req.headless) throw std::invalid_argument("--edit needs the live page (drop --headless)");
   if (!(req.timeout_s > 0)) throw std::invalid_argument(fmt::format("--timeout {}: must be positive", req.timeout_s));
 
   const std::string path = resolve_scenario_path(req.scenario);
@@ -77,7 +79,8 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
 
   // Is the live page served? Then it carries the supervision (sim and a1).
-  const bool page_served = req.sinks.serve || (!req.headless && req.sinks.rrd_path.empty() && !req.extra_sink);
+  const bool page_served = req.sinks.serve || req.edit || static_cast<bool>(req.on_channel) ||
+                           (!req.headless && req.sinks.rrd_path.empty() && !req.extra_sink);
   const bool supervised = page_served && (backend_kind == BackendKind::kSim || backend_kind == BackendKind::kA1);
 
   // backend
@@ -108,6 +111,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty() || static_cast<bool>(req.observer) ||
               req.extra_sink;
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
+  HighLevelPlanner* planner_ptr = planner.get();  // edits reach its maps (the navigator owns it)
   std::unique_ptr<LocalController> controller = make_local_controller(controller_kind, config.reactive);
   const std::string planner_name = planner->name();
 
@@ -115,6 +119,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   RunOutput out;
   rerun::SinkOptions so = req.sinks;
   if (!req.headless && so.rrd_path.empty() && !req.extra_sink) so.serve = true;  // the default: watch it live
+  if (req.edit || req.on_channel) so.serve = true;  // the control channel lives on the page's server
   const std::string rec_name = fmt::format("run {} (seed {})", scenario.name, req.seed);
   std::unique_ptr<rerun::RecordingSession> session = rerun::RecordingSession::open(so, rec_name);
   // The editor's page: the run as its own recording on the page's stream.
@@ -141,38 +146,31 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
       log_robot_visuals(rec, articulated->robot_model());
       viewer->set_articulated(true);
     }
-    if (!out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
   }
-  // supervision: the control channel on the run's page and the operator's rules over the backend
-  std::unique_ptr<net::ControlChannel> channel;
+  // the control channel on the page's server (editing, other pages' operations: the supervision)
+  std::unique_ptr<RunChannel> channel;
+  if (session && session->server() && (req.edit || req.on_channel || supervised)) {
+    RunChannelOptions co;
+    co.edit = req.edit;
+    co.scenario_file = path;
+    channel = std::make_unique<RunChannel>(session->server(), &session->rec(), co);
+    if (req.edit && viewer) viewer->set_items_drawn(false);  // the editor draws them, by id, as they change
+    if (req.edit) out.viewer_url += "editor.html";
+  }
+  if (rec != nullptr && !out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
+  // supervision (sim, a1): the operator's rules over the backend, their ops on the channel
   std::unique_ptr<supervision::SupervisionSession> supervise;
   std::unique_ptr<NavViewer> supervise_observer;
-  if (supervised && session && session->server()) {
-    const nlohmann::json doc = editor::ScenarioDocument::open(path).to_json();
-    net::ControlHandlers handlers;
-    handlers.snapshot = [doc] { return doc; };
-    handlers.on_message = [doc](const net::EditMessage& m) {
-      net::ControlReply r;
-      if (m.op == net::Op::kGet || m.op == net::Op::kSelect || m.op == net::Op::kMeasure) {
-        r.answer = doc;
-        r.answer["ok"] = true;
-        return r;
-      }
-      r.http_status = 409;
-      r.answer = {{"ok", false}, {"error", fmt::format("op: '{}' edits the scenario; this run's page supervises only",
-                                                       net::op_name(m.op))},
-                  {"revision", doc.value("revision", 0)}};
-      return r;
-    };
-    channel = std::make_unique<net::ControlChannel>(session->server(), handlers);
+  if (channel && supervised) {
     supervision::OperatorParams op;
     op.arm_from_page = req.arm_from_page || backend_kind == BackendKind::kA1;
-    net::ControlChannel* ch = channel.get();
+    net::ControlChannel* ch = &channel->channel();
     supervise = std::make_unique<supervision::SupervisionSession>(op, backend.get(),
                                                                   [ch](nlohmann::json e) { ch->broadcast(std::move(e)); });
-    channel->set_extra_ops([s = supervise.get()](const nlohmann::json& m) { return s->handle(m); });
+    for (const std::string& name : supervision::supervision_ops())
+      ch->add_op(name, [s = supervise.get()](const nlohmann::json& m) { return s->handle(m).value(); });
     supervise_observer = supervise->make_observer();
-    spdlog::info("supervision: {}editor.html (e-stop, arm{}, lease, link health)", out.viewer_url,
+    spdlog::info("supervision: {}editor.html (e-stop, arm{}, lease, link health)", session->server()->url(),
                  op.arm_from_page ? "; the robot stands until armed there" : "");
   }
 
@@ -187,6 +185,13 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   NavigatorParams np = config.nav;
   np.control_rate_hz = config.reactive.control_rate_hz;  // one rate: the law is discretised at it
   Navigator nav(scenario, np, backend.get(), std::move(planner), std::move(controller), viewer_ptr);
+  if (channel) {
+    channel->attach(scenario, backend.get(), planner_ptr, [path](const Scenario& s) {
+      return make_clearance_model(s, mesh_footprints(s, path));
+    });
+    if (req.on_channel) req.on_channel(*channel);
+    nav.set_tick_hook(channel->tick_hook());
+  }
   RunOptions ro;
   ro.fast = req.fast;
   ro.timeout_s = req.timeout_s;
@@ -198,9 +203,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
   if (session) session->finish();  // the file appears; a live page lingers
-  if (channel) channel->set_extra_ops({});
+  if (supervise) supervise->shutdown();  // no more pushes: the channel goes next
+  channel.reset();                        // stops the page's server: no op reaches the supervision after this
   supervise.reset();
-  channel.reset();
   if (extra_rec) extra_rec->close();
   return out;
 }

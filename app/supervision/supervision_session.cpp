@@ -84,6 +84,8 @@ std::set<std::string, std::less<>> fields_of(std::string_view op) {
 
 bool is_supervision_op(std::string_view op) { return kOps.count(op) > 0; }
 
+std::vector<std::string> supervision_ops() { return {kOps.begin(), kOps.end()}; }
+
 SupervisionSession::SupervisionSession(const OperatorParams& params, RobotBackend* backend,
                                        std::function<void(nlohmann::json)> broadcast)
     : gate_(std::make_shared<OperatorGate>()),
@@ -100,9 +102,13 @@ SupervisionSession::SupervisionSession(const OperatorParams& params, RobotBacken
   thread_ = std::thread([this] { watchdog(); });
 }
 
-SupervisionSession::~SupervisionSession() {
+SupervisionSession::~SupervisionSession() { shutdown(); }
+
+void SupervisionSession::shutdown() {
   running_ = false;
   if (thread_.joinable()) thread_.join();
+  std::lock_guard lock(mutex_);
+  broadcast_ = nullptr;
 }
 
 double SupervisionSession::now() const {
@@ -192,7 +198,11 @@ void SupervisionSession::watchdog() {
       }
       publish_locked();
     }
-    if (++pass % 5 == 0 && broadcast_) broadcast_(telemetry_json());
+    if (++pass % 5 == 0) {
+      const nlohmann::json t = telemetry_json();
+      std::lock_guard lock(mutex_);
+      if (broadcast_) broadcast_(t);
+    }
     next += std::chrono::milliseconds(20);
     std::this_thread::sleep_until(next);
   }

@@ -14,7 +14,9 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,8 @@ namespace ptnav::app::supervision {
 
 // The ops this session answers.
 bool is_supervision_op(std::string_view op);
+// Their names (to register them with ControlChannel::add_op).
+std::vector<std::string> supervision_ops();
 
 class SupervisionSession final {
  public:
@@ -47,6 +51,8 @@ class SupervisionSession final {
   nlohmann::json status_json() const;
   // One telemetry message ({"type": "telemetry", …}).
   nlohmann::json telemetry_json() const;
+  // Stops the watchdog and the pushes (before the channel goes); handle() still answers. Idempotent.
+  void shutdown();
   // What the gate says now.
   GateLevel gate_level() const { return gate_->get(); }
 

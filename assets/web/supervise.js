@@ -18,6 +18,7 @@ const sv = {
   heartbeats: 0,        // check-ins sent
   heartbeatPaused: false,
   lastHeartbeatEpochMs: 0,  // when the newest check-in was sent (ms since 1970)
+  heartbeatTimes: [],       // when the recent check-ins were sent (ms since 1970)
   estops: [],           // {t_page_ms, answer} per e-stop (tests: latency)
   answers: [],
 };
@@ -65,7 +66,8 @@ function note(text, error = false) {
 function estop(level = "stop", tPage = performance.timeOrigin + performance.now()) {
   const msg = { op: "estop", level, t_page_ms: tPage };
   if (sv.lease) msg.lease = sv.lease;
-  const entry = { t_page_ms: tPage, answer: null };
+  // when the input event happened (tPage), when our handler ran and sent it (t_sent_ms)
+  const entry = { t_page_ms: tPage, t_sent_ms: performance.timeOrigin + performance.now(), answer: null };
   sv.estops.push(entry);
   return send(msg).then((a) => {
     entry.answer = a;
@@ -84,6 +86,8 @@ function startHeartbeat() {
     if (!sv.lease || sv.heartbeatPaused) return;
     sv.heartbeats++;
     sv.lastHeartbeatEpochMs = performance.timeOrigin + performance.now();
+    sv.heartbeatTimes.push(sv.lastHeartbeatEpochMs);
+    if (sv.heartbeatTimes.length > 2000) sv.heartbeatTimes.shift();
     send({ op: "heartbeat", lease: sv.lease }).then((a) => {
       if (!a.ok && a.error?.startsWith("lease")) { sv.lease = ""; stopHeartbeat(); note(a.error, true); render(); }
     });

@@ -3,6 +3,7 @@
 // contacts, robot–obstacle contacts, `fallen`, LiDAR sweeps; commands clamped by the simulation.
 #include <chrono>
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -15,7 +16,7 @@
 
 namespace ptnav::app {
 
-class SimBackend final : public RobotBackend, public ArticulatedRobot, public Supervisable {
+class SimBackend final : public RobotBackend, public ArticulatedRobot, public EditableWorld, public Supervisable {
  public:
   // Builds the world of `scenario` (loaded from `scenario_file`) with the A1 at its start.
   SimBackend(const Scenario& scenario, const std::string& scenario_file, const physics::SimParams& params,
@@ -27,6 +28,8 @@ class SimBackend final : public RobotBackend, public ArticulatedRobot, public Su
   const ArticulatedRobot* articulated() const override { return this; }
   std::vector<LinkPose> link_poses() const override;
   const physics::RobotModel& robot_model() const override { return sim_->model(); }
+  EditableWorld* editable_world() override { return this; }
+  int set_obstacles(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& ids) override;
   // The simulation.
   const physics::Simulation& simulation() const { return *sim_; }
   // Supervisable: send() and every advance() read the gate; held, the simulated robot gets a zero
@@ -40,6 +43,9 @@ class SimBackend final : public RobotBackend, public ArticulatedRobot, public Su
   void apply_command();  // the navigator's command through the gate, to the simulation
   std::unique_ptr<physics::Simulation> sim_;
   bool lidar_{false};
+  std::vector<Obstacle> obstacles_;  // the world's obstacles now (set_obstacles)
+  std::vector<std::string> obstacle_ids_;  // their ids ("" until the first set_obstacles)
+  std::vector<int> obstacle_handles_;      // their physics::Simulation handles
   BackendState state_;
 
   std::shared_ptr<OperatorGate> gate_;          // null: no operator
