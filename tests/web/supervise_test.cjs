@@ -182,9 +182,10 @@ async function main() {
     // the robot goes quiet: the link values turn STALE (never a fresh zero)
     process.kill(fake.pid, 'SIGSTOP');
     const tQuiet = Date.now();
+    await sleep(600);  // well past 200 ms: every push since says the state is old
     await waitFor('STALE link values', () => page.evaluate(() => document.getElementById('sv-age').dataset.stale === '1'), 3000);
     const staleText = await page.textContent('#sv-age');
-    log(`STALE shown ${Date.now() - tQuiet} ms after the robot went quiet: "${staleText}"`);
+    log(`${Date.now() - tQuiet} ms after the robot went quiet: "${staleText}"`);
     check(/STALE/.test(staleText), `the state age reads STALE (${staleText})`);
     const colour = await page.evaluate(() => getComputedStyle(document.getElementById('sv-rate')).color);
     check(colour === 'rgb(93, 102, 105)', `stale values greyed (${colour})`);
