@@ -16,6 +16,7 @@
 #include "app/config/enum_names.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/backends/sim/sim_backend.hpp"
+#include "app/supervision/supervision_session.hpp"
 #include "app/viz/rerun_nav_viewer.hpp"
 #include "app/rerun/entities.hpp"
 
@@ -77,6 +78,11 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   const Scenario scenario = load_scenario(path);
   const ClearanceModel truth = make_clearance_model(scenario, mesh_footprints(scenario, path));
 
+  // Is the live page served? Then it carries the supervision (sim and a1).
+  const bool page_served = req.sinks.serve || req.edit || static_cast<bool>(req.on_channel) ||
+                           (!req.headless && req.sinks.rrd_path.empty() && !req.extra_sink);
+  const bool supervised = page_served && (backend_kind == BackendKind::kSim || backend_kind == BackendKind::kA1);
+
   // backend
   std::unique_ptr<RobotBackend> backend;
   a1::A1Backend* live_a1 = nullptr;  // the live robot's link statistics go into the report
@@ -86,6 +92,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     a1::A1BackendOptions ao;
     ao.address = req.a1_address;
     ao.local_port = req.a1_local_port;
+    ao.auto_arm = !supervised;  // with a page, only the page arms the robot
     auto b = std::make_unique<a1::A1Backend>(scenario, config.a1, ao);
     live_a1 = b.get();
     backend = std::move(b);
@@ -140,9 +147,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
       viewer->set_articulated(true);
     }
   }
-  // the control channel on the page's server (editing, other pages' operations)
+  // the control channel on the page's server (editing, other pages' operations: the supervision)
   std::unique_ptr<RunChannel> channel;
-  if (session && session->server() && (req.edit || req.on_channel)) {
+  if (session && session->server() && (req.edit || req.on_channel || supervised)) {
     RunChannelOptions co;
     co.edit = req.edit;
     co.scenario_file = path;
@@ -151,10 +158,28 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     if (req.edit) out.viewer_url += "editor.html";
   }
   if (rec != nullptr && !out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);
+  // supervision (sim, a1): the operator's rules over the backend, their ops on the channel
+  std::unique_ptr<supervision::SupervisionSession> supervise;
+  std::unique_ptr<NavViewer> supervise_observer;
+  if (channel && supervised) {
+    supervision::OperatorParams op;
+    op.arm_from_page = req.arm_from_page || backend_kind == BackendKind::kA1;
+    net::ControlChannel* ch = &channel->channel();
+    supervise = std::make_unique<supervision::SupervisionSession>(op, backend.get(),
+                                                                  [ch](nlohmann::json e) { ch->broadcast(std::move(e)); });
+    for (const std::string& name : supervision::supervision_ops())
+      ch->add_op(name, [s = supervise.get()](const nlohmann::json& m) { return s->handle(m).value(); });
+    supervise_observer = supervise->make_observer();
+    spdlog::info("supervision: {}editor.html (e-stop, arm{}, lease, link health)", session->server()->url(),
+                 op.arm_from_page ? "; the robot stands until armed there" : "");
+  }
+
   NavViewer* viewer_ptr = viewer.get();
   std::unique_ptr<NavViewer> observer = req.observer ? req.observer(backend.get()) : nullptr;
   TeeViewer tee(viewer.get(), observer.get());
   if (observer) viewer_ptr = &tee;
+  TeeViewer tee2(viewer_ptr, supervise_observer.get());
+  if (supervise_observer) viewer_ptr = &tee2;
 
   // run
   NavigatorParams np = config.nav;
@@ -178,7 +203,9 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   if (!req.report.empty()) write_run_report(req.report, out.report);
   viewer.reset();
   if (session) session->finish();  // the file appears; a live page lingers
-  channel.reset();                  // stops the page's server
+  if (supervise) supervise->shutdown();  // no more pushes: the channel goes next
+  channel.reset();                        // stops the page's server: no op reaches the supervision after this
+  supervise.reset();
   if (extra_rec) extra_rec->close();
   return out;
 }

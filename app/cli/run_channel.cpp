@@ -60,6 +60,10 @@ RunChannel::RunChannel(rerun::LiveServer* server, rerun::RecordingStream* rec, c
       }
     });
     handlers = session_->handlers();
+  } else if (!options.scenario_file.empty()) {
+    // without editing, pages still get the scenario (read-only) in their hello
+    const nlohmann::json doc = editor::ScenarioDocument::open(options.scenario_file).to_json();
+    handlers.snapshot = [doc] { return doc; };
   }
   channel_ = std::make_unique<net::ControlChannel>(server, std::move(handlers));
 }
