@@ -7,17 +7,26 @@ set(PTNAV_FUZZ_TARGETS
   scenario_fuzz       # parse_scenario (app/config/scenario_io.hpp)
   config_fuzz         # parse_app_config (app/config/app_config.hpp)
   set_override_fuzz   # apply_override, i.e. --set KEY=VALUE (app/config/app_config.hpp)
-  # TODO(editor): edit_message_fuzz for parse_edit_message once app/editor lands on main.
-  # TODO(a1): high_state_fuzz for decode_high_state once app/backends/a1 lands on main.
+  edit_message_fuzz   # parse_edit_message, the control channel's messages (app/net/control_protocol.hpp)
+  high_state_fuzz     # decode_high_state, the A1's UDP datagrams (app/backends/a1/a1_protocol.hpp)
 )
+# What each target is built from in the fuzz preset: only the reader's own sources and libraries
+# (the two protocol codecs are pure and need neither core nor physics).
+set(PTNAV_FUZZ_scenario_fuzz_LINK ptnav_app_config)
+set(PTNAV_FUZZ_config_fuzz_LINK ptnav_app_config)
+set(PTNAV_FUZZ_set_override_fuzz_LINK ptnav_app_config)
+set(PTNAV_FUZZ_edit_message_fuzz_SOURCES ${PROJECT_SOURCE_DIR}/app/net/control_protocol.cpp)
+set(PTNAV_FUZZ_edit_message_fuzz_LINK nlohmann_json::nlohmann_json fmt::fmt)
+set(PTNAV_FUZZ_high_state_fuzz_SOURCES ${PROJECT_SOURCE_DIR}/app/backends/a1/a1_protocol.cpp)
+set(PTNAV_FUZZ_high_state_fuzz_LINK)
 set(PTNAV_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest (fuzz preset)")
 
 if(PTNAV_FUZZ)
   # Only the readers and what they link: ptnav_app_config (YAML, scenario files, AppConfig) over
   # core and physics (the top-level CMakeLists.txt adds just those folders in this mode).
   foreach(t ${PTNAV_FUZZ_TARGETS})
-    add_executable(${t} ${t}.cpp)
-    target_link_libraries(${t} PRIVATE ptnav_app_config)
+    add_executable(${t} ${t}.cpp ${PTNAV_FUZZ_${t}_SOURCES})
+    target_link_libraries(${t} PRIVATE ${PTNAV_FUZZ_${t}_LINK})
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
     ptnav_warnings(${t})
@@ -45,5 +54,14 @@ else()
     add_test(NAME ${t}_replay COMMAND ${t}_replay ${inputs})
     set_tests_properties(${t}_replay PROPERTIES LABELS unit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
+  # The HighState seeds are the encoder's output: checked against it (regenerate:
+  # build/release/tests/fuzz/make_high_state_seeds tests/fuzz/corpus/high_state_fuzz).
+  add_executable(make_high_state_seeds make_high_state_seeds.cpp)
+  target_link_libraries(make_high_state_seeds PRIVATE ptnav_app)
+  target_include_directories(make_high_state_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+  ptnav_warnings(make_high_state_seeds)
+  add_test(NAME high_state_seeds_test
+           COMMAND make_high_state_seeds --check ${CMAKE_CURRENT_SOURCE_DIR}/corpus/high_state_fuzz)
+  set_tests_properties(high_state_seeds_test PROPERTIES LABELS unit)
 endif()
 set(PTNAV_FUZZ_TARGETS ${PTNAV_FUZZ_TARGETS} PARENT_SCOPE)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/config/app_config.hpp"
-#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/fuzz/config_contract.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ptnav;
@@ -25,14 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (nl == std::string::npos) break;
     pos = nl + 1;
   }
-  const std::string problem = app::validate(c);
-  if (!problem.empty()) fuzz::contract_broken("overrides gave an invalid config: " + problem);
-  app::AppConfig again;
-  try {
-    again = app::parse_app_config(app::app_config_to_yaml(c), "fuzz-roundtrip.yaml");
-  } catch (const app::LoadError& e) {
-    fuzz::contract_broken(std::string("saved config does not load: ") + e.what());
-  }
-  if (!(again == c)) fuzz::contract_broken("save -> load changed the config");
+  fuzz::check_accepted_config(c, "overrides gave");
   return 0;
 }
