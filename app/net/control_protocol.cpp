@@ -1,5 +1,6 @@
 #include "app/net/control_protocol.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
@@ -61,6 +62,26 @@ std::optional<std::string> non_finite(const nlohmann::json& j, const std::string
   return std::nullopt;
 }
 
+// Deepest nesting of [ and { in `text`, outside strings (the text need not be valid JSON).
+int nesting_depth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 struct Fail {
   ParseStatus status;
   std::string error;
@@ -113,6 +134,11 @@ ParseResult parse_edit_message(std::string_view text) {
     result.error = fmt::format("message: {} bytes, more than the limit of {} bytes", text.size(), kMaxMessageBytes);
     return result;
   }
+  if (const int depth = nesting_depth(text); depth > kMaxNestingDepth) {
+    result.status = ParseStatus::kMalformed;
+    result.error = fmt::format("message: nested {} levels deep, more than the limit of {}", depth, kMaxNestingDepth);
+    return result;
+  }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.begin(), text.end());
@@ -145,7 +171,8 @@ ParseResult parse_edit_message(std::string_view text) {
     for (const auto& [key, value] : j.items()) {
       if (key == "v" || key == "op" || key == "req") continue;
       if (!info->fields.contains(key)) {
-        throw Fail{ParseStatus::kBadField, fmt::format("{}: unknown field for op '{}'", key, op)};
+        // an empty key is named as "" so the error still starts with the field at fault
+        throw Fail{ParseStatus::kBadField, fmt::format("{}: unknown field for op '{}'", key.empty() ? "\"\"" : key, op)};
       }
     }
     auto required = [&](const char* key) -> const nlohmann::json& {

@@ -16,6 +16,10 @@ namespace ptnav::app::net {
 inline constexpr int kProtocolVersion = 1;
 // Largest message accepted [bytes] (HTTP body or WebSocket message).
 inline constexpr std::size_t kMaxMessageBytes = 1u << 20;
+// Deepest nesting of arrays and objects accepted (a scenario item needs 4). Deeper messages are
+// refused before parsing: the JSON library copies and frees values recursively, so 1 MiB of '['
+// would overflow the stack of the server thread.
+inline constexpr int kMaxNestingDepth = 32;
 
 // What a message asks for.
 enum class Op {
@@ -66,7 +70,8 @@ struct ParseResult {
   std::optional<std::int64_t> req;  // the request number, when one could be read (to echo even on errors)
 };
 
-// Parses one message. Rejects: non-JSON or non-object text, more than kMaxMessageBytes, a missing
+// Parses one message. Rejects: non-JSON or non-object text, more than kMaxMessageBytes, nesting
+// deeper than kMaxNestingDepth, a missing
 // or wrong "v", an unknown "op", fields the op does not take, wrong types, non-finite numbers.
 // Never throws.
 [[nodiscard]] ParseResult parse_edit_message(std::string_view text);

@@ -76,7 +76,24 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{R"({"v":1,"op":"reorder_goal","id":"g","index":1.5})", ParseStatus::kBadField, "index"},
                       Bad{R"({"v":1,"op":"load"})", ParseStatus::kBadField, "path"},
                       Bad{R"({"v":1,"op":"save","path":3})", ParseStatus::kBadField, "path"},
-                      Bad{R"({"v":1,"req":"x","op":"undo"})", ParseStatus::kBadField, "req"}));
+                      Bad{R"({"v":1,"req":"x","op":"undo"})", ParseStatus::kBadField, "req"},
+                      // found by edit_message_fuzz: an empty key gave ": unknown field ..."
+                      Bad{R"({"v":1,"op":"undo","":1})", ParseStatus::kBadField, "\"\": unknown field"}));
+
+// Found while writing edit_message_fuzz: 400 000 nested arrays (800 kB, under the size limit)
+// overflowed the stack (the JSON library copies values recursively) and killed the server.
+TEST(ControlProtocol, RefusesDeepNestingWithoutOverflowingTheStack) {
+  const std::size_t n = 400000;
+  const std::string deep = R"({"v":1,"op":"add","kind":"box","value":)" + std::string(n, '[') + std::string(n, ']') + "}";
+  const ParseResult r = parse_edit_message(deep);
+  EXPECT_EQ(r.status, ParseStatus::kMalformed);
+  EXPECT_EQ(r.error.rfind("message: nested", 0), 0u) << r.error;
+  // brackets inside strings do not count; 32 levels are fine
+  const std::string ok = R"({"v":1,"op":"select","id":"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[["})";
+  EXPECT_EQ(parse_edit_message(ok).status, ParseStatus::kOk);
+  const std::string d32 = R"({"v":1,"op":"add","kind":"box","value":)" + std::string(31, '[') + std::string(31, ']') + "}";
+  EXPECT_EQ(parse_edit_message(d32).status, ParseStatus::kOk);
+}
 
 TEST(ControlProtocol, EchoesTheRequestNumberEvenOnErrors) {
   const ParseResult r = parse_edit_message(R"({"v":1,"req":42,"op":"explode"})");
