@@ -76,14 +76,14 @@ add_library(ptnav_octomap INTERFACE)
 target_include_directories(ptnav_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(ptnav_octomap INTERFACE ${OCTOMAP_LIBRARIES})
 
-add_subdirectory(core)
-add_subdirectory(physics)
 if(PTNAV_FUZZ)
+  # Only the readers (tests/fuzz/CMakeLists.txt lists the few core and physics sources they use).
   enable_testing()
-  add_subdirectory(app/config)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+add_subdirectory(core)
+add_subdirectory(physics)
 add_subdirectory(app)
 
 enable_testing()

@@ -3,6 +3,7 @@
 add_library(ptnav_physics)
 target_sources(ptnav_physics PRIVATE
   physics_info.cpp
+  sim_params.cpp
   mesh_io.cpp
   robot_model.cpp
   leg_kinematics.cpp

@@ -10,7 +10,9 @@ target_include_directories(ptnav_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptnav_test_main PUBLIC GTest::gtest GTest::gmock spdlog::spdlog)
 
 # add_ptnav_test(name source [LABEL unit|integration|browser|golden] [TIMEOUT s] [LIBS targets...])
-# LIBS defaults to ptnav_app; tests of core alone link ptnav_core so the ASan build stays small.
+# LIBS defaults to ptnav_app; a test links only the libraries it uses (ptnav_core, ptnav_app_config,
+# ptnav_app_nav, ...) where that is enough, so the ASan and TSan stages of CI, which build only the
+# tests they run, compile neither the CLI nor the renderer (issue 15: CI time).
 function(add_ptnav_test name source)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "LIBS" ${ARGN})
   if(NOT T_LABEL)
@@ -88,8 +90,8 @@ add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
 
 # ---- app/config: AppConfig, scenario files, strict YAML, the checks every command applies ----
-add_ptnav_test(scenario_io_test app/config/scenario_io_test.cpp)
-add_ptnav_test(app_config_test app/config/app_config_test.cpp)
+add_ptnav_test(scenario_io_test app/config/scenario_io_test.cpp LIBS ptnav_app_config)
+add_ptnav_test(app_config_test app/config/app_config_test.cpp LIBS ptnav_app_config)
 add_ptnav_test(yaml_io_test app/config/yaml_io_test.cpp)
 add_ptnav_test(scenario_checks_test app/config/scenario_checks_test.cpp)
 
@@ -97,17 +99,17 @@ add_ptnav_test(scenario_checks_test app/config/scenario_checks_test.cpp)
 add_ptnav_test(rrd_encoder_test app/rerun/rrd_encoder_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_chunk_test app/rerun/chunk_test.cpp LIBS ptnav_app ptnav_rrd_proto)
 add_ptnav_test(rrd_recording_test app/rerun/recording_test.cpp LIBS ptnav_app ptnav_rrd_proto)
-add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app ptnav_rrd_proto)
+add_ptnav_test(rrd_live_server_test app/rerun/live_server_test.cpp LIBS ptnav_app_rerun ptnav_rrd_proto)
 add_ptnav_test(rrd_viewer_cli_test app/rerun/viewer_cli_test.cpp LABEL integration)
 set_tests_properties(rrd_viewer_cli_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 
 # ---- app/nav: the latest-value handoff, the navigator loop ----
-add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp)
-add_ptnav_test(navigator_test app/nav/navigator_test.cpp)
+add_ptnav_test(latest_worker_test app/nav/latest_worker_test.cpp LIBS ptnav_app_nav)
+add_ptnav_test(navigator_test app/nav/navigator_test.cpp LIBS ptnav_app_nav)
 # The navigation step alone, tick by tick (no thread, no clock).
 add_ptnav_test(nav_step_test app/nav/nav_step_test.cpp)
 # The run report against its format (app/nav/run_report.schema.json; validator tests/json_schema.hpp).
-add_ptnav_test(run_report_test app/nav/run_report_test.cpp)
+add_ptnav_test(run_report_test app/nav/run_report_test.cpp LIBS ptnav_app_nav)
 # Two runs of two scenarios give identical reports apart from the wall-clock fields (issue 15).
 add_ptnav_test(run_report_determinism_test app/nav/run_report_determinism_test.cpp LABEL integration TIMEOUT 600)
 

@@ -2,6 +2,7 @@
 # own CMakeLists.txt adding its sources here; a new one (e.g. a1/, the live Unitree A1) is a folder
 # and one add_subdirectory() line. Uses config only (README.md here).
 add_library(ptnav_app_backends)
+target_sources(ptnav_app_backends PRIVATE backend.cpp)
 target_link_libraries(ptnav_app_backends PUBLIC ptnav_app_config ptnav_physics ptnav_core spdlog::spdlog fmt::fmt
   nlohmann_json::nlohmann_json Threads::Threads)
 ptnav_warnings(ptnav_app_backends)

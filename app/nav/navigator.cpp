@@ -27,11 +27,6 @@ std::string to_string(RunOutcome outcome) {
   return "?";
 }
 
-double BackendState::yaw() const {
-  const Eigen::Vector3d x_B = R_WB * Eigen::Vector3d::UnitX();
-  return std::atan2(x_B.y(), x_B.x());
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;

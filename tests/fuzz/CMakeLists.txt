@@ -12,9 +12,9 @@ set(PTNAV_FUZZ_TARGETS
 )
 # What each target is built from in the fuzz preset: only the reader's own sources and libraries
 # (the two protocol codecs are pure and need neither core nor physics).
-set(PTNAV_FUZZ_scenario_fuzz_LINK ptnav_app_config)
-set(PTNAV_FUZZ_config_fuzz_LINK ptnav_app_config)
-set(PTNAV_FUZZ_set_override_fuzz_LINK ptnav_app_config)
+set(PTNAV_FUZZ_scenario_fuzz_LINK ptnav_fuzz_readers)
+set(PTNAV_FUZZ_config_fuzz_LINK ptnav_fuzz_readers)
+set(PTNAV_FUZZ_set_override_fuzz_LINK ptnav_fuzz_readers)
 set(PTNAV_FUZZ_edit_message_fuzz_SOURCES ${PROJECT_SOURCE_DIR}/app/net/control_protocol.cpp)
 set(PTNAV_FUZZ_edit_message_fuzz_LINK nlohmann_json::nlohmann_json fmt::fmt)
 set(PTNAV_FUZZ_high_state_fuzz_SOURCES ${PROJECT_SOURCE_DIR}/app/backends/a1/a1_protocol.cpp)
@@ -22,8 +22,26 @@ set(PTNAV_FUZZ_high_state_fuzz_LINK)
 set(PTNAV_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest (fuzz preset)")
 
 if(PTNAV_FUZZ)
-  # Only the readers and what they link: ptnav_app_config (YAML, scenario files, AppConfig) over
-  # core and physics (the top-level CMakeLists.txt adds just those folders in this mode).
+  # The readers and only what they link (13 translation units instead of all of core and physics,
+  # which the fuzz preset would otherwise compile with coverage + ASan): app/config's sources, the
+  # scenario model, the clearance rule scenario_checks uses, the mesh reader (assimp) and the
+  # simulation parameters' check. A new dependency of app/config shows up here as a link error.
+  add_library(ptnav_fuzz_readers STATIC
+    ${PROJECT_SOURCE_DIR}/app/config/asset_paths.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/yaml_io.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/scenario_io.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/app_config.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/scenario_meshes.cpp
+    ${PROJECT_SOURCE_DIR}/app/config/scenario_checks.cpp
+    ${PROJECT_SOURCE_DIR}/core/scenario/scenario.cpp
+    ${PROJECT_SOURCE_DIR}/core/navigation/clearance.cpp
+    ${PROJECT_SOURCE_DIR}/physics/mesh_io.cpp
+    ${PROJECT_SOURCE_DIR}/physics/sim_params.cpp)
+  target_include_directories(ptnav_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ptnav_fuzz_readers PUBLIC Eigen3::Eigen ptnav_octomap ptnav_ompl yaml-cpp fmt::fmt PRIVATE assimp::assimp)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/app/config/asset_paths.cpp PROPERTIES
+    COMPILE_DEFINITIONS "PTNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  ptnav_warnings(ptnav_fuzz_readers)
   foreach(t ${PTNAV_FUZZ_TARGETS})
     add_executable(${t} ${t}.cpp ${PTNAV_FUZZ_${t}_SOURCES})
     target_link_libraries(${t} PRIVATE ${PTNAV_FUZZ_${t}_LINK})
