@@ -176,6 +176,7 @@ add_ptnav_bench(planner_bench bench/planner_bench.cpp)
 add_ptnav_bench(physics_bench bench/physics_bench.cpp)
 add_ptnav_bench(rerun_bench bench/rerun_bench.cpp)
 add_ptnav_bench(nav_loop_bench bench/nav_loop_bench.cpp)
+add_ptnav_bench(soak_bench bench/soak_bench.cpp)  # 30 min simulated (issue 15 item 3); by hand, not in CI
 add_ptnav_bench(render_bench bench/render_bench.cpp)
 add_ptnav_bench(map_bench bench/map_bench.cpp)
 

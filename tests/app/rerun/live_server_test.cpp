@@ -3,10 +3,12 @@
 #include "app/rerun/live_server.hpp"
 
 #include <arpa/inet.h>
+#include <malloc.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -98,6 +100,64 @@ TEST(LiveServer, StalledPageNeverBlocksTheProducerAndDropsAreCounted) {
   ::close(stalled);
   sink->close();
   EXPECT_TRUE(eventually([&] { return server.stats().pages_active == 0; }));
+}
+
+// Live heap of this process, all malloc arenas [bytes]. Not the resident size: glibc keeps freed
+// memory in per-thread arenas (each civetweb connection thread gets one), so RSS grows with the pages
+// served (+38 MB over these 100 in a release build) without any object being live; a leak shows here.
+std::size_t heap_in_use() {
+  const struct mallinfo2 mi = ::mallinfo2();
+  return mi.uordblks + mi.hblkhd;
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;  // the sanitizer owns malloc: mallinfo2 says nothing
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// A page that reconnects 100 times while the producer keeps writing (issue 15, soak): every stream
+// is served and closed, the producer is never held up, and memory stays within the stated limits
+// (history_bytes once, page_queue_bytes per open page), i.e. nothing is left behind per page.
+TEST(LiveServer, PageReconnecting100TimesLeavesNothingBehind) {
+  testing::AllowLogWarnings allow;  // a page that leaves mid-message may be logged
+  LiveServer server(small_server());
+  auto sink = server.make_sink();
+  std::atomic<bool> stop{false};
+  std::atomic<double> slowest_write_s{0.0};
+  std::thread producer([&] {
+    EncodedMessage m;
+    m.retention = Retention::kHistory;
+    m.bytes.assign(64u << 10, 0xCD);
+    while (!stop) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sink->write(m);
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (dt > slowest_write_s) slowest_write_s = dt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  });
+  auto visit = [&] {
+    const int fd = connect_get(server.port(), "/recording.rrd");
+    ASSERT_GE(fd, 0);
+    const auto body = read_chunked_body(fd, 0.03);  // a few chunks, then the page goes away
+    ::close(fd);
+  };
+  for (int i = 0; i < 10; ++i) visit();  // warm-up: history full, allocator settled
+  ASSERT_TRUE(eventually([&] { return server.stats().pages_active == 0; }));
+  const std::size_t before = heap_in_use();
+  for (int i = 0; i < 100; ++i) visit();
+  EXPECT_TRUE(eventually([&] { return server.stats().pages_active == 0; }));
+  const std::size_t after = heap_in_use();
+  stop = true;
+  producer.join();
+  sink->close();
+  EXPECT_GE(server.stats().pages_connected, 110);
+  EXPECT_LT(slowest_write_s.load(), 2.0);  // generous: a write never waits for a page (typically < 1 ms)
+  if (!kSanitized) {
+    // 100 pages that each kept their queue (1 MiB) would add 100 MiB; the limits allow ~3 MiB
+    EXPECT_LT(after, before + (8u << 20)) << "live heap grew by " << (after - before) / 1024 << " KiB";
+  }
 }
 
 TEST(LiveServer, LateJoinerGetsHeaderStaticWorldAndRecentHistory) {

@@ -1,0 +1,140 @@
+// Soak run (issue 15, item 3): 30 minutes of simulated time in one `run indoor --fast` (kinematic
+// backend with the exact map by default; `--backend sim` for Bullet with the sensed map) whose four
+// corner goals are visited in a loop, with the recording written to a file, as `ptnav run` does.
+// Every simulated minute it samples the resident memory (/proc/self/statm) and the wall time that
+// minute took; at the end it prints the table and the run's loop figures, and fails (exit 1) when
+// the resident memory after the first minute leaves a band of +-10 % around its value at minute 1,
+// or when the last five minutes took more than twice the wall time of minutes 2-6 (drift).
+// Not run by ctest (minutes of wall time); run by hand:
+//   ./build/release/tests/soak_bench [--backend kinematic|sim] [--minutes 30] [--rrd FILE]
+#include <malloc.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/nav_session.hpp"
+#include "app/config/app_config.hpp"
+#include "app/config/scenario_io.hpp"
+#include "app/nav/nav_viewer.hpp"
+
+namespace ptnav::app {
+namespace {
+
+double rss_mb() {
+  std::ifstream in("/proc/self/statm");
+  long pages = 0, resident = 0;
+  in >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// Bytes the allocator holds in use (live heap objects) [MB].
+double heap_mb() { return static_cast<double>(mallinfo2().uordblks + mallinfo2().hblkhd) / (1024.0 * 1024.0); }
+
+struct Sample {
+  int minute{0};
+  double rss_mb{0.0};
+  double heap_mb{0.0};  // live heap (mallinfo2)
+  double wall_s{0.0};  // wall time this simulated minute took
+};
+
+// Samples at every simulated-minute boundary, from the control thread's frames.
+class MinuteSampler final : public NavViewer {
+ public:
+  explicit MinuteSampler(std::vector<Sample>* out) : out_(out), last_(std::chrono::steady_clock::now()) {}
+  void begin(const Scenario&) override {}
+  void frame(const NavFrame& f) override {
+    if (f.t < 60.0 * (next_ + 1)) return;
+    ++next_;
+    const auto now = std::chrono::steady_clock::now();
+    out_->push_back({next_, rss_mb(), heap_mb(), std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+  }
+  void plan(double, const HighLevelResult&) override {}
+  void map(double, const HighLevelResult&) override {}
+  void event(double, const std::string&, const std::string&) override {}
+  void finish() override {}
+
+ private:
+  std::vector<Sample>* out_;
+  int next_{0};
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+}  // namespace ptnav::app
+
+int main(int argc, char** argv) {
+  using namespace ptnav;
+  using namespace ptnav::app;
+  std::string backend = "kinematic";
+  int minutes = 30;
+  std::string rrd = (std::filesystem::temp_directory_path() / "ptnav_soak.rrd").string();
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--backend") backend = argv[i + 1];
+    else if (a == "--minutes") minutes = std::stoi(argv[i + 1]);
+    else if (a == "--rrd") rrd = argv[i + 1];
+  }
+  // indoor's goals are a closed tour of the hall's corners: repeat it more often than 30 min need
+  Scenario s = load_scenario(resolve_scenario_path("indoor"));
+  const auto tour = s.goals;
+  for (int k = 0; k < 60; ++k) s.goals.insert(s.goals.end(), tour.begin(), tour.end());
+  const auto dir = std::filesystem::temp_directory_path() / ("ptnav_soak_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "indoor_loop.yaml";
+  std::ofstream(file) << scenario_to_yaml(s);
+
+  std::vector<Sample> samples;
+  RunRequest req;
+  req.scenario = file.string();
+  req.fast = true;
+  req.headless = true;
+  req.backend = backend;
+  req.map = backend == "kinematic" ? "exact" : "sensed";  // the ideal robot has no LiDAR
+  req.timeout_s = 60.0 * minutes + 1.0;
+  req.sinks.rrd_path = rrd;
+  req.observer = [&samples](RobotBackend*) { return std::make_unique<MinuteSampler>(&samples); };
+  const double rss0 = rss_mb();
+  const RunOutput out = run_navigation(req, load_app_config(default_config_path()));
+  const RunResult& r = out.result;
+  std::filesystem::remove_all(dir);
+
+  std::printf("soak: backend %s, %.0f s simulated in %.0f s wall (x%.1f), %zu replans, rrd %s (%.0f MB)\n",
+              backend.c_str(), r.sim_time, r.wall_time, r.real_time_factor(), static_cast<std::size_t>(r.replans),
+              rrd.c_str(), std::filesystem::exists(rrd) ? std::filesystem::file_size(rrd) / 1e6 : 0.0);
+  std::printf("RSS before the run: %.1f MB\nminute  RSS[MB]  heap[MB]  wall[s]\n", rss0);
+  for (const Sample& m : samples) std::printf("%6d  %7.1f  %8.1f  %7.2f\n", m.minute, m.rss_mb, m.heap_mb, m.wall_s);
+  std::printf("tick compute: mean %.1f us, max %.1f us over %lld ticks; loop period mean %.1f us\n",
+              1e6 * r.tick_compute_s.mean(), r.tick_compute_s.count ? 1e6 * r.tick_compute_s.max : 0.0,
+              static_cast<long long>(r.ticks), 1e6 * r.loop_period_s.mean());
+  if (samples.size() < 7) {
+    std::printf("FAIL: only %zu minutes sampled\n", samples.size());
+    return 1;
+  }
+  int failures = 0;
+  const double base = samples[0].rss_mb;
+  double lo = base, hi = base;
+  for (const Sample& m : samples) lo = std::min(lo, m.rss_mb), hi = std::max(hi, m.rss_mb);
+  std::printf("RSS after minute 1: %.1f .. %.1f MB (minute 1: %.1f MB, %+.1f %% .. %+.1f %%)\n", lo, hi, base,
+              100.0 * (lo / base - 1.0), 100.0 * (hi / base - 1.0));
+  if (hi > 1.10 * base || lo < 0.90 * base) {
+    std::printf("FAIL: resident memory not flat within 10 %%\n");
+    ++failures;
+  }
+  double early = 0.0, late = 0.0;
+  for (std::size_t i = 1; i < 6; ++i) early += samples[i].wall_s;
+  for (std::size_t i = samples.size() - 5; i < samples.size(); ++i) late += samples[i].wall_s;
+  std::printf("wall per simulated minute: minutes 2-6 %.2f s, last five %.2f s\n", early / 5, late / 5);
+  if (late > 2.0 * early) {
+    std::printf("FAIL: the loop slowed down over the run\n");
+    ++failures;
+  }
+  return failures ? 1 : 0;
+}
