@@ -13,7 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   app::AppConfig c;
   std::size_t pos = 0;
-  while (pos <= text.size()) {
+  // At most 16 overrides per input: each costs a YAML round trip of the whole config, and inputs of
+  // hundreds of lines brought the rate down to a few inputs per second (no user passes that many).
+  int applied = 0;
+  while (pos <= text.size() && applied++ < 16) {
     const std::size_t nl = text.find('\n', pos);
     const std::string assignment = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
     const app::AppConfig before = c;
