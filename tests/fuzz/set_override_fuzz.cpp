@@ -6,14 +6,17 @@
 #include <string>
 
 #include "app/config/app_config.hpp"
-#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/fuzz/config_contract.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ptnav;
   const std::string text(reinterpret_cast<const char*>(data), size);
   app::AppConfig c;
   std::size_t pos = 0;
-  while (pos <= text.size()) {
+  // At most 16 overrides per input: each costs a YAML round trip of the whole config, and inputs of
+  // hundreds of lines brought the rate down to a few inputs per second (no user passes that many).
+  int applied = 0;
+  while (pos <= text.size() && applied++ < 16) {
     const std::size_t nl = text.find('\n', pos);
     const std::string assignment = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
     const app::AppConfig before = c;
@@ -25,14 +28,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (nl == std::string::npos) break;
     pos = nl + 1;
   }
-  const std::string problem = app::validate(c);
-  if (!problem.empty()) fuzz::contract_broken("overrides gave an invalid config: " + problem);
-  app::AppConfig again;
-  try {
-    again = app::parse_app_config(app::app_config_to_yaml(c), "fuzz-roundtrip.yaml");
-  } catch (const app::LoadError& e) {
-    fuzz::contract_broken(std::string("saved config does not load: ") + e.what());
-  }
-  if (!(again == c)) fuzz::contract_broken("save -> load changed the config");
+  fuzz::check_accepted_config(c, "overrides gave");
   return 0;
 }
