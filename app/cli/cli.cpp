@@ -20,6 +20,7 @@ const AppConfig& CliContext::config() {
       config_ = load_app_config(path);
     }
     for (const std::string& o : overrides) apply_override(&config_, o);
+    apply_paper_literal(&config_);
     loaded_ = true;
   }
   return config_;
@@ -67,7 +68,7 @@ int run_cli(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
   CliContext ctx;
   app.add_option("--config", ctx.config_path, "parameter file (default: config/ptnav.yaml)");
-  app.add_option("--set", ctx.overrides, "override one parameter, KEY=VALUE (e.g. reactive.pt.k_r=0.05)");
+  app.add_option("--set", ctx.overrides, "override one parameter, KEY=VALUE (e.g. reactive.pt.k_r=0.05; planner.literal=true: the paper-literal mode, eqs. (6), (7), (12), (13) as printed)");
   app.add_option("--log-level", ctx.log_level, "trace|debug|info|warn|error|off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(ctx.log_level)); });

@@ -317,6 +317,17 @@ void apply_override_checked(AppConfig* config, const std::string& key, const std
   *config = updated;
 }
 
+void apply_paper_literal(AppConfig* c) {
+  if (!c->planner.literal) return;
+  c->planner.astar.lambda_heu = 1.0;              // h_c = g_e + w_tb g_t, no inflation
+  c->planner.astar.cost_per_duration = false;     // (12) as printed
+  c->planner.astar.obstacle_count = true;         // m_o: "the number of the obstacle grids around the node"
+  c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
+  c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
+  c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e
+  c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain
+}
+
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }
 
 }  // namespace ptnav::app

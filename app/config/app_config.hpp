@@ -130,6 +130,8 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("warm_restarts", &p->warm_restarts, "re-solve from the last result (true) or from the guess");
   v.field("check_dt", &p->check_dt, "post-check sampling step [s]");
   v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
+  v.field("waypoint_penalties", &p->waypoint_penalties, "paper-literal J_o/J_d: at the waypoints with max{.}, not sampled");
+  v.field("sv_pairs", &p->sv_pairs, "paper-literal J_o distance from the nearest {s, v} obstacle pair, not the interpolated field");
 }
 template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
   v.field("step_s", &p->step_s, "fixed physics step [s]");
@@ -225,6 +227,8 @@ template <class V> void describe_fields(V& v, KinodynamicAstarParams* p) {
   v.field("shot_radius", &p->shot_radius, "analytic shot tried within this distance [m]");
   v.field("max_expansions", &p->max_expansions, "node budget");
   v.field("start_speed_tolerance", &p->start_speed_tolerance, "accepted relative start speed excess");
+  v.field("cost_per_duration", &p->cost_per_duration, "every term of (12) times the primitive's duration (false: as printed)");
+  v.field("obstacle_count", &p->obstacle_count, "m_o = occupied cells within d_s of the node (true, as printed) or their fraction");
 }
 template <class V> void describe_fields(V& v, OmplParams* p) {
   v.field("sst_selection_radius", &p->sst_selection_radius, "SST selection radius (state units)");
@@ -244,6 +248,9 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.field("optimise", &p->optimise, "run the spatiotemporal optimisation after the search");
   v.field("budget_s", &p->budget_s, "default time budget per plan [s]");
   v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
+  v.field("literal", &p->literal,
+          "paper-literal mode: lambda_heu 1, (12) as printed, m_o a count, J_o/J_d at the waypoints, {s,v} pairs, "
+          "no J_e, the law unmodified on narrow terrain (sets those switches; apply_paper_literal)");
 }
 template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("look_ahead", &p->look_ahead, "local target look-ahead on the trajectory [s]");
@@ -265,6 +272,8 @@ template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("retarget_period_s", &p->retarget_period_s, "with periodic_retarget: new narrow-terrain target this often [s]");
   v.field("periodic_retarget", &p->periodic_retarget,
           "renew narrow-terrain targets every retarget_period_s (false: at arrival, at T or on a new plan)");
+  v.field("heading_hold", &p->heading_hold,
+          "true: hold the corridor heading (replaces the law's omega, scales its translation); false: the law (6)/(7) unmodified");
   v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
 }
 template <class V> void describe_fields(V& v, AppConfig* c) {
@@ -278,6 +287,14 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
   v.section("kinematic", &c->kinematic);
   v.section("a1", &c->a1);
 }
+
+// planner.literal (issue 17): the paper's method as printed, one switch per departure. When
+// config->planner.literal is true, sets planner.astar.lambda_heu = 1, astar.cost_per_duration =
+// false, astar.obstacle_count = true, optimizer.waypoint_penalties = true, optimizer.sv_pairs =
+// true, optimizer.weight_energy = 0 and narrow_terrain.heading_hold = false (over any value given
+// for them); otherwise leaves the config alone. To measure one departure, leave literal false and
+// flip that switch alone (ptnav experiments --ablation).
+void apply_paper_literal(AppConfig* config);
 
 // Checks value ranges that the types cannot (positive T, m >= 1, …); empty when valid, else "key: reason".
 std::string validate(const AppConfig& config);

@@ -1,5 +1,7 @@
 #include "app/nav/run_report.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 #include "app/rerun/sinks.hpp"
 
@@ -46,12 +48,34 @@ json goal_json(const GoalResult& g) {
 
 }  // namespace
 
+std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow) {
+  std::string law = controller == "clf" ? "CLF law (9) with allocation (6)" : "PT law (7) with allocation (6), then (9) after T";
+  if (narrow.enabled && narrow.heading_hold) {
+    return law + "; on narrow terrain its omega is replaced by a heading hold and its translation scaled by cos^2 of the heading error (an addition)";
+  }
+  return law + ", unmodified everywhere";
+}
+
+std::string describe_narrow_rule(const NarrowTerrainParams& n) {
+  if (!n.enabled) return "off: the trajectory's look-ahead target everywhere";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "centre-line target %.2f m on where the free width < %.2f m, T for an initial speed of %.2f m/s, renewed %s; "
+                "heading %s",
+                n.look_ahead, n.width, n.speed, n.periodic_retarget ? "periodically" : "at arrival, at T or on a new plan",
+                n.heading_hold ? "held along the corridor by the controller" : "from the law itself (the target lies on the centre line ahead)");
+  return buf;
+}
+
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit_code) {
   json j;
   j["schema_version"] = kRunReportSchemaVersion;
   j["scenario"] = info.scenario;
   j["backend"] = info.backend;
   j["controller"] = info.controller;
+  j["law"] = info.law;
+  j["narrow_terrain_rule"] = info.narrow_terrain_rule;
+  j["paper_literal"] = info.paper_literal;
   j["map"] = info.map;
   j["planner"] = info.planner;
   j["fast"] = info.fast;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/nav/navigator.hpp"
+#include "core/navigation/narrow_terrain.hpp"
 
 namespace ptnav::app {
 
@@ -21,7 +22,15 @@ struct RunInfo {
   std::string planner;      // high-level planner name
   bool fast{false};
   std::uint64_t seed{0};
+  std::string law;                  // the reactive law as run (describe_law())
+  std::string narrow_terrain_rule;  // the narrow-terrain target rule as run (describe_narrow_rule())
+  bool paper_literal{false};        // planner.literal (the paper-literal mode)
 };
+
+// What `law` and `narrow_terrain_rule` say: the law, whether narrow terrain modifies it, the rule's
+// targets and T (issue 17: a report states which law crossed the bridge).
+std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow);
+std::string describe_narrow_rule(const NarrowTerrainParams& narrow);
 
 // The report as JSON.
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& result, int exit_code);

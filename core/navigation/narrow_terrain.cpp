@@ -202,7 +202,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
   Eigen::Vector2d dir = axis;
   if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
   if (dir.norm() > 1e-6) {
-    out->has_heading = true;
+    out->has_heading = params.heading_hold;
     out->heading = std::atan2(dir.y(), dir.x());
   }
   return true;

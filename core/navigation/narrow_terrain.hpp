@@ -34,6 +34,13 @@ struct NarrowTerrainParams {
   // current one is reached (within reach_radius or at t0 + T), on a new plan, or on entering narrow
   // terrain from a look-ahead target, so the law (7) runs each target to its T as the paper has it.
   bool periodic_retarget{false};
+  // false (the default): the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only
+  // chooses which targets (centre line, look_ahead on) and which T (params.speed) it gets, and the
+  // heading follows from the law driving the bearing δ to 0 towards a target on the centre line.
+  // true (before issue 17, an addition to the paper): the controller replaces the law's ω by a
+  // heading hold along the corridor and scales its translation by cos² of the heading error
+  // (core/control/heading_hold.hpp).
+  bool heading_hold{false};
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;

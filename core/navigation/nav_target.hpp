@@ -14,8 +14,10 @@ struct NavTarget {
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
   bool narrow{false};              // chosen by the narrow-terrain rule (core/navigation/narrow_terrain.hpp)
-  // Narrow terrain: hold this heading (the corridor's direction) while the law's translation
-  // drives r; the law's own omega is replaced (core/control/heading_hold.hpp).
+  // Narrow terrain with narrow_terrain.heading_hold (an addition, off by default since issue 17):
+  // hold this heading (the corridor's direction) while the law's translation drives r; the law's
+  // own omega is replaced (core/control/heading_hold.hpp). Without the hold, `heading` is still the
+  // corridor's direction (informational) and has_heading is false: the law runs unmodified.
   bool has_heading{false};
   double heading{0.0};             // [rad], CCW from W's x axis
   bool operator==(const NavTarget&) const = default;

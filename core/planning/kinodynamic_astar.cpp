@@ -127,14 +127,18 @@ AstarResult kinodynamic_astar(const KinodynamicAstarParams& params, const Planni
     return hval;
   };
   // Mean of the m_o and h² integrands at the given sample points.
+  // With obstacle_count, m_o is instead the number of occupied cells within d_s of the node (the
+  // primitive's end, sample n): the disc's fraction times its cell count π d_s² / res².
+  const double disc_cells = M_PI * params.d_s * params.d_s / (map.resolution() * map.resolution());
   auto path_terms = [&](const auto& sample, int n) {
     double mo = 0.0, h2 = 0.0;
     for (int k = 1; k <= n; ++k) {
       const Eigen::Vector2d p = sample(k);
-      mo += map.obstacle_density(p, params.d_s);
+      if (!params.obstacle_count) mo += map.obstacle_density(p, params.d_s);
       const double hc = map.terrain_cost(p);
       h2 += hc * hc;
     }
+    if (params.obstacle_count) mo = n * std::round(map.obstacle_density(sample(n), params.d_s) * disc_cells);
     return params.w_o * mo / n + params.w_te * h2 / n;
   };
 
@@ -242,7 +246,10 @@ AstarResult kinodynamic_astar(const KinodynamicAstarParams& params, const Planni
         bool free = true;
         for (int k = 1; k <= checks && free; ++k) free = !map.in_collision(sample(k));
         if (!free) continue;
-        const double g = n.g + (params.w_t + params.w_e * u.squaredNorm()) * tau + path_terms(sample, checks) * tau;
+        // (12) as printed (cost_per_duration false): only the time term is weighted by t_i.
+        const double g = params.cost_per_duration
+                             ? n.g + (params.w_t + params.w_e * u.squaredNorm()) * tau + path_terms(sample, checks) * tau
+                             : n.g + params.w_t * tau + params.w_e * u.squaredNorm() + path_terms(sample, checks);
         if (found != index.end()) {
           // A better way into this cell: a new node (children of the old one keep their parent
           // intact, so every reconstructed path stays continuous); the old one is retired.

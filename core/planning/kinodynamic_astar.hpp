@@ -49,6 +49,15 @@ struct KinodynamicAstarParams {
   double shot_radius{3.0};           // try the analytic shot within this distance of the goal [m]
   int max_expansions{100000};        // node budget (Fast-Planner allocate_num 1e5)
   double start_speed_tolerance{0.1}; // accepted relative excess of the start speed over v_max
+  // Paper-literal switches (issue 17; planner.literal sets them with lambda_heu = 1).
+  // cost_per_duration false: (12) as printed, e_c += w_t·t_i + w_e‖u_i‖² + w_o·m_o + w_te·h² (only
+  // time weighted by the primitive's duration; h² still averaged over the checks, the simplest
+  // reading of h(x_i) for a primitive). true: every term an integral over t_i (§10.9, above).
+  bool cost_per_duration{true};
+  // obstacle_count true: m_o is the number of occupied cells within d_s of the node (the
+  // primitive's end), as the paper words it; false: the occupied fraction of the disc, averaged
+  // over the checks (so w_o does not depend on the map's resolution).
+  bool obstacle_count{false};
   bool operator==(const KinodynamicAstarParams&) const = default;
 };
 

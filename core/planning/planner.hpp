@@ -42,6 +42,7 @@ struct PlannerParams {
   bool optimise{true};              // run the spatiotemporal optimisation after the search
   double budget_s{1.0};             // default time budget per plan [s]
   double check_dt{0.01};            // final collision re-check spacing [s]
+  bool literal{false};              // the paper-literal mode (app: apply_paper_literal sets the switches; unused here)
   bool operator==(const PlannerParams&) const = default;
 };
 

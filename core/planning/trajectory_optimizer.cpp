@@ -244,7 +244,7 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
       // J_o: virtual collision force.
       double dist = 0.0;
       Eigen::Vector2d dist_grad;
-      if (p.weight_obstacle != 0.0 && map_.obstacle_distance(pos, dc, &dist, &dist_grad)) {
+      if (!p.waypoint_penalties && p.weight_obstacle != 0.0 && obstacle_distance(pos, dc, &dist, &dist_grad)) {
         double dpen = 0.0;
         const double pen = collision_penalty(dc - dist, dc, &dpen);
         if (pen > 0.0) {
@@ -270,7 +270,7 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
         }
       }
       // J_d: velocity, acceleration and jerk limits.
-      if (p.weight_dynamics != 0.0) {
+      if (!p.waypoint_penalties && p.weight_dynamics != 0.0) {
         Eigen::Vector2d gv_d = Eigen::Vector2d::Zero(), ga_d = Eigen::Vector2d::Zero(), gj_d = Eigen::Vector2d::Zero();
         const double pen = limit_penalty(vel, p.max_vel, p.per_axis_limits, &gv_d) +
                            limit_penalty(acc, p.max_acc, p.per_axis_limits, &ga_d) +
@@ -310,6 +310,36 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
       gc.row(4) += ws * (s4 * gp + 4.0 * s3 * gv + 12.0 * s2 * ga + 24.0 * s1 * gj).transpose();
       gc.row(5) += ws * (s5 * gp + 5.0 * s4 * gv + 20.0 * s3 * ga + 60.0 * s2 * gj).transpose();
       gt += w * (f / nt + step * alpha * (gp.dot(vel) + gv.dot(acc) + ga.dot(jer) + gj.dot(snp)));
+    }
+    // The paper-literal J_o / J_d at the waypoint that starts piece i (s = 0: p = c0, v = c1,
+    // a = 2 c2, jerk = 6 c3), plain sums (no time weight, so no duration gradient at s = 0).
+    if (p.waypoint_penalties) {
+      if (p.weight_obstacle != 0.0) {
+        double dist = 0.0;
+        Eigen::Vector2d dist_grad;
+        if (obstacle_distance(c0, dc, &dist, &dist_grad) && dc - dist > 0.0) {
+          const double x = dc - dist;
+          j_o += x * x * x;
+          weighted += p.weight_obstacle * x * x * x;
+          gc.row(0) -= (p.weight_obstacle * 3.0 * x * x * dist_grad).transpose();
+        }
+      }
+      if (p.weight_dynamics != 0.0 && i > 0) {
+        const Eigen::Vector2d d[3] = {c1, 2.0 * c2, 6.0 * c3};
+        const double lim[3] = {p.max_vel, p.max_acc, p.max_jerk};
+        const double chain[3] = {1.0, 2.0, 6.0};
+        for (int k = 0; k < 3; ++k) {
+          for (int a = 0; a < (p.per_axis_limits ? 2 : 1); ++a) {
+            const double sq = p.per_axis_limits ? d[k](a) * d[k](a) : d[k].squaredNorm();
+            const double x = sq - lim[k] * lim[k];
+            if (x <= 0.0) continue;
+            j_d += x;
+            weighted += p.weight_dynamics * x;
+            Eigen::Vector2d g = p.per_axis_limits ? Eigen::Vector2d(Eigen::Vector2d::Unit(a) * 2.0 * d[k](a)) : Eigen::Vector2d(2.0 * d[k]);
+            gc.row(k + 1) += (p.weight_dynamics * chain[k] * g).transpose();
+          }
+        }
+      }
     }
     grad_c_.block<6, 2>(6 * i, 0) += gc;
     grad_t_(i) += gt;

@@ -94,6 +94,17 @@ struct TrajectoryOptimizerParams {
                                    // cells away do (deep_collision); 0 = plain in_collision. The facade uses
                                    // kSampleSlackCells, as its own final check, so the two agree
   double limit_tolerance{0.05};    // allowed relative limit excess in the post-check (§9.3: 5 %)
+  // Paper-literal switches (issue 17; planner.literal sets them together, app/config/app_config.hpp).
+  // waypoint_penalties: J_o and J_d as (13) prints them, at the waypoints only (J_o at q_0 … q_{m-1},
+  // the piece starts; J_d at q_1 … q_{m-1}), J_o = max{(d_c - d)^3, 0} (the pure cubic, also inside an
+  // obstacle), J_d = sum over v, a, jerk of max{||d||^2 - d_m^2, 0} (C0, on the norm or per axis as
+  // per_axis_limits says); each term is a plain sum, not a time integral. J_h stays the sampled
+  // integral (the paper's own J_h is one). false: both sampled on every piece (see above).
+  bool waypoint_penalties{false};
+  // sv_pairs: d = (p - s)·v from the map's nearest obstacle pair {s, v} (PlanningMap::nearest_obstacle,
+  // the pairs of the paper's reference [28], here the nearest occupied cell, the simplest reading),
+  // instead of the grid map's bilinearly interpolated distance field.
+  bool sv_pairs{false};
   bool operator==(const TrajectoryOptimizerParams&) const = default;
 };
 
@@ -143,6 +154,11 @@ class TrajectoryCost final {
   Trajectory trajectory() const { return minco_.trajectory(); }
 
  private:
+  // The map's obstacle distance: its own (the grid's interpolated field), or with sv_pairs the
+  // {s, v} pair of PlanningMap's base implementation.
+  bool obstacle_distance(const Eigen::Vector2d& p, double max_range, double* d, Eigen::Vector2d* g) const {
+    return params_.sv_pairs ? map_.PlanningMap::obstacle_distance(p, max_range, d, g) : map_.obstacle_distance(p, max_range, d, g);
+  }
   TrajectoryOptimizerParams params_;
   const PlanningMap& map_;
   int n_{0};

@@ -190,5 +190,25 @@ TEST(AppConfig, ConfigKeysListEveryField) {
   EXPECT_GT(keys.size(), 50u);
 }
 
+// Issue 17: planner.literal=true sets every paper-literal switch together; false leaves them.
+TEST(AppConfig, PaperLiteralSetsEverySwitch) {
+  AppConfig c;
+  apply_paper_literal(&c);
+  EXPECT_EQ(c, AppConfig{});
+  apply_override(&c, "planner.literal=true");
+  apply_paper_literal(&c);
+  EXPECT_DOUBLE_EQ(c.planner.astar.lambda_heu, 1.0);
+  EXPECT_FALSE(c.planner.astar.cost_per_duration);
+  EXPECT_TRUE(c.planner.astar.obstacle_count);
+  EXPECT_TRUE(c.planner.optimizer.waypoint_penalties);
+  EXPECT_TRUE(c.planner.optimizer.sv_pairs);
+  EXPECT_DOUBLE_EQ(c.planner.optimizer.weight_energy, 0.0);
+  EXPECT_FALSE(c.narrow_terrain.heading_hold);
+  const std::vector<std::string> keys = config_keys();
+  for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
+                        "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+}
+
 }  // namespace
 }  // namespace ptnav::app

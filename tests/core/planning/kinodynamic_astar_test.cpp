@@ -170,5 +170,35 @@ TEST(KinodynamicAstar, TieBreakerPullsTowardThePreviousTrajectory) {
   EXPECT_GT(tied_max_y, plain_max_y + 1.0);
 }
 
+// Issue 17, paper-literal (12): each switch changes the search's cost, and the search still
+// reaches the goal.
+TEST(KinodynamicAstar, LiteralCostSwitchesChangeTheCost) {
+  const MappingParams mp;
+  const PlanningLimits lim;
+  const Scenario s = random_scenario(3);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, mp);
+  const AstarQuery q{s.robot.start.head<2>(), Eigen::Vector2d::Zero(), s.goals[0].position};
+  KinodynamicAstarParams ours;
+  const AstarResult base = kinodynamic_astar(ours, lim, map, q);
+  ASSERT_EQ(base.status, AstarStatus::kReachedGoal);
+  KinodynamicAstarParams printed = ours;
+  printed.cost_per_duration = false;
+  KinodynamicAstarParams count = ours;
+  count.obstacle_count = true;
+  KinodynamicAstarParams heu = ours;
+  heu.lambda_heu = 1.0;
+  for (const KinodynamicAstarParams* p : {&printed, &count}) {
+    const AstarResult r = kinodynamic_astar(*p, lim, map, q);
+    ASSERT_EQ(r.status, AstarStatus::kReachedGoal);
+    EXPECT_NE(r.cost, base.cost);
+  }
+  // m_o as a count of cells (up to π d_s² / res² ≈ 314 here) weighs far more than the fraction.
+  EXPECT_GT(kinodynamic_astar(count, lim, map, q).cost, base.cost);
+  // λ_heu = 1: a less greedy search expands more nodes.
+  const AstarResult h = kinodynamic_astar(heu, lim, map, q);
+  ASSERT_EQ(h.status, AstarStatus::kReachedGoal);
+  EXPECT_GT(h.expansions, base.expansions);
+}
+
 }  // namespace
 }  // namespace ptnav

@@ -118,6 +118,79 @@ TEST(TrajectoryCost, SolverVariablesChainThroughTheTimeMap) {
   EXPECT_LT((fd - g).norm() / g.norm(), 1e-6);
 }
 
+// Issue 17, paper-literal J_o / J_d (waypoint_penalties): evaluated only at the waypoints, so a
+// disc between two waypoints costs nothing there while the sampled integral sees it; the gradient
+// of the literal form is still exact.
+TEST(TrajectoryCost, WaypointPenaltiesSeeOnlyTheWaypoints) {
+  DiscMap map;
+  map.discs = {{{2.5, 0.0}, 0.3}};  // on the straight guess, between the waypoints at x = 2 and 3
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {5, 0}}, 0.5), 1.0);
+  ASSERT_EQ(in.waypoints.cols(), 4);
+  TrajectoryOptimizerParams sampled, literal;
+  literal.waypoint_penalties = true;
+  CostBreakdown bs, bl;
+  TrajectoryCost cs(sampled, map, in), cl(literal, map, in);
+  (void)cs.evaluate(in.waypoints, in.durations, nullptr, nullptr, &bs);
+  (void)cl.evaluate(in.waypoints, in.durations, nullptr, nullptr, &bl);
+  EXPECT_GT(bs.obstacle, 0.0);
+  // d_c = inflation + 0.2; the waypoints at x = 2, 3 are 0.2 m from the disc's surface.
+  const double dc = map.inflation_radius() + literal.clearance_margin, x = dc - 0.2;
+  EXPECT_NEAR(bl.obstacle, x > 0.0 ? 2.0 * x * x * x : 0.0, 1e-9);
+  // Gradient of the literal form (noisy waypoints, low limits so J_d is active).
+  literal.max_vel = 0.3;
+  literal.max_acc = 0.2;
+  literal.max_jerk = 0.5;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> nd(0.0, 0.1);
+  OptimizerInput noisy = in;
+  for (Eigen::Index i = 0; i < noisy.waypoints.cols(); ++i) noisy.waypoints.col(i) += Eigen::Vector2d(nd(rng), nd(rng));
+  TrajectoryCost cn(literal, map, noisy);
+  CostBreakdown b;
+  EXPECT_LT(gradient_error(&cn, noisy.waypoints, noisy.durations, &b), 1e-6);
+  EXPECT_GT(b.dynamics, 0.0);
+}
+
+// A map whose distance field reads 0.1 m more than its nearest-obstacle pairs (a stand-in for the
+// grid's interpolated field): sv_pairs must use the pairs.
+class OffsetFieldMap final : public PlanningMap {
+ public:
+  explicit OffsetFieldMap(const DiscMap& m) : m_(m) {}
+  Eigen::Vector2d min_corner() const override { return m_.min_corner(); }
+  Eigen::Vector2d max_corner() const override { return m_.max_corner(); }
+  double resolution() const override { return m_.resolution(); }
+  double inflation_radius() const override { return m_.inflation_radius(); }
+  bool in_collision(const Eigen::Vector2d& p) const override { return m_.in_collision(p); }
+  double clearance(const Eigen::Vector2d& p) const override { return m_.clearance(p); }
+  bool nearest_obstacle(const Eigen::Vector2d& p, double r, ObstaclePair* pair) const override {
+    return m_.nearest_obstacle(p, r, pair);
+  }
+  bool obstacle_distance(const Eigen::Vector2d& p, double r, double* d, Eigen::Vector2d* g) const override {
+    if (!PlanningMap::obstacle_distance(p, r, d, g)) return false;
+    *d += 0.1;
+    return true;
+  }
+  double terrain_cost(const Eigen::Vector2d& p, Eigen::Vector2d* g) const override { return m_.terrain_cost(p, g); }
+  double obstacle_density(const Eigen::Vector2d& p, double d_s) const override { return m_.obstacle_density(p, d_s); }
+
+ private:
+  const DiscMap& m_;
+};
+
+TEST(TrajectoryCost, SvPairsUseTheNearestObstaclePairNotTheField) {
+  const DiscMap discs = two_disc_map();
+  const OffsetFieldMap map(discs);
+  const OptimizerInput in = rest_to_rest(polyline({{0, 0}, {10, 0}}, 0.8), 1.0);
+  TrajectoryOptimizerParams field, pairs;
+  pairs.sv_pairs = true;
+  CostBreakdown bf, bp, bd;
+  TrajectoryCost cf(field, map, in), cp(pairs, map, in), cd(field, discs, in);
+  (void)cf.evaluate(in.waypoints, in.durations, nullptr, nullptr, &bf);
+  (void)cp.evaluate(in.waypoints, in.durations, nullptr, nullptr, &bp);
+  (void)cd.evaluate(in.waypoints, in.durations, nullptr, nullptr, &bd);
+  EXPECT_LT(bf.obstacle, bp.obstacle);            // the field reads farther from the discs
+  EXPECT_NEAR(bp.obstacle, bd.obstacle, 1e-12);   // the pairs are the disc map's own
+}
+
 TEST(OptimizeTrajectory, AvoidsDiscsWithinLimitsAndIsFasterThanTheGuess) {
   const DiscMap map = two_disc_map();
   const Trajectory guess = polyline({{0, 0}, {3, -1.2}, {7, 1.0}, {10, 0}}, 0.5);
