@@ -149,10 +149,16 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   ro.timeout_s = req.timeout_s;
   out.result = nav.run(ro, stop_flag);
   out.exit_code = exit_code_for(out.result);
-  RunInfo info{scenario.name, caps.name, req.controller, req.map, planner_name, req.fast, req.seed};
-  info.law = describe_law(req.controller, config.narrow_terrain);
-  info.narrow_terrain_rule = describe_narrow_rule(config.narrow_terrain);
-  info.paper_literal = config.planner.literal;
+  RunInfo info{scenario.name,
+               caps.name,
+               req.controller,
+               req.map,
+               planner_name,
+               req.fast,
+               req.seed,
+               describe_law(req.controller, config.narrow_terrain),
+               describe_narrow_rule(config.narrow_terrain),
+               config.planner.literal};
   out.report = run_report_json(info, out.result, out.exit_code);
   if (live_a1) out.report["a1_link"] = live_a1->link_stats_json();
   if (!req.report.empty()) write_run_report(req.report, out.report);

@@ -325,7 +325,8 @@ void apply_paper_literal(AppConfig* c) {
   c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
   c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
   c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e
-  c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain
+  c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain,
+  c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp)
 }
 
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }

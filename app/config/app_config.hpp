@@ -291,7 +291,7 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
 // planner.literal (issue 17): the paper's method as printed, one switch per departure. When
 // config->planner.literal is true, sets planner.astar.lambda_heu = 1, astar.cost_per_duration =
 // false, astar.obstacle_count = true, optimizer.waypoint_penalties = true, optimizer.sv_pairs =
-// true, optimizer.weight_energy = 0 and narrow_terrain.heading_hold = false (over any value given
+// true, optimizer.weight_energy = 0, narrow_terrain.heading_hold = false and narrow_terrain.look_ahead = 1.0 (over any value given
 // for them); otherwise leaves the config alone. To measure one departure, leave literal false and
 // flip that switch alone (ptnav experiments --ablation).
 void apply_paper_literal(AppConfig* config);

@@ -2,11 +2,12 @@
 // Tracking on narrow terrain (a plank, a ramp, a doorway). Where the free interval across the
 // trajectory (the planning map's free cells along its normal) is narrower than `width`, the local
 // target is the centre of that interval `look_ahead` metres on from the point of the trajectory
-// nearest the robot, renewed every `retarget_period_s`, its T chosen so that the PT law starts at
-// `speed`, and the controller holds the corridor's heading. On the A1 the feet stand at y = ±0.13 m
-// (the thigh planes of the URDF), so on a 0.35 m plank the trunk centre must stay within ±0.045 m
-// of the centre line: a 2 s look-ahead target (about 1 m) and the PT law's own heading (which
-// drifts by 0.4 rad while the law's v_y does the work) put a foot over the edge.
+// nearest the robot, renewed at arrival, at T or on a new plan, its T chosen so that the PT law
+// starts at `speed`. With heading_hold (the default, an addition) the controller also holds the
+// corridor's heading; without it the rule changes only WHICH targets and T the law gets and the
+// law (6)/(7) runs unmodified (the heading follows from δ → 0 towards a centre-line target).
+// On the A1 the feet stand at y = ±0.13 m (the thigh planes of the URDF), so on a 0.35 m plank the
+// trunk centre must stay within ±0.045 m of the centre line.
 //
 // Two halves: annotate_corridor() reads the map (on the planning side, when a plan is made or the
 // map changes) and records, per trajectory sample, the centre of the free interval; narrow_target()
@@ -27,20 +28,25 @@ struct NarrowTerrainParams {
   bool enabled{true};              // use the narrow-terrain rule at all
   double width{0.6};               // free interval narrower than this is narrow: the 2 × 0.3 m footprint radius [m]
   double search_half_width{0.5};   // how far along the normal the interval is searched [m]
-  double look_ahead{0.35};         // target distance along the centre line (about the trunk's half length + 0.1) [m]
+  // Target distance along the centre line [m]: 0.35 (about the trunk's half length + 0.1) with the
+  // heading hold. The law unmodified (heading_hold false) needs about 1.0: (6) corrects the bearing
+  // δ with ω in the ratio r²cos²δ : α (α = 1 m²), so at 0.35 m it turns little and strafes, the
+  // heading error stays and a foot goes over the edge (bridge, default start: falls at 0.35 and
+  // 0.7 m, crosses at 1.0 m; from 3 of 12 start poses at 1.0 m, issue 17).
+  double look_ahead{0.35};
   double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
   double retarget_period_s{0.2};   // with periodic_retarget: a new target this often [s]
   // true: a new narrow-terrain target every retarget_period_s (before issue 14). false: only when the
   // current one is reached (within reach_radius or at t0 + T), on a new plan, or on entering narrow
   // terrain from a look-ahead target, so the law (7) runs each target to its T as the paper has it.
   bool periodic_retarget{false};
-  // false (the default): the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only
-  // chooses which targets (centre line, look_ahead on) and which T (params.speed) it gets, and the
-  // heading follows from the law driving the bearing δ to 0 towards a target on the centre line.
-  // true (before issue 17, an addition to the paper): the controller replaces the law's ω by a
-  // heading hold along the corridor and scales its translation by cos² of the heading error
-  // (core/control/heading_hold.hpp).
-  bool heading_hold{false};
+  // true (the default, an addition to the paper): the controller replaces the law's ω by a heading
+  // hold along the corridor and scales its translation by cos² of the heading error
+  // (core/control/heading_hold.hpp). false (planner.literal sets it, with look_ahead 1.0): the
+  // paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which targets
+  // (centre line, look_ahead on) and which T (params.speed) it gets, and the heading follows from
+  // the law driving the bearing δ to 0 towards a target on the centre line.
+  bool heading_hold{true};
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;

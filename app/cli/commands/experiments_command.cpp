@@ -125,7 +125,7 @@ const std::vector<Variant> kAblation = {
     {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}},
     {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}},
     {"no J_e", {"planner.optimizer.weight_energy=0"}},
-    {"+ heading hold", {"narrow_terrain.heading_hold=true"}},
+    {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false", "narrow_terrain.look_ahead=1.0"}},
 };
 
 std::string slug(const std::string& name) {

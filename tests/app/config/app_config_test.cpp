@@ -204,6 +204,7 @@ TEST(AppConfig, PaperLiteralSetsEverySwitch) {
   EXPECT_TRUE(c.planner.optimizer.sv_pairs);
   EXPECT_DOUBLE_EQ(c.planner.optimizer.weight_energy, 0.0);
   EXPECT_FALSE(c.narrow_terrain.heading_hold);
+  EXPECT_DOUBLE_EQ(c.narrow_terrain.look_ahead, 1.0);
   const std::vector<std::string> keys = config_keys();
   for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
                         "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold"})

@@ -21,7 +21,7 @@ const json& schema() {
   return s;
 }
 
-RunInfo info() { return RunInfo{"unit", "kinematic", "ptc", "exact", "ptnav", true, 7}; }
+RunInfo info() { return RunInfo{"unit", "kinematic", "ptc", "exact", "ptnav", true, 7, "PT law (7)", "off", false}; }
 
 // A run that reached its two goals (the second with a heading), with samples in every statistic.
 RunResult reached() {

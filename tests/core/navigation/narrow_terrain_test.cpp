@@ -155,13 +155,13 @@ TEST(NarrowTarget, AimsAlongTheCentreLineAtWalkingSpeed) {
   EXPECT_TRUE(t.valid);
   EXPECT_NEAR(t.target_W.y(), 0.08, 0.011);                            // on the centre line, not the path
   EXPECT_NEAR(t.target_W.x(), robot.x() + params.look_ahead, 0.06);    // look_ahead on
-  EXPECT_FALSE(t.has_heading);                                         // the law's own heading (heading_hold false)
+  ASSERT_TRUE(t.has_heading);                                          // heading_hold (the default addition)
   EXPECT_NEAR(t.heading, 0.0, 0.02);                                   // along the corridor
-  NarrowTerrainParams hold = params;
-  hold.heading_hold = true;                                            // the addition: the controller holds it
+  NarrowTerrainParams law = params;
+  law.heading_hold = false;                                            // the law unmodified: no hold
   NavTarget th;
-  ASSERT_TRUE(narrow_target(hold, bound, c, tr, 4.0, robot, &th));
-  EXPECT_TRUE(th.has_heading);
+  ASSERT_TRUE(narrow_target(law, bound, c, tr, 4.0, robot, &th));
+  EXPECT_FALSE(th.has_heading);
   EXPECT_EQ(th.target_W, t.target_W);                                  // the same target and T either way
   EXPECT_EQ(th.T, t.T);
   const double r0 = (t.target_W - robot).norm();

@@ -78,7 +78,6 @@ class Corridor final : public PlanningMap {
 TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
   TargetRuleParams r = rule();
   r.narrow.periodic_retarget = true;  // the rule before issue 14, still available
-  r.narrow.heading_hold = true;       // and its heading hold (before issue 17)
   const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
   const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));

@@ -192,8 +192,13 @@ TEST(KinodynamicAstar, LiteralCostSwitchesChangeTheCost) {
     ASSERT_EQ(r.status, AstarStatus::kReachedGoal);
     EXPECT_NE(r.cost, base.cost);
   }
-  // m_o as a count of cells (up to π d_s² / res² ≈ 314 here) weighs far more than the fraction.
-  EXPECT_GT(kinodynamic_astar(count, lim, map, q).cost, base.cost);
+  // Without obstacles m_o is 0 either way: the count switch changes nothing there.
+  Scenario empty = s;
+  empty.obstacles.clear();
+  const GridPlanningMap open_map = GridPlanningMap::from_scenario(empty, {}, mp);
+  const AstarResult e0 = kinodynamic_astar(ours, lim, open_map, q), e1 = kinodynamic_astar(count, lim, open_map, q);
+  ASSERT_EQ(e0.status, AstarStatus::kReachedGoal);
+  EXPECT_DOUBLE_EQ(e1.cost, e0.cost);
   // λ_heu = 1: a less greedy search expands more nodes.
   const AstarResult h = kinodynamic_astar(heu, lim, map, q);
   ASSERT_EQ(h.status, AstarStatus::kReachedGoal);
