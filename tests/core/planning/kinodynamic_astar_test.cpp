@@ -170,5 +170,40 @@ TEST(KinodynamicAstar, TieBreakerPullsTowardThePreviousTrajectory) {
   EXPECT_GT(tied_max_y, plain_max_y + 1.0);
 }
 
+// Issue 17, paper-literal (12): each switch changes the search's cost, and the search still
+// reaches the goal.
+TEST(KinodynamicAstar, LiteralCostSwitchesChangeTheCost) {
+  const MappingParams mp;
+  const PlanningLimits lim;
+  const Scenario s = random_scenario(3);
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, mp);
+  const AstarQuery q{s.robot.start.head<2>(), Eigen::Vector2d::Zero(), s.goals[0].position};
+  KinodynamicAstarParams ours;
+  const AstarResult base = kinodynamic_astar(ours, lim, map, q);
+  ASSERT_EQ(base.status, AstarStatus::kReachedGoal);
+  KinodynamicAstarParams printed = ours;
+  printed.cost_per_duration = false;
+  KinodynamicAstarParams count = ours;
+  count.obstacle_count = true;
+  KinodynamicAstarParams heu = ours;
+  heu.lambda_heu = 1.0;
+  for (const KinodynamicAstarParams* p : {&printed, &count}) {
+    const AstarResult r = kinodynamic_astar(*p, lim, map, q);
+    ASSERT_EQ(r.status, AstarStatus::kReachedGoal);
+    EXPECT_NE(r.cost, base.cost);
+  }
+  // Without obstacles m_o is 0 either way: the count switch changes nothing there.
+  Scenario empty = s;
+  empty.obstacles.clear();
+  const GridPlanningMap open_map = GridPlanningMap::from_scenario(empty, {}, mp);
+  const AstarResult e0 = kinodynamic_astar(ours, lim, open_map, q), e1 = kinodynamic_astar(count, lim, open_map, q);
+  ASSERT_EQ(e0.status, AstarStatus::kReachedGoal);
+  EXPECT_DOUBLE_EQ(e1.cost, e0.cost);
+  // λ_heu = 1: a less greedy search expands more nodes.
+  const AstarResult h = kinodynamic_astar(heu, lim, map, q);
+  ASSERT_EQ(h.status, AstarStatus::kReachedGoal);
+  EXPECT_GT(h.expansions, base.expansions);
+}
+
 }  // namespace
 }  // namespace ptnav
