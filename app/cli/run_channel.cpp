@@ -1,6 +1,10 @@
 #include "app/cli/run_channel.hpp"
 
+#include <filesystem>
+
 #include <spdlog/spdlog.h>
+
+#include "app/config/scenario_io.hpp"
 
 #include "app/editor/edit_session.hpp"
 #include "app/editor/scenario_viewer.hpp"
@@ -31,7 +35,10 @@ RunChannel::RunChannel(rerun::LiveServer* server, rerun::RecordingStream* rec, c
     : options_(options) {
   net::ControlHandlers handlers;
   if (options.edit) {
-    session_ = std::make_unique<editor::EditSession>(editor::ScenarioDocument::open(options.scenario_file));
+    session_ = std::make_unique<editor::EditSession>(
+        is_builtin_scenario(options.scenario_file)
+            ? editor::ScenarioDocument::open_copy(options.scenario_file, std::filesystem::current_path().string())
+            : editor::ScenarioDocument::open(options.scenario_file));
     session_->with_document([&](editor::ScenarioDocument* d) {
       initial_ = d->scenario();
       initial_goal_ids_ = d->ids().goals;

@@ -341,4 +341,13 @@ std::string resolve_scenario_path(const std::string& name_or_path) {
                                                    did_you_mean(name_or_path, list), names));
 }
 
+bool is_builtin_scenario(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::weakly_canonical(fs::path(source_path("config/scenarios")), ec);
+  if (ec) return false;
+  const fs::path file = fs::weakly_canonical(fs::path(path), ec);
+  return !ec && file.parent_path() == dir;
+}
+
 }  // namespace ptnav::app

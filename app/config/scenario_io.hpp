@@ -24,5 +24,8 @@ int scenario_field_line(const std::string& path, const std::string& field);
 // Resolves a scenario argument: an existing path, or a built-in name from config/scenarios/
 // ("indoor" -> <source>/config/scenarios/indoor.yaml). Throws LoadError listing the built-ins.
 std::string resolve_scenario_path(const std::string& name_or_path);
+// True when `path` is one of the shipped scenarios of config/scenarios/ (the editor opens those as
+// unsaved copies, so that a Save never overwrites them).
+bool is_builtin_scenario(const std::string& path);
 
 }  // namespace ptnav::app

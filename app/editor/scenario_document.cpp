@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <regex>
 
 #include <fmt/format.h>
@@ -146,8 +148,27 @@ ScenarioDocument::ScenarioDocument(Scenario scenario, std::string path, std::str
   saved_ = state_;
 }
 
+namespace {
+// The file's bytes, nullopt when it cannot be read (absent).
+std::optional<std::string> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+ScenarioDocument ScenarioDocument::open_copy(const std::string& path, const std::string& folder) {
+  return ScenarioDocument(load_scenario(path), "", folder);
+}
+
 ScenarioDocument ScenarioDocument::open(const std::string& path) {
-  return ScenarioDocument(load_scenario(path), fs::absolute(path).string(), "");
+  // The bytes are read before parsing: a change between the two is then seen at the next save.
+  std::optional<std::string> bytes = file_bytes(path);
+  ScenarioDocument doc(load_scenario(path), fs::absolute(path).string(), "");
+  doc.disk_bytes_ = std::move(bytes);
+  return doc;
 }
 
 ScenarioDocument ScenarioDocument::empty(const std::string& folder) {
@@ -396,7 +417,17 @@ EditResult ScenarioDocument::edit(const net::EditMessage& m) {
           target = resolve(m.path, &st, &error);
           if (target.empty()) return fail(st, error);
         } else if (target.empty()) {
-          return fail(EditStatus::kBadRequest, "path: required (this scenario has no file yet)");
+          return fail(EditStatus::kBadRequest, "path: required (this scenario has no file of its own yet)");
+        }
+        if (!m.force && target == path_ && disk_bytes_) {
+          const std::optional<std::string> now = file_bytes(target);
+          if (now && *now != *disk_bytes_) {
+            return fail(EditStatus::kConflict,
+                        fmt::format("path: {} was changed on disk since this editor read or saved it; load it "
+                                    "again to see that change, save to another path, or save with \"force\": "
+                                    "true to overwrite it",
+                                    target));
+          }
         }
         try {
           save_scenario(state_.scenario, target);
@@ -405,6 +436,7 @@ EditResult ScenarioDocument::edit(const net::EditMessage& m) {
         }
         path_ = target;
         saved_ = state_;
+        disk_bytes_ = file_bytes(target);
         EditResult r;
         r.revision = revision_;
         r.saved = true;
@@ -416,6 +448,7 @@ EditResult ScenarioDocument::edit(const net::EditMessage& m) {
         const std::string target = resolve(m.path, &st, &error);
         if (target.empty()) return fail(st, error);
         State n;
+        std::optional<std::string> bytes = file_bytes(target);
         try {
           n.scenario = load_scenario(target);
         } catch (const LoadError& e) {
@@ -432,6 +465,7 @@ EditResult ScenarioDocument::edit(const net::EditMessage& m) {
         if (r.status == EditStatus::kOk) {
           path_ = target;
           saved_ = state_;
+          disk_bytes_ = std::move(bytes);
           r.saved = true;
         }
         return r;
@@ -442,6 +476,7 @@ EditResult ScenarioDocument::edit(const net::EditMessage& m) {
         EditResult r = commit(std::move(n), "");
         if (r.status == EditStatus::kOk) {
           path_.clear();
+          disk_bytes_.reset();
           r.saved = true;
         }
         return r;

@@ -54,6 +54,9 @@ class ScenarioDocument final {
   ScenarioDocument(Scenario scenario, std::string path, std::string folder);
   // Loads a file (LoadError on a bad file).
   static ScenarioDocument open(const std::string& path);
+  // Loads a file as an unsaved copy whose saves go to `folder` (a built-in scenario: its shipped
+  // file is never written; saving needs a path).
+  static ScenarioDocument open_copy(const std::string& path, const std::string& folder);
   // An empty scenario ("untitled", bounds ±10 m) whose files go to `folder`.
   static ScenarioDocument empty(const std::string& folder);
 
@@ -97,6 +100,9 @@ class ScenarioDocument final {
   std::int64_t next_id_{1};
   std::string path_;
   std::string folder_;
+  // The bytes of path_ as this document last read or wrote them (nullopt: no file yet). A save
+  // over a file whose bytes differ (changed on disk by another program) is refused unless forced.
+  std::optional<std::string> disk_bytes_;
   std::optional<Eigen::Vector2d> robot_xy_;
   double robot_radius_{0.0};
 };

@@ -28,7 +28,7 @@ const std::array<OpInfo, 18>& ops() {
       {Op::kReorderGoal, "reorder_goal", {"id", "index"}},
       {Op::kUndo, "undo", {}},
       {Op::kRedo, "redo", {}},
-      {Op::kSave, "save", {"path"}},
+      {Op::kSave, "save", {"path", "force"}},
       {Op::kLoad, "load", {"path"}},
       {Op::kNew, "new", {}},
       {Op::kRun, "run", {}},
@@ -220,6 +220,10 @@ ParseResult parse_edit_message(std::string_view text) {
     if (info->fields.contains("path")) {
       if (m.op == Op::kLoad) m.path = text_of(required("path"), "path");
       else if (j.contains("path")) m.path = text_of(j["path"], "path");
+    }
+    if (info->fields.contains("force") && j.contains("force")) {
+      if (!j["force"].is_boolean()) throw Fail{ParseStatus::kBadField, "force: expected true or false"};
+      m.force = j["force"].get<bool>();
     }
   } catch (const Fail& f) {
     result.status = f.status;

@@ -33,7 +33,7 @@ enum class Op {
   kReorderGoal,  // id + index: move a goal to that place in the visiting order
   kUndo,
   kRedo,
-  kSave,         // optional path, relative to the scenario's folder
+  kSave,         // optional path, relative to the scenario's folder; optional force (see ScenarioDocument)
   kLoad,         // path, relative to the scenario's folder
   kNew,          // an empty scenario
   kRun,          // start a simulated run of the scenario as edited (edit mode)
@@ -57,6 +57,7 @@ struct EditMessage {
   std::optional<double> yaw;             // rotate, set_start [rad]
   std::optional<std::int64_t> index;     // reorder_goal: new 0-based place
   std::string path;                      // save (optional), load
+  bool force{false};                     // save: overwrite a file changed on disk since it was opened or saved
   std::optional<std::array<double, 3>> from, to;  // measure: the line's ends in W [m]
 };
 

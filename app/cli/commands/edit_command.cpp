@@ -20,6 +20,14 @@
 namespace ptnav::app {
 namespace {
 
+// A file to edit; a shipped scenario becomes an unsaved copy saved into the current folder.
+editor::ScenarioDocument open_for_editing(const std::string& path) {
+  if (!is_builtin_scenario(path)) return editor::ScenarioDocument::open(path);
+  spdlog::info("{} is a built-in scenario: editing a copy (Save asks for a file name, written to {})", path,
+               std::filesystem::current_path().string());
+  return editor::ScenarioDocument::open_copy(path, std::filesystem::current_path().string());
+}
+
 // The page's stream shared by several recordings: a run ending must not end the stream.
 class SharedSink final : public rerun::RrdSink {
  public:
@@ -127,7 +135,7 @@ void add_edit_command(CLI::App* app, CliContext* ctx) {
     guarded(ctx, [&] {
       editor::ScenarioDocument doc = args->scenario.empty()
                                          ? editor::ScenarioDocument::empty(std::filesystem::current_path().string())
-                                         : editor::ScenarioDocument::open(resolve_scenario_path(args->scenario));
+                                         : open_for_editing(resolve_scenario_path(args->scenario));
       rerun::LiveServerOptions o;
       o.port = args->port;
       rerun::LiveServer server(o);

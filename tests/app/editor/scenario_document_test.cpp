@@ -241,6 +241,62 @@ TEST(ScenarioDocument, SaveLoadRoundTripsAndClearsDirty) {
   EXPECT_EQ(scenario_to_yaml(load_scenario((dir / "mine.yaml").string())), before);
 }
 
+// A file changed on disk by another program while it is open in the editor: a plain save would
+// silently throw that change away, so it is refused (409, naming the file, nothing written);
+// saving elsewhere, loading again or a forced save are the ways on.
+TEST(ScenarioDocument, AFileChangedOnDiskIsNotOverwrittenBySave) {
+  const fs::path dir = temp_folder("external");
+  const fs::path file = dir / "s.yaml";
+  fs::copy_file(source_path("config/scenarios/indoor.yaml"), file);
+  ScenarioDocument doc = ScenarioDocument::open(file.string());
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"set_start","pose":[0.5,0.5,0]})").status, EditStatus::kOk);
+  // unchanged on disk: a plain save works
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kOk);
+  // another program rewrites the file
+  Scenario theirs = load_scenario(file.string());
+  theirs.name = "changed by someone else";
+  save_scenario(theirs, file.string());
+  const std::string on_disk = scenario_to_yaml(load_scenario(file.string()));
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"set_start","pose":[1.0,0.5,0]})").status, EditStatus::kOk);
+  const std::int64_t revision = doc.revision();
+  EditResult r = run_op(&doc, R"({"v":1,"op":"save"})");
+  EXPECT_EQ(r.status, EditStatus::kConflict);
+  EXPECT_NE(r.error.find("changed on disk"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find(file.string()), std::string::npos) << r.error;
+  EXPECT_EQ(r.revision, revision);
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(scenario_to_yaml(load_scenario(file.string())), on_disk);  // their change is intact
+  // saving to another file is fine, and so is a save that says so
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save","path":"mine.yaml"})").status, EditStatus::kOk);
+  EXPECT_EQ(load_scenario((dir / "mine.yaml").string()), doc.scenario());
+  EXPECT_EQ(scenario_to_yaml(load_scenario(file.string())), on_disk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"load","path":"s.yaml"})").status, EditStatus::kOk);
+  EXPECT_EQ(doc.scenario().name, "changed by someone else");
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"set_start","pose":[2.0,0.5,0]})").status, EditStatus::kOk);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kOk);  // read again: no conflict
+  save_scenario(theirs, file.string());
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save","force":true})").status, EditStatus::kOk);
+  EXPECT_EQ(load_scenario(file.string()), doc.scenario());
+  EXPECT_EQ(net::parse_edit_message(R"({"v":1,"op":"save","force":1})").status, net::ParseStatus::kBadField);
+}
+
+// The shipped scenarios open as copies: Save needs a file name, and never writes the built-in.
+TEST(ScenarioDocument, ABuiltInScenarioIsEditedAsACopy) {
+  const std::string builtin = source_path("config/scenarios/indoor.yaml");
+  ASSERT_TRUE(is_builtin_scenario(builtin));
+  const fs::path dir = temp_folder("copy");
+  EXPECT_FALSE(is_builtin_scenario((dir / "indoor.yaml").string()));
+  const std::string before = scenario_to_yaml(load_scenario(builtin));
+  ScenarioDocument doc = ScenarioDocument::open_copy(builtin, dir.string());
+  EXPECT_EQ(doc.scenario(), load_scenario(builtin));
+  EXPECT_TRUE(doc.path().empty());
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"set_start","pose":[0.5,0.5,0]})").status, EditStatus::kOk);
+  EXPECT_EQ(run_op(&doc, R"({"v":1,"op":"save"})").status, EditStatus::kBadRequest);
+  ASSERT_EQ(run_op(&doc, R"({"v":1,"op":"save","path":"indoor.yaml"})").status, EditStatus::kOk);
+  EXPECT_EQ(load_scenario((dir / "indoor.yaml").string()), doc.scenario());
+  EXPECT_EQ(scenario_to_yaml(load_scenario(builtin)), before);
+}
+
 TEST(ScenarioDocument, ASymlinkOutOfTheFolderIsRefused) {
   const fs::path dir = temp_folder("link");
   const fs::path outside = temp_folder("link_outside");
