@@ -269,6 +269,7 @@ std::optional<net::ControlReply> SupervisionSession::handle(const json& m) {
   if (!r.ok()) return refused(r.status == OperatorStatus::kNoLease ? 403 : 409, r.error);
   json body{{"ok", true}, {"gate", std::string(gate_name(supervisor_.gate()))}};
   if (!r.lease.empty()) body["lease"] = r.lease;
+  if (op == "heartbeat") body["server_epoch_ms"] = static_cast<double>(epoch_us_now()) / 1e3;  // when it counted
   if (op == "estop") {
     body["server_epoch_ms"] = static_cast<double>(gate_->stop_epoch_us.load()) / 1e3;
     if (m.contains("t_page_ms")) body["t_page_ms"] = m["t_page_ms"];

@@ -19,6 +19,7 @@ const sv = {
   heartbeatPaused: false,
   lastHeartbeatEpochMs: 0,  // when the newest check-in was sent (ms since 1970)
   heartbeatTimes: [],       // when the recent check-ins were sent (ms since 1970)
+  heartbeatServerTimes: [], // when the server counted them (from the answers; ms since 1970)
   estops: [],           // {t_page_ms, answer} per e-stop (tests: latency)
   answers: [],
 };
@@ -89,6 +90,10 @@ function startHeartbeat() {
     sv.heartbeatTimes.push(sv.lastHeartbeatEpochMs);
     if (sv.heartbeatTimes.length > 2000) sv.heartbeatTimes.shift();
     send({ op: "heartbeat", lease: sv.lease }).then((a) => {
+      if (a.ok && a.server_epoch_ms) {  // when the server counted it (the watchdog's clock)
+        sv.heartbeatServerTimes.push(a.server_epoch_ms);
+        if (sv.heartbeatServerTimes.length > 2000) sv.heartbeatServerTimes.shift();
+      }
       if (!a.ok && a.error?.startsWith("lease")) { sv.lease = ""; stopHeartbeat(); note(a.error, true); render(); }
     });
   }, period);

@@ -164,7 +164,9 @@ async function main() {
     await waitFor('the heartbeat STOP', async () => (await page.textContent('#sv-gate')) === 'STOP', 5000);
     await sleep(300);
     cmds = received(fakeLog);
-    const beats = await page.evaluate(() => window.ptnavSupervise.heartbeatTimes);
+    // the server's receipt times (its watchdog counts from them; the page's send times can be
+    // late by whatever blocked the browser's main thread)
+    const beats = await page.evaluate(() => window.ptnavSupervise.heartbeatServerTimes);
     // the last moving command, the first zero after it, and the newest check-in before that zero
     let lastMove = -1;
     for (let i = 0; i < cmds.length; i++) if (moving(cmds[i])) lastMove = i;
@@ -173,7 +175,7 @@ async function main() {
     const hbLatency = hbZero ? hbZero.wall_ms - lastBeat : Infinity;
     figures.heartbeat_last_checkin_to_zero_ms = hbLatency;
     const cause = await page.textContent('#sv-stop');
-    log(`last check-in -> first zero HighCmd: ${hbLatency.toFixed(1)} ms (${cause})`);
+    log(`last check-in (received by the server) -> first zero HighCmd: ${hbLatency.toFixed(1)} ms (${cause})`);
     // 1 s, plus the 50 Hz watchdog and the 2 ms cycle, plus scheduling on a loaded machine
     check(hbLatency >= 1000 && hbLatency <= 1000 + 150, `heartbeat loss: zero command 1 s after the last check-in (${hbLatency.toFixed(1)} ms)`);
     check(/heartbeat/.test(cause), 'the page says why (heartbeat)');
