@@ -37,6 +37,31 @@ bool disc_overlaps_cell(const Eigen::Vector2d& center, double r, const Eigen::Ve
 
 }  // namespace
 
+std::vector<CellBox> cover_union(const std::vector<CellBox>& boxes, int grow, int nx, int ny, int tile) {
+  std::vector<CellBox> out;
+  if (nx <= 0 || ny <= 0 || tile <= 0) return out;
+  const int tx = (nx + tile - 1) / tile, ty = (ny + tile - 1) / tile;
+  std::vector<std::uint8_t> mark(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
+  for (const CellBox& b : boxes) {
+    if (b.empty()) continue;
+    const int i0 = std::max(0, b.i0 - grow), j0 = std::max(0, b.j0 - grow);
+    const int i1 = std::min(nx - 1, b.i1 + grow), j1 = std::min(ny - 1, b.j1 + grow);
+    if (i0 > i1 || j0 > j1) continue;
+    for (int tj = j0 / tile; tj <= j1 / tile; ++tj)
+      for (int ti = i0 / tile; ti <= i1 / tile; ++ti) mark[static_cast<std::size_t>(tj * tx + ti)] = 1;
+  }
+  for (int tj = 0; tj < ty; ++tj) {
+    for (int ti = 0; ti < tx; ++ti) {
+      if (!mark[static_cast<std::size_t>(tj * tx + ti)]) continue;
+      int t1 = ti;
+      while (t1 + 1 < tx && mark[static_cast<std::size_t>(tj * tx + t1 + 1)]) ++t1;
+      out.push_back({ti * tile, tj * tile, std::min(nx - 1, (t1 + 1) * tile - 1), std::min(ny - 1, (tj + 1) * tile - 1)});
+      ti = t1;
+    }
+  }
+  return out;
+}
+
 ElevationMap::ElevationMap(const Eigen::Vector2d& min_corner, const Eigen::Vector2d& max_corner,
                            const MappingParams& params)
     : params_(params), origin_(min_corner), res_(params.resolution) {
@@ -136,9 +161,8 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
   }
   // Fuse; a cell is dirty only when something the layers read (ground, surface, span, known) changed.
-  const int tx = (nx_ + kTile - 1) / kTile, ty = (ny_ + kTile - 1) / kTile;
-  std::vector<std::uint8_t> dirty(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
   bool any = false;
+  std::vector<CellBox> fused;  // the cells whose heights, span or known flag changed
   for (const auto& [k, v] : hits) {
     const auto u = static_cast<std::size_t>(k);
     const double z = known_[u] ? std::max(ground_[u], v.second) : v.second;
@@ -148,24 +172,44 @@ CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
     ground_[u] = z;
     known_[u] = 1;
     span_[u] = span;
-    dirty[static_cast<std::size_t>((k / nx_) / kTile * tx + (k % nx_) / kTile)] = 1;
+    fused.push_back({k % nx_, k / nx_, k % nx_, k / nx_});
     any = true;
   }
   CellBox box{nx_, ny_, -1, -1};
   if (!any) return box;
-  // Layers over each run of dirty tiles along a tile row (every input is fused above, so the
-  // order does not matter; overlapping dilations only recompute a cell twice).
-  for (int b = 0; b < ty; ++b) {
-    for (int a = 0; a < tx; ++a) {
-      if (!dirty[static_cast<std::size_t>(b * tx + a)]) continue;
-      int a1 = a;
-      while (a1 + 1 < tx && dirty[static_cast<std::size_t>(b * tx + a1 + 1)]) ++a1;
-      const CellBox r = update_layers({a * kTile, b * kTile, std::min(nx_ - 1, (a1 + 1) * kTile - 1),
-                                       std::min(ny_ - 1, (b + 1) * kTile - 1)});
-      a = a1;
-      if (regions) regions->push_back(r);
-      box = {std::min(box.i0, r.i0), std::min(box.j0, r.j0), std::max(box.i1, r.i1), std::max(box.j1, r.j1)};
-    }
+  // Each stage over the union of the cells whose inputs changed, grown by what the stage reads
+  // (disjoint kCoverTile-aligned boxes, so a cell is recomputed once): the terrain layers within
+  // their window (2 cells) of a fused cell; h only around the cells whose traversability actually
+  // changed (it reads nothing else); the collision grid's inputs (GridPlanningMap grows them by its
+  // disc) are the fused cells and those whose traversable flag changed. The same layers as
+  // update_layers(all()): every other cell's inputs are as they were.
+  const std::vector<CellBox> terrain = cover_union(cover_union(fused, 0, nx_, ny_, kCoverTile), 2, nx_, ny_, kCoverTile);
+  std::vector<double> trav_before;
+  std::vector<std::uint8_t> mask_before;
+  for (const CellBox& c : terrain)
+    for (int j = c.j0; j <= c.j1; ++j)
+      for (int i = c.i0; i <= c.i1; ++i) {
+        trav_before.push_back(trav_[static_cast<std::size_t>(index(i, j))]);
+        mask_before.push_back(mask_[static_cast<std::size_t>(index(i, j))]);
+      }
+  for (const CellBox& c : terrain) update_terrain(c);
+  std::vector<CellBox> trav_changed, inputs = std::move(fused);
+  std::size_t q = 0;
+  for (const CellBox& c : terrain)
+    for (int j = c.j0; j <= c.j1; ++j)
+      for (int i = c.i0; i <= c.i1; ++i, ++q) {
+        const auto k = static_cast<std::size_t>(index(i, j));
+        if (trav_[k] != trav_before[q]) trav_changed.push_back({i, j, i, j});
+        if (mask_[k] != mask_before[q]) inputs.push_back({i, j, i, j});
+      }
+  const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
+  for (const CellBox& c : cover_union(cover_union(trav_changed, 0, nx_, ny_, kCoverTile), fr, nx_, ny_, kCoverTile)) {
+    update_cost(c);
+    box = {std::min(box.i0, c.i0), std::min(box.j0, c.j0), std::max(box.i1, c.i1), std::max(box.j1, c.j1)};
+  }
+  for (const CellBox& c : cover_union(inputs, 0, nx_, ny_, kCoverTile)) {
+    if (regions) regions->push_back(c);
+    box = {std::min(box.i0, c.i0), std::min(box.j0, c.j0), std::max(box.i1, c.i1), std::max(box.j1, c.j1)};
   }
   return box;
 }
@@ -176,6 +220,15 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
     return CellBox{std::max(0, b.i0 - grow), std::max(0, b.j0 - grow), std::min(nx_ - 1, b.i1 + grow),
                    std::min(ny_ - 1, b.j1 + grow)};
   };
+  const CellBox r1 = clip(region, 2);
+  update_terrain(r1);
+  const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
+  const CellBox r2 = clip(r1, fr);
+  update_cost(r2);
+  return r2;
+}
+
+void ElevationMap::update_terrain(const CellBox& r1) {
   // Slope and roughness from a least-squares plane over the known cells of the 3 x 3 window,
   // step from the 8-neighbour differences (see the header).
   // Gaps of one cell (a cell lower by more than step_critical than both cells opposite it across
@@ -196,7 +249,14 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
     }
     return fill;
   };
-  const CellBox r1 = clip(region, 2);
+  // The bridged height of every cell the windows read (box grown by one), computed once each.
+  const CellBox rb{std::max(0, r1.i0 - 1), std::max(0, r1.j0 - 1), std::min(nx_ - 1, r1.i1 + 1), std::min(ny_ - 1, r1.j1 + 1)};
+  const int bw = rb.i1 - rb.i0 + 1;
+  std::vector<double> bridged_(static_cast<std::size_t>(bw) * static_cast<std::size_t>(rb.j1 - rb.j0 + 1));
+  for (int j = rb.j0; j <= rb.j1; ++j)
+    for (int i = rb.i0; i <= rb.i1; ++i)
+      bridged_[static_cast<std::size_t>((j - rb.j0) * bw + (i - rb.i0))] = known(i, j) ? bridged(i, j) : 0.0;
+  const auto bridged_at = [&](int i, int j) { return bridged_[static_cast<std::size_t>((j - rb.j0) * bw + (i - rb.i0))]; };
   for (int j = r1.j0; j <= r1.j1; ++j) {
     for (int i = r1.i0; i <= r1.i1; ++i) {
       const auto k = static_cast<std::size_t>(index(i, j));
@@ -206,9 +266,7 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
         mask_[k] = 1;
         continue;
       }
-      const double zc = bridged(i, j);
-      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+      const double zc = bridged_at(i, j);
       double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin, step = 0.0;
       int n = 0;
       double pts[9][3];
@@ -216,12 +274,9 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
         for (int di = -1; di <= 1; ++di) {
           if (!contains(i + di, j + dj) || !known(i + di, j + dj)) continue;
           const double z = ground(i + di, j + dj);
-          const Eigen::Vector3d row(1.0, di * res_, dj * res_);
-          ata += row * row.transpose();
-          atb += row * z;
           zmin = std::min(zmin, z);
           zmax = std::max(zmax, z);
-          step = std::max(step, std::abs(bridged(i + di, j + dj) - zc));
+          step = std::max(step, std::abs(bridged_at(i + di, j + dj) - zc));
           pts[n][0] = di * res_;
           pts[n][1] = dj * res_;
           pts[n][2] = z;
@@ -232,6 +287,14 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
       // three known cells, or all in a line, define no plane (slope and roughness 0 then).
       Eigen::Vector3d coef(zc, 0.0, 0.0);
       if (zmax - zmin >= 1e-12 && n >= 3) {
+        // Normal equations of the plane z = c0 + c1·x + c2·y over the window's known cells.
+        Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+        for (int q = 0; q < n; ++q) {
+          const Eigen::Vector3d row(1.0, pts[q][0], pts[q][1]);
+          ata += row * row.transpose();
+          atb += row * pts[q][2];
+        }
         Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
         const Eigen::Vector3d c = ldlt.solve(atb);
         if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 1e-9 * n * res_ * res_ &&
@@ -254,9 +317,11 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
       if (!mask_[k]) trav_[k] = 0.0;
     }
   }
+}
+
+void ElevationMap::update_cost(const CellBox& r2) {
   // h = 1 - mean traversability over the footprint disc.
   const int fr = static_cast<int>(std::floor(params_.footprint_radius / res_ + 1e-9));
-  const CellBox r2 = clip(r1, fr);
   for (int j = r2.j0; j <= r2.j1; ++j) {
     for (int i = r2.i0; i <= r2.i1; ++i) {
       double sum = 0.0;
@@ -271,7 +336,6 @@ CellBox ElevationMap::update_layers(const CellBox& region) {
       cost_[static_cast<std::size_t>(index(i, j))] = std::clamp(1.0 - sum / n, 0.0, 1.0);
     }
   }
-  return r2;
 }
 
 }  // namespace ptnav

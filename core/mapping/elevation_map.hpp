@@ -51,6 +51,11 @@ struct CellBox {
   bool operator==(const CellBox&) const = default;
 };
 
+// The union of `boxes`, each grown by `grow` cells and clipped to the nx x ny grid, covered by
+// disjoint boxes aligned to `tile` x `tile` tiles (runs of touched tiles along each tile row).
+// Updates that are a pure function of each cell's inputs use it to visit every cell once.
+std::vector<CellBox> cover_union(const std::vector<CellBox>& boxes, int grow, int nx, int ny, int tile);
+
 class ElevationMap final {
  public:
   // A flat map (ground = surface = 0) covering [min_corner, max_corner] at params.resolution.
@@ -62,13 +67,15 @@ class ElevationMap final {
   // more than body_height above the lowest point of that cell in this scan (ground = surface), or
   // keeps its earlier height when that was higher; hit cells become known.
   // Incremental: only the cells whose heights, span or known flag actually changed are dirty; the
-  // layers are recomputed in the kTile x kTile tiles holding them (each dilated as update_layers
-  // does), which gives the same layers as update_layers(all()) (tests/core/mapping). Returns the
-  // bounding box of the recomputed regions (empty when the scan changed nothing) and, when
-  // `regions` is given, appends each recomputed (dilated) region to it.
+  // terrain layers are recomputed within 2 cells of them, h around cells whose traversability
+  // changed: the same layers as update_layers(all()) (tests/core/mapping). Returns the bounding
+  // box of the recomputed regions (empty when the scan changed nothing) and, when `regions` is
+  // given, appends boxes covering the cells whose heights, known or traversable flag changed.
   CellBox insert_point_cloud(const std::vector<Eigen::Vector3d>& points, std::vector<CellBox>* regions = nullptr);
   // Side of the dirty tiles of insert_point_cloud [cells].
   static constexpr int kTile = 16;
+  // Tile of the cover boxes each layer stage runs over (cover_union) [cells].
+  static constexpr int kCoverTile = 4;
   // Recomputes slope/step/roughness/traversability in `region` (dilated by two cells) and h in
   // `region` dilated by the footprint; returns the dilated region.
   CellBox update_layers(const CellBox& region);
@@ -101,6 +108,8 @@ class ElevationMap final {
   double span(int i, int j) const { return span_[static_cast<std::size_t>(index(i, j))]; }
 
  private:
+  void update_terrain(const CellBox& box);  // slope, step, roughness, traversability in box
+  void update_cost(const CellBox& box);     // h in box (reads traversability around it)
   MappingParams params_;
   Eigen::Vector2d origin_;
   double res_;

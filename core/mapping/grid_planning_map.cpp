@@ -68,6 +68,11 @@ GridPlanningMap::GridPlanningMap(ElevationMap elevation)
       if (std::hypot(di, dj) * res <= inflation_) disc_.emplace_back(di, dj);
     }
   }
+  // The disc row by row: half-width of its span in row offset dj (-1: the row holds none).
+  disc_r_ = r;
+  disc_span_.assign(static_cast<std::size_t>(2 * r + 1), -1);
+  for (const Eigen::Vector2i& d : disc_)
+    disc_span_[static_cast<std::size_t>(d.y() + r)] = std::max(disc_span_[static_cast<std::size_t>(d.y() + r)], std::abs(d.x()));
   const std::size_t n = static_cast<std::size_t>(elevation_.nx()) * static_cast<std::size_t>(elevation_.ny());
   blocked_.assign(n, 0);
   obstacle_.assign(n, 0);
@@ -92,11 +97,9 @@ void GridPlanningMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& poi
   if (changed.empty()) return;
   // The collision grid around each region whose layers changed (unknown cells read known ones
   // within the inflation radius), then the distance fields only where O changed.
-  const int r = static_cast<int>(std::ceil(inflation_ / elevation_.resolution()));
+  // (The union of those regions grown by the disc, as disjoint tile-aligned boxes: each cell once.)
   std::vector<int> flipped;
-  for (const CellBox& c : regions)
-    update_collision({std::max(0, c.i0 - r), std::max(0, c.j0 - r), std::min(nx_ - 1, c.i1 + r), std::min(ny_ - 1, c.j1 + r)},
-                     &flipped);
+  for (const CellBox& c : cover_union(regions, disc_r_, nx_, ny_, kCollisionTile)) update_collision(c, &flipped);
   update_distances(flipped);
 }
 
@@ -107,33 +110,75 @@ void GridPlanningMap::rebuild() {
 }
 
 void GridPlanningMap::update_collision(const CellBox& region, std::vector<int>* flipped) {
+  if (region.empty()) return;
+  // Both disc tests are maxima over the inflation disc: the highest known surface (blocked: it
+  // rises above g + step) and, for unknown cells, the highest known walkable ground (their g). A
+  // disc is a stack of symmetric row spans, so each maximum is the largest of one row-span
+  // maximum per disc row, and the row-span maxima of every half-width w come from those of w - 1
+  // (span w at i = max(span w-1 at i-1, span w-1 at i+1) for w >= 2). Per cell: ~2·(2r+1) lookups instead of
+  // two loops over the ~110 disc cells; max is exact, so the result is the disc loops' bit for bit.
+  constexpr double kLow = -std::numeric_limits<double>::infinity();  // "no such cell"
   const double step = elevation_.params().step_critical;
+  const int r = disc_r_;
+  const int ia = region.i0 - r, ib = region.i1 + r;                  // columns read (may leave the map)
+  const int ja = std::max(0, region.j0 - r), jb = std::min(ny_ - 1, region.j1 + r);  // rows read
+  const int w_cols = ib - ia + 1, h_rows = jb - ja + 1;
+  const std::size_t plane = static_cast<std::size_t>(w_cols) * static_cast<std::size_t>(h_rows);
+  const std::size_t need = plane * static_cast<std::size_t>(r + 1);
+  if (span_surface_.size() < need) {
+    span_surface_.resize(need);
+    span_ground_.resize(need);
+  }
+  const auto at = [&](int w, int row, int col) {
+    return static_cast<std::size_t>(w) * plane + static_cast<std::size_t>(row) * static_cast<std::size_t>(w_cols) +
+           static_cast<std::size_t>(col);
+  };
+  // Half-width 0: the layers themselves (known surface; known walkable ground).
+  for (int j = ja; j <= jb; ++j) {
+    for (int i = ia; i <= ib; ++i) {
+      const std::size_t q = at(0, j - ja, i - ia);
+      if (i < 0 || i >= nx_ || !elevation_.known(i, j)) {
+        span_surface_[q] = span_ground_[q] = kLow;
+        continue;
+      }
+      span_surface_[q] = elevation_.surface(i, j);
+      span_ground_[q] = elevation_.traversable(i, j) ? elevation_.ground(i, j) : kLow;
+    }
+  }
+  // Half-width 1: three cells; w >= 2: the spans w - 1 either side overlap and cover [i - w, i + w].
+  for (int w = 1; w <= r; ++w) {
+    for (int row = 0; row < h_rows; ++row) {
+      for (int col = w; col <= w_cols - 1 - w; ++col) {
+        double s = std::max(span_surface_[at(w - 1, row, col - 1)], span_surface_[at(w - 1, row, col + 1)]);
+        double g = std::max(span_ground_[at(w - 1, row, col - 1)], span_ground_[at(w - 1, row, col + 1)]);
+        if (w == 1) {
+          s = std::max(s, span_surface_[at(0, row, col)]);
+          g = std::max(g, span_ground_[at(0, row, col)]);
+        }
+        span_surface_[at(w, row, col)] = s;
+        span_ground_[at(w, row, col)] = g;
+      }
+    }
+  }
   for (int j = region.j0; j <= region.j1; ++j) {
     for (int i = region.i0; i <= region.i1; ++i) {
       const auto k = static_cast<std::size_t>(elevation_.index(i, j));
+      double top = kLow, walk = kLow;
+      for (int dj = -r; dj <= r; ++dj) {
+        const int w = disc_span_[static_cast<std::size_t>(dj + r)], jj = j + dj;
+        if (w < 0 || jj < 0 || jj >= ny_) continue;
+        const std::size_t q = at(w, jj - ja, i - ia);
+        top = std::max(top, span_surface_[q]);
+        walk = std::max(walk, span_ground_[q]);
+      }
       // The ground the robot centre would stand on here. Unknown cells (live maps): the highest
       // known walkable cell within the inflation radius, else the prior 0 (see the header).
-      double g = elevation_.ground(i, j);
-      if (!elevation_.known(i, j)) {
-        g = 0.0;
-        bool any = false;
-        for (const Eigen::Vector2i& d : disc_) {
-          const int ii = i + d.x(), jj = j + d.y();
-          if (!elevation_.contains(ii, jj) || !elevation_.known(ii, jj) || !elevation_.traversable(ii, jj)) continue;
-          g = any ? std::max(g, elevation_.ground(ii, jj)) : elevation_.ground(ii, jj);
-          any = true;
-        }
-      }
-      const std::uint8_t o =
-          elevation_.known(i, j) && (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
+      const bool known = elevation_.known(i, j);
+      const double g = known ? elevation_.ground(i, j) : (walk == kLow ? 0.0 : walk);
+      const std::uint8_t o = known && (elevation_.surface(i, j) - g > step || !elevation_.traversable(i, j)) ? 1 : 0;
       if (flipped && o != obstacle_[k]) flipped->push_back(static_cast<int>(k));
       obstacle_[k] = o;
-      bool b = !elevation_.traversable(i, j);
-      for (std::size_t q = 0; !b && q < disc_.size(); ++q) {
-        const int ii = i + disc_[q].x(), jj = j + disc_[q].y();
-        if (elevation_.contains(ii, jj) && elevation_.known(ii, jj) && elevation_.surface(ii, jj) > g + step) b = true;
-      }
-      blocked_[k] = b ? 1 : 0;
+      blocked_[k] = (!elevation_.traversable(i, j) || top > g + step) ? 1 : 0;
     }
   }
 }

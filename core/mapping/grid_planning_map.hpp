@@ -119,6 +119,11 @@ class GridPlanningMap final : public PlanningMap {
   int nx_, ny_;              // grid size (fixed at construction)
   double inflation_;
   std::vector<Eigen::Vector2i> disc_;           // cell offsets within the inflation radius
+  int disc_r_{0};                                // disc radius [cells]
+  std::vector<int> disc_span_;                   // half-width of the disc's row at offset dj, index dj + disc_r_ (-1: none)
+  static constexpr int kCollisionTile = 8;       // tile of the collision update's cover [cells]
+  std::vector<double> span_surface_;             // update_collision scratch: row-span maxima of the known surface
+  std::vector<double> span_ground_;              // ... and of the known walkable ground, per half-width
   std::vector<std::uint8_t> blocked_;            // robot centre may not be here
   std::vector<std::uint8_t> obstacle_;           // O
   DistanceTransform to_obstacle_;                // nearest O cell

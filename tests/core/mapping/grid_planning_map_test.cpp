@@ -3,6 +3,7 @@
 // rubble), and the live update.
 #include "core/mapping/grid_planning_map.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -218,6 +219,59 @@ TEST(GridPlanningMap, ShadowEdgeBesideARaisedStrip) {
   EXPECT_FALSE(flat.elevation().known(n.x(), n.y()));
   EXPECT_FALSE(flat.shadow_edge(n.x(), n.y()));
   EXPECT_FALSE(flat.in_collision({0.0, 0.15}));
+}
+
+// The collision grid (blocked) and O against the rule of the header, evaluated cell by cell with
+// two loops over the inflation disc (what update_collision computes with row-span maxima), on
+// random partly seen live maps: boxes, planks, gaps and unknown cells near the map's edges.
+TEST(GridPlanningMap, CollisionGridEqualsTheDiscRule) {
+  const MappingParams p;
+  for (std::uint64_t seed = 11; seed <= 13; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    GridPlanningMap map(ElevationMap({-3, -2}, {4, 3}, p));
+    for (int scan = 0; scan < 6; ++scan) {
+      std::vector<Eigen::Vector3d> pts;
+      for (int q = 0; q < 3; ++q) {
+        const double x0 = -3.5 + 8.0 * u(rng), y0 = -2.5 + 6.0 * u(rng);
+        const double w = 0.1 + 2.0 * u(rng), h = 0.1 + 2.0 * u(rng);
+        const double z = u(rng) < 0.4 ? 0.0 : 0.5 * u(rng);
+        const double density = u(rng) < 0.5 ? 0.05 : 0.17;
+        for (double x = x0; x < x0 + w; x += density)
+          for (double y = y0; y < y0 + h; y += density) pts.emplace_back(x, y, z + 0.01 * u(rng));
+      }
+      map.insert_point_cloud(pts);
+      const ElevationMap& e = map.elevation();
+      const double res = e.resolution(), step = p.step_critical, R = map.inflation_radius();
+      const int r = static_cast<int>(std::ceil(R / res));
+      for (int j = 0; j < e.ny(); ++j) {
+        for (int i = 0; i < e.nx(); ++i) {
+          double g = e.ground(i, j);
+          bool blocked = !e.traversable(i, j);
+          if (!e.known(i, j)) {
+            g = 0.0;
+            bool any = false;
+            for (int dj = -r; dj <= r; ++dj)
+              for (int di = -r; di <= r; ++di) {
+                const int ii = i + di, jj = j + dj;
+                if (std::hypot(di, dj) * res > R || !e.contains(ii, jj) || !e.known(ii, jj) || !e.traversable(ii, jj)) continue;
+                g = any ? std::max(g, e.ground(ii, jj)) : e.ground(ii, jj);
+                any = true;
+              }
+          }
+          for (int dj = -r; dj <= r; ++dj)
+            for (int di = -r; di <= r; ++di) {
+              const int ii = i + di, jj = j + dj;
+              if (std::hypot(di, dj) * res > R || !e.contains(ii, jj) || !e.known(ii, jj)) continue;
+              if (e.surface(ii, jj) > g + step) blocked = true;
+            }
+          const bool o = e.known(i, j) && (e.surface(i, j) - g > step || !e.traversable(i, j));
+          ASSERT_EQ(map.blocked(i, j), blocked) << seed << "/" << scan << " (" << i << ", " << j << ")";
+          ASSERT_EQ(map.obstacle(i, j), o) << seed << "/" << scan << " (" << i << ", " << j << ")";
+        }
+      }
+    }
+  }
 }
 
 // The incremental update (dirty tiles, column/row-limited distance transforms) must give exactly
