@@ -51,6 +51,10 @@ struct HighLevelResult {
   std::vector<Eigen::Vector3f> occupied;    // occupied voxel centres [m]
   float voxel_size{0.1f};                   // [m]
   std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
+  // Corridor records (narrow terrain) made this cycle, by trajectory start time. They take effect
+  // when the result is handed to the control thread (HighLevelPlanner::adopt), never while the
+  // cycle runs, so what the local-target rule sees does not depend on thread timing.
+  std::vector<std::pair<double, std::vector<CorridorSample>>> corridors;
 };
 
 // NavTarget (the local target) is core/navigation/nav_target.hpp; NarrowTerrainParams (the
@@ -73,6 +77,10 @@ class HighLevelPlanner {
                                    const NavTarget& current, bool new_plan) const = 0;
   // For logs ("ptnav", "direct").
   virtual std::string name() const = 0;
+  // A finished cycle's result is being taken by the control thread (fast mode: at exactly its
+  // t + L): the moment what the cycle learnt may change local_target(). Const like
+  // local_target() (the control thread holds the planner const); thread-safe. Default: nothing.
+  virtual void adopt(const HighLevelResult& result) const { (void)result; }
 };
 
 // Diagnostics of one controller step (for the viewer and the checks).

@@ -70,6 +70,7 @@ void NavStep::begin(const BackendState& s, const std::string& backend_name, cons
 }
 
 void NavStep::adopt(const HighLevelResult& r, double t) {
+  planner_->adopt(r);
   ++res_.planning_cycles;
   res_.map_update_s.add(r.map_update_s);
   if (viewer_ && (!r.occupied.empty() || r.terrain)) viewer_->map(t, r);

@@ -121,7 +121,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
     // The map the planner queries this cycle (exact maps: no unknown cells, so the same answers).
     const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
-    if (!job.current.empty()) record_corridor(view, job.current, job.t, job.p_W);
+    if (!job.current.empty()) record_corridor(view, job.current, job.t, job.p_W, &r);
 
     // 3. the replanning policy
     const ReplanDecision decision =
@@ -173,7 +173,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
                                  : params_.optimise ? fmt::format("A* path kept (optimiser: {})", od.substr(0, od.find(':')))
                                                     : "";
     traj.start_time = job.plan_start_t;
-    record_corridor(view, traj, traj.start_time, q.start);
+    record_corridor(view, traj, traj.start_time, q.start, &r);
     r.event = PlanEvent::kNewPlan;
     r.reason = fmt::format("{}; {}", why, opt_note);
     r.trajectory = std::move(traj);
@@ -198,13 +198,22 @@ class PtnavHighLevel final : public HighLevelPlanner {
 
   // The corridor record (core/navigation/narrow_terrain.hpp) of each recent trajectory, by its
   // start time. Made on the worker thread when the plan is made and refreshed every planning cycle
-  // as the map fills in (the map is not read from the control thread); read by local_target().
-  void record_corridor(const PlanningMap& map, const Trajectory& tr, double t, const Eigen::Vector2d& robot) {
-    std::vector<CorridorSample> out = annotate_corridor(narrow_, map, map_->elevation(), tr, t, robot);
+  // as the map fills in (the map is not read from the control thread); carried in the cycle's
+  // result and installed by adopt() on the control thread; read by local_target().
+  void record_corridor(const PlanningMap& map, const Trajectory& tr, double t, const Eigen::Vector2d& robot,
+                       HighLevelResult* r) {
+    r->corridors.emplace_back(tr.start_time, annotate_corridor(narrow_, map, map_->elevation(), tr, t, robot));
+  }
+
+ public:
+  void adopt(const HighLevelResult& r) const override {
+    if (r.corridors.empty()) return;
     std::lock_guard<std::mutex> lock(corridor_mutex_);
-    corridors_[tr.start_time] = std::move(out);
+    for (const auto& [start, samples] : r.corridors) corridors_[start] = samples;
     while (corridors_.size() > 4) corridors_.erase(corridors_.begin());
   }
+
+ private:
 
   void fill_visuals(HighLevelResult* r) const {
     r->terrain = std::make_shared<const TerrainSnapshot>(snapshot_terrain(map_->elevation()));
@@ -232,7 +241,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
   NarrowTerrainParams narrow_;
   TargetRuleParams rule_;      // the local-target rule's parameters (from the above)
   mutable std::mutex corridor_mutex_;
-  std::map<double, std::vector<CorridorSample>> corridors_;
+  mutable std::map<double, std::vector<CorridorSample>> corridors_;  // written by adopt() (control thread)
   std::int64_t cycles_{0};
   std::int64_t scans_{0};
 };
