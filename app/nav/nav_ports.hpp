@@ -53,6 +53,10 @@ struct HighLevelResult {
   std::vector<Eigen::Vector3f> occupied;    // occupied voxel centres [m]
   float voxel_size{0.1f};                   // [m]
   std::shared_ptr<const TerrainSnapshot> terrain;  // the elevation map's terrain cost / mask (null: none)
+  // Corridor records (narrow terrain) made this cycle, by trajectory start time. They take effect
+  // when the result is handed to the control thread (HighLevelPlanner::adopt), never while the
+  // cycle runs, so what the local-target rule sees does not depend on thread timing.
+  std::vector<std::pair<double, std::vector<CorridorSample>>> corridors;
 };
 
 // NavTarget (the local target) is core/navigation/nav_target.hpp; NarrowTerrainParams (the
@@ -79,6 +83,10 @@ class HighLevelPlanner {
   // it is now and its true geometry. Called on the control thread between ticks; the exact map
   // takes it at the start of the next planning cycle, true_clearance() at once. Default: ignored.
   virtual void set_world(const Scenario& scenario, const ClearanceModel& truth) { (void)scenario, (void)truth; }
+  // A finished cycle's result is being taken by the control thread (fast mode: at exactly its
+  // t + L): the moment what the cycle learnt may change local_target(). Const like
+  // local_target() (the control thread holds the planner const); thread-safe. Default: nothing.
+  virtual void adopt(const HighLevelResult& result) const { (void)result; }
 };
 
 // Diagnostics of one controller step (for the viewer and the checks).
