@@ -44,5 +44,12 @@ TEST(RunReport, BridgeDetourSimulatedRunsAreIdenticalApartFromWallClock) {
   expect_identical_apart_from_wall_clock("bridge-detour", "sim", "sensed");
 }
 
+// The plank and ramps: the narrow-terrain rule reads the corridor record the planning worker makes.
+// It once took effect whenever the worker's cycle got to it, so two runs differed (62.5-68.4 s sim
+// over seven runs of one start); it now takes effect when the control thread adopts the cycle.
+TEST(RunReport, BridgeSimulatedRunsAreIdenticalApartFromWallClock) {
+  expect_identical_apart_from_wall_clock("bridge", "sim", "sensed");
+}
+
 }  // namespace
 }  // namespace ptnav::app
