@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -80,6 +81,15 @@ int nesting_depth(std::string_view text) {
     }
   }
   return deepest;
+}
+
+// A key as the error names it: as it is when it is a plain name, else as a JSON string (an empty
+// key, or one with ": " in it, would otherwise not read as "field: reason").
+std::string field_name(const std::string& key) {
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '_' || c == '-' || c == '.';
+  });
+  return plain ? key : nlohmann::json(key).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 struct Fail {
@@ -172,7 +182,7 @@ ParseResult parse_edit_message(std::string_view text) {
       if (key == "v" || key == "op" || key == "req") continue;
       if (!info->fields.contains(key)) {
         // an empty key is named as "" so the error still starts with the field at fault
-        throw Fail{ParseStatus::kBadField, fmt::format("{}: unknown field for op '{}'", key.empty() ? "\"\"" : key, op)};
+        throw Fail{ParseStatus::kBadField, fmt::format("{}: unknown field for op '{}'", field_name(key), op)};
       }
     }
     auto required = [&](const char* key) -> const nlohmann::json& {
