@@ -167,8 +167,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
     net::ControlChannel* ch = &channel->channel();
     supervise = std::make_unique<supervision::SupervisionSession>(op, backend.get(),
                                                                   [ch](nlohmann::json e) { ch->broadcast(std::move(e)); });
-    for (const std::string& name : supervision::supervision_ops())
-      ch->add_op(name, [s = supervise.get()](const nlohmann::json& m) { return s->handle(m).value(); });
+    supervise->add_ops_to(*ch);  // beside the editor's ops, never waiting for them
     supervise_observer = supervise->make_observer();
     spdlog::info("supervision: {}editor.html (e-stop, arm{}, lease, link health)", session->server()->url(),
                  op.arm_from_page ? "; the robot stands until armed there" : "");

@@ -15,9 +15,14 @@ namespace ptnav::app::net {
 
 struct ControlChannel::Impl {
   ControlHandlers handlers;
-  std::map<std::string, OpHandler, std::less<>> extra_ops;  // add_op(); guarded by handler_m
+  struct ExtraOp {
+    OpHandler handler;
+    OpLane lane{OpLane::kSerial};
+  };
+  std::map<std::string, std::shared_ptr<const ExtraOp>, std::less<>> extra_ops;  // add_op(); guarded by ops_m
   int port{0};
-  std::mutex handler_m;               // one message at a time
+  std::mutex ops_m;                   // extra_ops (held only to look one up)
+  std::mutex handler_m;               // one message at a time (the editor's ops and kSerial ops)
   mutable std::mutex pages_m;         // the page set and every WebSocket write
   std::set<mg_connection*> pages;
   bool closed{false};
@@ -70,19 +75,25 @@ struct ControlChannel::Impl {
   // text (the editor's parser answers those, including the errors).
   std::optional<std::pair<int, nlohmann::json>> handle_extra(std::string_view text) {
     if (text.size() > kMaxMessageBytes) return std::nullopt;
-    OpHandler handler;
     nlohmann::json message = nlohmann::json::parse(text, nullptr, false);
     if (message.is_discarded() || !message.is_object()) return std::nullopt;
     const auto op = message.find("op");
     if (op == message.end() || !op->is_string()) return std::nullopt;
     const auto v = message.find("v");
     if (v == message.end() || !v->is_number_integer() || v->get<std::int64_t>() != kProtocolVersion) return std::nullopt;
-    ControlReply reply;
+    std::shared_ptr<const ExtraOp> extra;
     {
-      std::lock_guard lock(handler_m);
+      std::lock_guard lock(ops_m);
       const auto it = extra_ops.find(op->get<std::string>());
       if (it == extra_ops.end()) return std::nullopt;
-      reply = it->second(message);
+      extra = it->second;
+    }
+    ControlReply reply;
+    if (extra->lane == OpLane::kConcurrent) {
+      reply = extra->handler(message);  // no turn to wait for (a stop never queues behind a save)
+    } else {
+      std::lock_guard lock(handler_m);
+      reply = extra->handler(message);
     }
     reply.answer["v"] = kProtocolVersion;
     reply.answer["type"] = "answer";
@@ -245,14 +256,14 @@ ControlChannel::ControlChannel(rerun::LiveServer* server, ControlHandlers handle
 // to be sure no callback is still running.
 ControlChannel::~ControlChannel() { server_->stop(); }
 
-void ControlChannel::add_op(const std::string& op, OpHandler handler) {
+void ControlChannel::add_op(const std::string& op, OpHandler handler, OpLane lane) {
   const std::string probe = nlohmann::json{{"v", kProtocolVersion}, {"op", op}}.dump();
   const ParseResult parsed = parse_edit_message(probe);
   if (parsed.status == ParseStatus::kOk || parsed.error.rfind("op: unknown", 0) != 0)
     throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' is an editor operation", op));
   if (!handler) throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' has no handler", op));
-  std::lock_guard lock(impl_->handler_m);
-  if (!impl_->extra_ops.emplace(op, std::move(handler)).second)
+  std::lock_guard lock(impl_->ops_m);
+  if (!impl_->extra_ops.emplace(op, std::make_shared<const Impl::ExtraOp>(Impl::ExtraOp{std::move(handler), lane})).second)
     throw std::invalid_argument(fmt::format("ControlChannel::add_op: '{}' is registered already", op));
 }
 

@@ -5,7 +5,8 @@
 //   POST /api/edit      one message in, its answer out (Content-Type: application/json)
 //   WS   /api/ws        messages in, answers out, and every change pushed to every page
 // Requests from other hosts or from pages of another origin are refused (403); bodies above
-// kMaxMessageBytes get 413. The handler is called from civetweb's threads, one call at a time.
+// kMaxMessageBytes get 413. The handler is called from civetweb's threads, one call at a time
+// (ops added with OpLane::kConcurrent do not take that turn).
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -43,8 +44,15 @@ struct ControlHandlers {
 // One more operation beside the editor's (e.g. a supervisor's "estop", "arm", "heartbeat"): the
 // message object in (already checked: a JSON object within kMaxMessageBytes, "v" is
 // kProtocolVersion, "op" is this op's name; the handler checks its own fields), the reply out.
-// Called one message at a time, like ControlHandlers::on_message.
+// A kSerial op is called one message at a time, like ControlHandlers::on_message.
 using OpHandler = std::function<ControlReply(const nlohmann::json& message)>;
+
+// How an added op is called.
+enum class OpLane {
+  kSerial,      // one message at a time with the editor's operations (they share one lock)
+  kConcurrent,  // at once, on the calling connection's thread, whatever else runs (an e-stop must
+                // never wait behind a slow edit or save); the handler must be thread-safe
+};
 
 class ControlChannel final {
  public:
@@ -58,8 +66,9 @@ class ControlChannel final {
   // Registers `op` (answered by `handler` over both POST /api/edit and /api/ws). Another set of
   // operations is added beside the editor's this way without touching it; ops nobody registered
   // stay refused with "op: unknown operation …". Throws std::invalid_argument when `op` is one of
-  // the editor protocol's ops or already registered. Thread-safe.
-  void add_op(const std::string& op, OpHandler handler);
+  // the editor protocol's ops or already registered. Thread-safe. `lane` says whether the op
+  // waits for the editor's operations (kSerial) or not (kConcurrent).
+  void add_op(const std::string& op, OpHandler handler, OpLane lane = OpLane::kSerial);
   // Sends `event` (gets "v" and "type" if missing) to every connected WebSocket page.
   void broadcast(nlohmann::json event);
   // WebSocket pages connected now.

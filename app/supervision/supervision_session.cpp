@@ -115,6 +115,11 @@ double SupervisionSession::now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
+void SupervisionSession::add_ops_to(net::ControlChannel& channel) {
+  for (const std::string& name : supervision_ops())
+    channel.add_op(name, [this](const json& m) { return handle(m).value(); }, net::OpLane::kConcurrent);
+}
+
 std::unique_ptr<NavViewer> SupervisionSession::make_observer() { return std::make_unique<Observer>(&mutex_, robot_); }
 
 void SupervisionSession::publish_locked() {

@@ -45,6 +45,10 @@ class SupervisionSession final {
   // Answers one message of ours (a JSON object with "v": 1 and "op"); nullopt when the op is not
   // a supervision op (the channel tries its other handlers).
   std::optional<net::ControlReply> handle(const nlohmann::json& message);
+  // Registers the supervision ops on `channel` (which must not outlive the session's use: the run
+  // destroys the channel first). They are OpLane::kConcurrent: an e-stop, a heartbeat or an arm is
+  // answered at once on its connection's thread, never after an edit or a save still running.
+  void add_ops_to(net::ControlChannel& channel);
   // Feeds the robot's telemetry from the run (pass to the navigator as an observer).
   std::unique_ptr<NavViewer> make_observer();
   // The rules now, as pushed to pages ({"type": "supervision", …}).

@@ -4,8 +4,10 @@
 // application; we listen to its selection_change events, whose items carry the picked 3D point
 // when a click lands on a logged entity (the scenario's ground is one), and draw our own
 // selection overlay through ptnav (there is no API to select from the page).
+// The viewer runs in a frame of its own process (framed_viewer.js: its rendering must not delay
+// the e-stop's input events on this page).
 // For tests and scripts: window.ptnavEditor (state, send()), window.ptnavEvents (viewer events).
-import { WebViewer } from "./node_modules/@rerun-io/web-viewer/index.js";
+import { FramedViewer } from "./framed_viewer.js";
 
 const params = new URLSearchParams(window.location.search);
 const backend = params.get("backend") || undefined;
@@ -345,7 +347,7 @@ window.addEventListener("keyup", (e) => { if (e.key === "Shift") state.shift = f
 
 // ---- the viewer ----
 window.ptnavEvents = [];
-const viewer = new WebViewer();
+const viewer = new FramedViewer();
 window.ptnavViewer = viewer;
 for (const name of ["ready", "recording_open", "selection_change", "timeline_change"]) {
   viewer.on(name, (event) => {
@@ -375,7 +377,7 @@ try {
   viewer.override_panel_state("selection", "hidden");
   viewer.override_panel_state("time", "collapsed");
   viewer.override_panel_state("top", "collapsed");
-  viewer.open(new URL("recording.rrd", location.href).href, { follow_if_http: true });
+  viewer.open("recording.rrd", { follow_if_http: true });  // the frame's own origin (same server)
 } catch (e) {
   status(`the viewer failed to start: ${e}`, true);
   throw e;

@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -16,8 +17,11 @@
 #include <civetweb.h>
 #include <gtest/gtest.h>
 
+#include "app/backends/a1/fake_a1.hpp"
+#include "app/backends/sim/sim_backend.hpp"
 #include "app/editor/edit_session.hpp"
 #include "app/rerun/live_server.hpp"
+#include "app/supervision/supervision_session.hpp"
 #include "tests/test_support.hpp"
 
 namespace ptnav::app::net {
@@ -261,6 +265,99 @@ TEST_F(ControlChannelTest, AddedOperationsSitBesideTheEditors) {
   // an editor op or a second registration is misuse
   EXPECT_THROW(channel_->add_op("undo", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
   EXPECT_THROW(channel_->add_op("estop", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
+}
+
+// An editor operation that takes as long as the test wants (a save to a slow disk, say): it
+// blocks until release() and says when it started.
+struct SlowEditor {
+  std::mutex m;
+  std::condition_variable cv;
+  bool running{false}, released{false};
+  ControlHandlers handlers() {
+    ControlHandlers h;
+    h.on_message = [this](const EditMessage&) {
+      std::unique_lock lock(m);
+      running = true;
+      cv.notify_all();
+      cv.wait_for(lock, std::chrono::seconds(20), [this] { return released; });
+      ControlReply r;
+      r.answer = {{"ok", true}};
+      return r;
+    };
+    return h;
+  }
+  bool wait_running() {
+    std::unique_lock lock(m);
+    return cv.wait_for(lock, std::chrono::seconds(10), [this] { return running; });
+  }
+  void release() {
+    std::lock_guard lock(m);
+    released = true;
+    cv.notify_all();
+  }
+};
+
+TEST(ControlChannelLanes, AConcurrentOpIsAnsweredWhileAnEditRunsASerialOneWaits) {
+  rerun::LiveServerOptions o;
+  o.port = 0;
+  rerun::LiveServer server(o);
+  SlowEditor slow;
+  ControlChannel channel(&server, slow.handlers());
+  std::atomic<int> stops{0}, serials{0};
+  channel.add_op("estop", [&](const nlohmann::json&) { ++stops; return ControlReply{200, {{"ok", true}}, {}}; },
+                 OpLane::kConcurrent);
+  channel.add_op("note", [&](const nlohmann::json&) { ++serials; return ControlReply{200, {{"ok", true}}, {}}; });
+  const int port = server.port();
+  std::thread save([&] { http(port, "POST", "/api/edit", R"({"v":1,"op":"save"})"); });
+  ASSERT_TRUE(slow.wait_running());
+  // the save is still running: the stop is answered anyway
+  const Response r = http(port, "POST", "/api/edit", R"({"v":1,"req":7,"op":"estop"})");
+  EXPECT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(stops.load(), 1);
+  // a serial op waits for its turn (it does not answer while the save runs)
+  std::atomic<bool> noted{false};
+  std::thread note([&] { http(port, "POST", "/api/edit", R"({"v":1,"op":"note"})"); noted = true; });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_FALSE(noted.load());
+  EXPECT_EQ(serials.load(), 0);
+  slow.release();
+  save.join();
+  note.join();
+  EXPECT_EQ(serials.load(), 1);
+}
+
+// The run's wiring (SupervisionSession::add_ops_to) over a real channel: an e-stop sent while an
+// edit is still being handled latches at once (the robot's gate reads STOP before the edit ends).
+TEST(ControlChannelLanes, AnEstopDuringASlowEditLatchesAtOnce) {
+  rerun::LiveServerOptions o;
+  o.port = 0;
+  rerun::LiveServer server(o);
+  SlowEditor slow;
+  ControlChannel channel(&server, slow.handlers());
+  AppConfig cfg;
+  cfg.sim.lidar.enabled = false;
+  std::unique_ptr<RobotBackend> backend = make_sim_backend(a1::fake_a1_default_world(), "", cfg, 1);
+  supervision::SupervisionSession sup(supervision::OperatorParams{}, backend.get(), [&](nlohmann::json e) {
+    channel.broadcast(std::move(e));
+  });
+  sup.add_ops_to(channel);
+  const int port = server.port();
+  const nlohmann::json take = http(port, "POST", "/api/edit", R"({"v":1,"op":"lease_take","page":"tab-a"})").json();
+  ASSERT_EQ(take["ok"], true) << take.dump();
+  const std::string arm = nlohmann::json{{"v", 1}, {"op", "arm"}, {"lease", take["lease"]}}.dump();
+  ASSERT_EQ(http(port, "POST", "/api/edit", arm).json()["gate"], "walk");
+  std::thread edit([&] { http(port, "POST", "/api/edit", R"({"v":1,"op":"save"})"); });
+  ASSERT_TRUE(slow.wait_running());
+  const Response r = http(port, "POST", "/api/edit", R"({"v":1,"op":"estop"})");
+  EXPECT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(sup.gate_level(), GateLevel::kStop) << "the stop waited for the edit";
+  {
+    std::lock_guard lock(slow.m);
+    EXPECT_FALSE(slow.released) << "the edit had ended before the stop was answered";
+  }
+  slow.release();
+  edit.join();
+  sup.shutdown();
 }
 
 }  // namespace
