@@ -151,10 +151,15 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   std::unique_ptr<RunChannel> channel;
   if (session && session->server() && (req.edit || req.on_channel || supervised)) {
     RunChannelOptions co;
-    co.edit = req.edit;
+    // a supervised run without --edit (always on a real robot): the page's goal tool sets goals
+    co.edit = req.edit || supervised;
+    co.goals_only = !req.edit;
+    co.goals_only_reason = backend_kind == BackendKind::kA1
+        ? "on a real robot only goals may be edited during a run (the obstacles and the terrain are the real world's)"
+        : "only goals may be edited during a supervised run (use `ptnav run SCENARIO --edit` to edit the world)";
     co.scenario_file = path;
     channel = std::make_unique<RunChannel>(session->server(), &session->rec(), co);
-    if (req.edit && viewer) viewer->set_items_drawn(false);  // the editor draws them, by id, as they change
+    if (co.edit && viewer) viewer->set_items_drawn(false);  // the editor draws them, by id, as they change
     if (req.edit) out.viewer_url += "editor.html";
   }
   if (rec != nullptr && !out.viewer_url.empty() && on_viewer_ready) on_viewer_ready(out.viewer_url);

@@ -1,6 +1,9 @@
 #include "app/cli/run_channel.hpp"
 
+#include <algorithm>
 #include <filesystem>
+
+#include <fmt/format.h>
 
 #include <spdlog/spdlog.h>
 
@@ -27,6 +30,23 @@ std::string cause_id(const editor::ScenarioDocument& doc, const net::EditMessage
     case net::ItemKind::kKick: case net::ItemKind::kDrag: list = &ids.disturbances; break;
   }
   return list->empty() ? std::string() : list->back();
+}
+
+// Why `m` is refused in a goals-only session (goal ids: `goals`), or "" when it is allowed.
+std::string refuse_unless_goal(const net::EditMessage& m, const std::vector<std::string>& goals) {
+  using net::Op;
+  const auto is_goal = [&](const std::string& id) { return std::find(goals.begin(), goals.end(), id) != goals.end(); };
+  switch (m.op) {
+    case Op::kGet: case Op::kSelect: case Op::kMeasure: case Op::kUndo: case Op::kRedo: case Op::kSave:
+    case Op::kReorderGoal:
+      return "";
+    case Op::kAdd:
+      return m.kind && *m.kind == net::ItemKind::kGoal ? "" : fmt::format("add {}", net::kind_name(*m.kind));
+    case Op::kUpdate: case Op::kMove: case Op::kRotate: case Op::kRemove:
+      return is_goal(m.id) ? "" : fmt::format("{} '{}' (not a goal)", net::op_name(m.op), m.id);
+    default:
+      return std::string(net::op_name(m.op));
+  }
 }
 
 }  // namespace
@@ -67,6 +87,19 @@ RunChannel::RunChannel(rerun::LiveServer* server, rerun::RecordingStream* rec, c
       }
     });
     handlers = session_->handlers();
+    if (options.goals_only) {
+      // undo/redo can only reach goal edits: nothing else is ever accepted in this session
+      handlers.on_message = [this, inner = std::move(handlers.on_message)](const net::EditMessage& m) {
+        std::vector<std::string> goals;
+        session_->with_document([&](editor::ScenarioDocument* d) { goals = d->ids().goals; });
+        const std::string what = refuse_unless_goal(m, goals);
+        if (what.empty()) return inner(m);
+        net::ControlReply r;
+        r.http_status = 409;
+        r.answer = {{"ok", false}, {"error", fmt::format("op: {} refused: {}", what, options_.goals_only_reason)}};
+        return r;
+      };
+    }
   } else if (!options.scenario_file.empty()) {
     // without editing, pages still get the scenario (read-only) in their hello
     const nlohmann::json doc = editor::ScenarioDocument::open(options.scenario_file).to_json();
@@ -88,7 +121,7 @@ void RunChannel::attach(const Scenario& scenario, RobotBackend* backend, HighLev
   for (WorldEdit& e : early_) world->push(std::move(e));
   early_.clear();
   world_ = std::move(world);
-  if (!parts.world) spdlog::warn("run --edit: backend has no editable world; obstacle edits reach the maps only");
+  if (!parts.world && !options_.goals_only) spdlog::warn("run --edit: backend has no editable world; obstacle edits reach the maps only");
 }
 
 void RunChannel::add_tick_action(TickHook action) { actions_.push_back(std::move(action)); }

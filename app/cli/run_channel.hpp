@@ -5,6 +5,9 @@
 //     (app/editor/edit_session.hpp); accepted edits are queued from the server's thread and reach
 //     the running simulation at a control-tick boundary (app/nav/live_world.hpp); the editor's
 //     items are drawn by id in the run's recording; an obstacle may not land on the robot.
+//   - Goals only (a supervised run without --edit, on a real robot always): the editor's goal
+//     tool sets, moves and removes goals during the run; obstacles, terrain, disturbances, the
+//     start and load/new/run are refused (409) with the reason.
 //   - Other pages' operations (the live-robot supervision: "estop", "arm", "heartbeat") are added
 //     beside the editor's with channel().add_op(), and their per-tick work with add_tick_action().
 // Lifetime: made after the run's live server, destroyed after the page stopped lingering (the
@@ -36,6 +39,10 @@ class ScenarioViewer;
 // How the channel of a run is set up.
 struct RunChannelOptions {
   bool edit{false};            // the editor's operations (else only ops added with add_op)
+  // edit: only the goals may change (a supervised run: `--backend a1`, or sim without --edit);
+  // every other edit is refused (409) with `goals_only_reason` in the error.
+  bool goals_only{false};
+  std::string goals_only_reason;
   std::string scenario_file;   // edit: the file the run loaded (the document opens it)
   double robot_radius{0.45};   // edit: obstacles may not come closer to the trunk centre than this [m]
 };

@@ -113,5 +113,60 @@ TEST(RunEdit, AnObstacleAddedOnThePathMakesTheRobotReplanAndStillArrive) {
   std::filesystem::remove_all(dir);
 }
 
+// A supervised run (its page served, no --edit) takes goals from the page's goal tool while the
+// robot walks, and refuses every other edit with the reason.
+TEST(RunEdit, ASupervisedRunTakesGoalsFromThePageAndRefusesTheRest) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ptnav_run_goals_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "straight.yaml").string();
+  std::ofstream(file) << kCorridor;
+
+  RunRequest r;
+  r.scenario = file;
+  r.fast = true;
+  r.map = "exact";
+  r.sinks.serve = true;  // the page: supervision, and with it the goal tool
+  r.sinks.port = 0;
+  r.sinks.linger_s = 0.0;
+  r.timeout_s = 90.0;
+  std::optional<net::ControlReply> box, start, goal, move_box, load;
+  std::vector<std::string> goal_ids;
+  r.on_channel = [&](RunChannel& channel) {
+    ASSERT_TRUE(channel.editing());
+    editor::EditSession* session = channel.session();
+    channel.add_tick_action([&, session](double t, NavStep*) {
+      if (goal || t < 2.0) return;
+      box = session->handle(message(R"({"v":1,"op":"add","kind":"box","value":{"center":[3,0,0.4],"size":[0.3,1.6,0.8]}})"));
+      start = session->handle(message(R"({"v":1,"op":"set_start","pose":[1,1,0]})"));
+      load = session->handle(message(R"({"v":1,"op":"load","path":"straight.yaml"})"));
+      // the goal tool's click: a second goal, beside the course
+      goal = session->handle(message(R"({"v":1,"op":"add","kind":"goal","value":[4.0,1.5]})"));
+      move_box = session->handle(message(R"({"v":1,"op":"move","id":"box-1","position":[3,0]})"));
+      session->with_document([&](editor::ScenarioDocument* d) { goal_ids = d->ids().goals; });
+    });
+  };
+  const RunOutput out = run_navigation(r, load_app_config(default_config_path()));
+  const RunResult& res = out.result;
+  for (const std::string& e : res.events) std::printf("        %s\n", e.c_str());
+  ASSERT_TRUE(box && start && goal && move_box && load);
+  for (const auto* refused : {&box, &start, &load, &move_box}) {
+    EXPECT_EQ((*refused)->http_status, 409) << (*refused)->answer.dump();
+    EXPECT_NE((*refused)->answer.value("error", "").find("only goals may be edited"), std::string::npos)
+        << (*refused)->answer.dump();
+  }
+  ASSERT_EQ(goal->http_status, 200) << goal->answer.dump();
+  ASSERT_EQ(goal_ids.size(), 2u);
+  // both goals reached (the new one after the first), and nothing else changed
+  EXPECT_EQ(res.outcome, RunOutcome::kAllGoalsReached) << res.reason;
+  ASSERT_EQ(res.goals.size(), 2u);
+  EXPECT_TRUE(res.goals[0].reached && res.goals[1].reached);
+  ASSERT_EQ(res.edits.size(), 1u);
+  EXPECT_EQ(res.edits[0].op, "add");
+  double nearest = 1e9;
+  for (const PoseSample& s : res.trajectory) nearest = std::min(nearest, (s.p_W.head<2>() - Eigen::Vector2d(4.0, 1.5)).norm());
+  EXPECT_LT(nearest, 0.5) << "the robot never came to the goal set from the page";
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ptnav::app
