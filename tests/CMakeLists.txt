@@ -259,6 +259,14 @@ set_tests_properties(a1_backend_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_
 add_test(NAME a1_independent_peer_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
          $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml)
 set_tests_properties(a1_independent_peer_test PROPERTIES LABELS integration TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The same peer injecting bad-checksum and short state datagrams (the goal is still reached, each
+# counted), and falling silent mid-walk (zero commands within 100 ms, the run exits non-zero).
+add_test(NAME a1_independent_peer_faults_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
+         $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml --faults)
+add_test(NAME a1_independent_peer_silence_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/independent_a1_peer.py
+         $<TARGET_FILE:ptnav> ${PROJECT_SOURCE_DIR}/tests/app/backends/a1/testdata/a1_short.yaml --silent-after 1.0)
+set_tests_properties(a1_independent_peer_faults_test a1_independent_peer_silence_test PROPERTIES
+                     LABELS integration TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The scenario editor (issue 11): the live document, the control protocol and channel.
 add_ptnav_test(scenario_document_test app/editor/scenario_document_test.cpp)
 add_ptnav_test(control_protocol_test app/net/control_protocol_test.cpp)

@@ -1,12 +1,16 @@
 #!/usr/bin/env node
 // Real-browser test of the supervision panel (assets/web/supervise.js on editor.html) during
 // `ptnav run --backend a1` against `ptnav fake-a1` over real UDP on 127.0.0.1: Debian's chromium +
-// playwright-core. The page takes the lease and arms the robot (it stood until then); a real
-// pointer press on the E-STOP button must give the first zero-velocity HighCmd within 20 ms
-// (from the page's event timestamp to the fake's receive time, both on the system clock); the stop
-// stays latched (arming refused) until the holder resets it; a page that stops checking in stops
-// the robot 1 s after its last check-in; a robot gone quiet shows its link values greyed STALE.
-// Prints each latency.
+// playwright-core. The page (editor.html, the 3D view in its cross-site frame) takes the lease and
+// arms the robot (it stood until then); a real pointer press on the E-STOP button must give the
+// first zero-velocity HighCmd within 20 ms, measured from the press: the test's clock just before
+// it sends the pointer press to the browser (performance.timeOrigin + performance.now() in node,
+// on the system clock) to the fake's receive time of the first zero command (its --log wall_ms,
+// system clock) — every press measured must pass. The stop stays latched (arming refused) until
+// the holder resets it; Settle from the page gives stand (mode 1), stand down (mode 5), then
+// damping (mode 7), never 7 straight from walking; during the run the page sets a goal (200) and
+// an obstacle is refused (409, a real robot); a page that stops checking in stops the robot 1 s
+// after its last check-in; a robot gone quiet shows its link values greyed STALE. Prints each latency.
 //
 //   node tests/web/supervise_test.cjs --ptnav build/release/app/ptnav [--out DIR]
 'use strict';
@@ -107,38 +111,56 @@ async function main() {
     check(true, 'armed: the robot walks (mode 2 moving commands)');
     await sleep(500);
 
-    // e-stop: a real pointer press on the big button, while walking (a busy page can have stopped
-    // the robot already through its heartbeat: then re-arm and press again)
-    let stop = null, firstZero = null, cmds = [], tClick = 0, tSent = 0;
-    for (let attempt = 1; attempt <= 4; attempt++) {
+    // the 3D view runs in a frame of another site (its own renderer process)
+    const frames = page.frames().map((f) => f.url());
+    const viewFrame = frames.find((u) => /viewer_frame\.html/.test(u)) || '';
+    check(!!viewFrame && new URL(viewFrame).hostname !== new URL(page.url()).hostname,
+          `the 3D view is a cross-site frame (${viewFrame.split('?')[0]} in ${page.url().split('?')[0]})`);
+
+    // e-stop: real pointer presses on the big button while walking; every press measured must
+    // stop the robot within 20 ms of the press (a press that finds the robot already stopped by a
+    // heartbeat stop of a starved page is not measured: re-arm, press again)
+    let stop = null, cmds = [];
+    const presses = [];  // {press_to_zero, event_to_zero, press_to_handler, send_to_zero, send_to_latch}
+    for (let attempt = 1; attempt <= 6 && presses.length < 3; attempt++) {
       const box = await page.locator('#sv-estop').boundingBox();
       const n = await page.evaluate(() => window.ptnavSupervise.estops.length);
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      const tPress = performance.timeOrigin + performance.now();  // the press leaves the test (system clock)
       await page.mouse.down();
       await page.mouse.up();
       stop = await waitFor('the e-stop answer', () => page.evaluate((k) => window.ptnavSupervise.estops[k]?.answer, n));
-      ({ t_page_ms: tClick, t_sent_ms: tSent } = await page.evaluate((k) => window.ptnavSupervise.estops[k], n));
+      const { t_page_ms: tEvent, t_sent_ms: tSent } = await page.evaluate((k) => window.ptnavSupervise.estops[k], n);
       await sleep(300);
       cmds = received(fakeLog);
-      const i = cmds.findIndex((c) => c.wall_ms >= tClick && !moving(c));
-      firstZero = i > 0 && moving(cmds[i - 1]) && stop.server_epoch_ms >= tSent - 1 ? cmds[i] : null;
-      if (firstZero) break;
-      log(`e-stop attempt ${attempt}: the robot was not walking at the press (a heartbeat stop of the busy page); again`);
+      const i = cmds.findIndex((c) => c.wall_ms >= tPress && !moving(c));
+      const firstZero = i > 0 && moving(cmds[i - 1]) && stop.server_epoch_ms >= tSent - 1 ? cmds[i] : null;
+      if (firstZero) {
+        const p = { press_to_zero: firstZero.wall_ms - tPress, event_to_zero: firstZero.wall_ms - tEvent,
+                    press_to_handler: tSent - tPress, send_to_zero: firstZero.wall_ms - tSent,
+                    send_to_latch: stop.server_epoch_ms - tSent };
+        presses.push(p);
+        log(`e-stop press ${presses.length}: press -> first zero HighCmd at the fake ${p.press_to_zero.toFixed(2)} ms ` +
+            `(press -> page handler ${p.press_to_handler.toFixed(2)} ms, of which the event's own timestamp is ` +
+            `${(tEvent - tPress).toFixed(2)} ms after the press; send -> latch ${p.send_to_latch.toFixed(2)} ms; ` +
+            `send -> zero ${p.send_to_zero.toFixed(2)} ms)`);
+        check(!cmds.some((c) => c.wall_ms > firstZero.wall_ms && moving(c)), 'no moving command after the stop');
+      } else {
+        log(`e-stop attempt ${attempt}: the robot was not walking at the press (a heartbeat stop of the busy page); again`);
+      }
+      await page.evaluate(() => window.ptnavSupervise.resetStop());
       await armUntilWalking(page, fakeLog);
       await sleep(300);
     }
-    check(stop.ok && stop.gate === 'stop', `e-stop answered ${JSON.stringify(stop)}`);
-    const latency = firstZero ? firstZero.wall_ms - tClick : Infinity;
-    const ours = firstZero ? firstZero.wall_ms - tSent : Infinity;
-    figures.estop_click_to_zero_ms = latency;
-    figures.estop_sent_to_zero_ms = ours;
-    figures.estop_click_to_handler_ms = tSent - tClick;
-    log(`e-stop press -> first zero HighCmd at the fake: ${latency.toFixed(2)} ms = ${(tSent - tClick).toFixed(2)} ms ` +
-        `until the page's handler ran (the browser's main thread) + ${ours.toFixed(2)} ms from the page's send ` +
-        `(server latched ${(stop.server_epoch_ms - tSent).toFixed(2)} ms after the send)`);
-    check(ours <= 20, `e-stop sent by the page -> first zero command within 20 ms (${ours.toFixed(2)} ms)`);
-    if (latency > 20) log(`note: press -> zero ${latency.toFixed(2)} ms: the page's main thread was busy (SwiftShader rendering)`);
-    check(!cmds.some((c) => firstZero && c.wall_ms > firstZero.wall_ms && moving(c)), 'no moving command after the stop');
+    check(stop.ok, `e-stop answered ${JSON.stringify(stop)}`);
+    check(presses.length >= 1, `${presses.length} e-stop presses measured while walking`);
+    figures.estop_presses = presses;
+    figures.estop_press_to_zero_ms = presses.map((p) => +p.press_to_zero.toFixed(2));
+    for (const p of presses) {
+      check(p.press_to_zero <= 20, `e-stop press -> first zero command within 20 ms of the press (${p.press_to_zero.toFixed(2)} ms)`);
+    }
+    await page.click('#sv-estop');  // one more press, left latched for the checks below
+    await waitFor('STOP', async () => (await page.textContent('#sv-gate')) === 'STOP');
 
     // latched: arming is refused until the holder resets
     const armAgain = await page.evaluate(() => window.ptnavSupervise.arm());
@@ -158,6 +180,41 @@ async function main() {
     await waitFor('STAND', async () => (await page.textContent('#sv-gate')) === 'STAND');
     await armUntilWalking(page, fakeLog);
     await sleep(500);
+
+    // Settle from the page while walking: stand (1), stand down (5), then damping (7); never 7
+    // straight from walking (2)
+    const tSettle = performance.timeOrigin + performance.now();
+    await page.click('#sv-settle');
+    await waitFor('SETTLE', async () => (await page.textContent('#sv-gate')) === 'SETTLE');
+    await waitFor('damping (mode 7) at the fake', () => newest(fakeLog).some((c) => c.mode === 7), 10000);
+    cmds = received(fakeLog).filter((c) => c.wall_ms >= tSettle);
+    const firstDamp = cmds.findIndex((c) => c.mode === 7);
+    const runs = [];  // the modes in order, each with how long it was sent
+    for (const c of cmds.slice(0, firstDamp + 1)) {
+      if (!runs.length || runs[runs.length - 1].mode !== c.mode) runs.push({ mode: c.mode, from: c.wall_ms, to: c.wall_ms });
+      else runs[runs.length - 1].to = c.wall_ms;
+    }
+    const order = runs.map((r) => r.mode).join(' -> ');
+    const down = runs.find((r) => r.mode === 5);
+    log(`settle: modes ${order}; stand down for ${down ? (down.to - down.from).toFixed(0) : 0} ms`);
+    const jumps = cmds.some((c, k) => k > 0 && c.mode === 7 && cmds[k - 1].mode === 2);
+    check(runs.length >= 3 && runs[runs.length - 2].mode === 5 && !jumps && !runs.slice(1).some((r) => r.mode === 2),
+          `settle: ... -> stand down (5) -> damping (7), never 7 straight from walking (${order})`);
+    check(down && down.to - down.from >= 1900, `settle: stood down >= 2 s before damping (${down ? (down.to - down.from).toFixed(0) : 0} ms)`);
+    check(!cmds.some((c) => c.mode === 2 && moving(c)), 'no moving command after Settle');
+    await page.click('#sv-reset');
+    await waitFor('STAND after the settle', async () => (await page.textContent('#sv-gate')) === 'STAND');
+    await armUntilWalking(page, fakeLog);
+    check(true, 'reset after the settle, armed again: walking again');
+
+    // set a goal during the run (the editor's goal tool sends this); an obstacle is refused on a real robot
+    const goalAnswer = await page.evaluate(() => window.ptnavEditor.send({ op: 'add', kind: 'goal', value: [20, 2] }));
+    check(goalAnswer.ok && /^goal/.test(goalAnswer.id || ''), `a goal set from the page during the run (${JSON.stringify(goalAnswer)})`);
+    const goals = await waitFor('the new goal on the page', () => page.evaluate(() => window.ptnavEditor.scenario?.scenario?.goals?.length === 2 && window.ptnavEditor.scenario.scenario.goals));
+    check(goals[1].position[0] === 20, 'the page shows the new goal');
+    const boxAnswer = await page.evaluate(() => window.ptnavEditor.send({ op: 'add', kind: 'box', value: { center: [5, 0, 0.5], size: [1, 1, 1] } }));
+    check(!boxAnswer.ok && /real robot/.test(boxAnswer.error || ''), `an obstacle refused on a real robot (${boxAnswer.error})`);
+    await sleep(300);
 
     // the page stops checking in: STOP 1 s after its last check-in
     await page.evaluate(() => window.ptnavSupervise.stopHeartbeat());

@@ -8,7 +8,14 @@ struct only. The robot is an ideal kinematic body that follows mode-2 commands. 
 113 bytes, a valid checksum, levelFlag 0, |v| <= 1 m/s, >= 400 Hz, the goal reached and the
 stop burst (>= 100 ms of mode 0, zero velocity) at the end.
 
-usage: independent_a1_peer.py PTNAV_BIN SCENARIO_FILE
+  --faults          every 7th state is followed by a copy with a broken checksum and every 11th by
+                    a short (100 B) datagram: the run must still reach the goal, and its report must
+                    count them as rejected
+  --silent-after S  S seconds after the first moving command the robot falls silent (no more
+                    states): the first zero-velocity command must come within 100 ms of the last
+                    state, no moving command after it, and the run must exit non-zero (link lost)
+
+usage: independent_a1_peer.py PTNAV_BIN SCENARIO_FILE [--faults] [--silent-after S]
 """
 import json
 import math
@@ -81,6 +88,10 @@ def high_state(mode, x, y, yaw, vx, vy, wz):
 
 def main():
     ptnav, scenario = sys.argv[1], sys.argv[2]
+    faults = "--faults" in sys.argv[3:]
+    silent_after = None
+    if "--silent-after" in sys.argv[3:]:
+        silent_after = float(sys.argv[sys.argv.index("--silent-after") + 1])
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sock.bind(("127.0.0.1", 0))
     port = sock.getsockname()[1]
@@ -97,6 +108,9 @@ def main():
     t0 = time.monotonic()
     last = t0
     next_send = t0
+    sent = 0
+    first_move = None   # when the first moving command arrived [s since t0]
+    last_state = None   # when the last state was sent before falling silent [s since t0]
     while proc.poll() is None:
         now = time.monotonic()
         r, _, _ = select.select([sock], [], [], max(0.0, next_send - now))
@@ -110,6 +124,8 @@ def main():
             if ok and data[0] == 0:
                 mode = m
                 vx, vy, wz = (v[0], v[1], w) if m == 2 else (0.0, 0.0, 0.0)
+                if first_move is None and m == 2 and (v[0] or v[1] or w):
+                    first_move = cmds[-1][0]
         now = time.monotonic()
         if now >= next_send:
             dt = now - last
@@ -117,8 +133,17 @@ def main():
             x += (vx * math.cos(yaw) - vy * math.sin(yaw)) * dt
             y += (vx * math.sin(yaw) + vy * math.cos(yaw)) * dt
             yaw += wz * dt
-            if client:
-                sock.sendto(high_state(mode, x, y, yaw, vx, vy, wz), client)
+            silent = (silent_after is not None and first_move is not None
+                      and now - t0 >= first_move + silent_after)
+            if client and not silent:
+                state = high_state(mode, x, y, yaw, vx, vy, wz)
+                sock.sendto(state, client)
+                last_state = time.monotonic() - t0
+                sent += 1
+                if faults and sent % 7 == 0:  # the same state with its checksum broken
+                    sock.sendto(state[:-4] + bytes(b ^ 0x5A for b in state[-4:]), client)
+                if faults and sent % 11 == 0:  # a short datagram
+                    sock.sendto(state[:100], client)
             next_send += 0.002
     # drain what is left (the stop burst may still be in the socket)
     sock.setblocking(False)
@@ -133,13 +158,22 @@ def main():
         pass
 
     failures = []
-    if proc.returncode != 0:
-        failures.append(f"ptnav run exited {proc.returncode}")
     with open(report) as f:
         rep = json.load(f)
     goals = rep.get("goals", [])
+    if silent_after is not None:
+        return check_silence(proc, cmds, last_state, rep, failures)
+    if proc.returncode != 0:
+        failures.append(f"ptnav run exited {proc.returncode}")
     if not goals or not all(g.get("reached") for g in goals):
         failures.append(f"goals not reached: {goals}")
+    if faults:
+        link = rep.get("a1_link", {})
+        if link.get("rejected_crc", 0) < sent // 7 * 0.9 or link.get("rejected_length", 0) < sent // 11 * 0.9:
+            failures.append(f"injected {sent // 7} bad checksums and {sent // 11} short datagrams; the report counts "
+                            f"{link.get('rejected_crc')} and {link.get('rejected_length')}")
+        print(f"independent peer: injected {sent // 7} bad-checksum and {sent // 11} short datagrams among {sent} "
+              f"states; rejected_crc {link.get('rejected_crc')}, rejected_length {link.get('rejected_length')}")
     if not cmds:
         failures.append("no HighCmd received")
     else:
@@ -166,6 +200,30 @@ def main():
             failures.append(f"stop burst lasted {burst * 1e3:.0f} ms (< 100 ms)")
         print(f"independent peer: {len(cmds)} HighCmds at {rate:.0f} Hz, {walked} in mode 2, "
               f"stop burst {burst * 1e3:.0f} ms, time to goal {goals[-1].get('time') if goals else None} s")
+    for f in failures:
+        print("FAIL:", f)
+    return 1 if failures else 0
+
+
+def check_silence(proc, cmds, last_state, rep, failures):
+    """The robot fell silent after last_state: zero commands within 100 ms, none moving after,
+    a non-zero exit."""
+    moving = lambda c: c[5] != 0 or c[6] != 0 or c[7] != 0
+    after = [c for c in cmds if c[0] > last_state]
+    first_zero = next((c for c in after if not moving(c)), None)
+    if first_zero is None:
+        failures.append("no zero-velocity command after the robot fell silent")
+    else:
+        latency = (first_zero[0] - last_state) * 1e3
+        if latency > 100:
+            failures.append(f"first zero-velocity command {latency:.1f} ms after the last state (> 100 ms)")
+        late = [c for c in after if c[0] > first_zero[0] and moving(c)]
+        if late:
+            failures.append(f"{len(late)} moving commands after the stop, first {late[0]}")
+        print(f"independent peer: fell silent at t={last_state:.3f} s; first zero-velocity command "
+              f"{latency:.1f} ms later; ptnav exited {proc.returncode} ({rep.get('outcome')}: {rep.get('reason')})")
+    if proc.returncode == 0:
+        failures.append("ptnav run exited 0 after the robot fell silent")
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
