@@ -66,4 +66,10 @@ export class FramedViewer {
   override_panel_state(panel, state) { this.call("override_panel_state", panel, state); }
   set_active_recording_id(id) { this.call("set_active_recording_id", id); }
   set_active_timeline(id, timeline) { this.call("set_active_timeline", id, timeline); }
+  // Caps the view's frame rate (0: no cap); not a WebViewer call (the frame spaces its frames).
+  set_max_fps(fps) {
+    if (fps === this.maxFps) return;
+    this.maxFps = fps;
+    this.call("set_max_fps", fps);
+  }
 }

@@ -7,6 +7,7 @@
 // For tests and scripts: window.ptnavSupervise (state, send(), estop(), stopHeartbeat()).
 const $ = (id) => document.getElementById(id);
 const STALE_MS = 200;  // a value older than this is STALE
+const ARMED_VIEW_FPS = 10;  // the 3D view's frame-rate cap while the robot is armed (framed_viewer.js)
 const page = `tab-${Math.random().toString(16).slice(2, 8)}`;
 
 const sv = {
@@ -22,7 +23,16 @@ const sv = {
   heartbeatServerTimes: [], // when the server counted them (from the answers; ms since 1970)
   estops: [],           // {t_page_ms, answer} per e-stop (tests: latency)
   answers: [],
+  longTasks: [],        // this page's main-thread tasks over 50 ms: {start_epoch_ms, ms} (diagnosis)
 };
+if (typeof PerformanceObserver !== "undefined" && PerformanceObserver.supportedEntryTypes?.includes("longtask")) {
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) {
+      sv.longTasks.push({ start_epoch_ms: performance.timeOrigin + e.startTime, ms: e.duration, name: e.name });
+      if (sv.longTasks.length > 500) sv.longTasks.shift();
+    }
+  }).observe({ entryTypes: ["longtask"] });
+}
 window.ptnavSupervise = sv;
 
 // ---- the channel ----
@@ -43,8 +53,8 @@ function connect() {
     } else if (m.type === "telemetry") {
       sv.telemetry = m;
       sv.telemetryAt = performance.now();
-      showStatus(m.supervision);
-      render();
+      if (m.supervision) showStatus(m.supervision);  // renders
+      else render();
     }
   };
 }
@@ -134,7 +144,9 @@ sv.resetStop = () => leaseOp("reset_stop");
 function showStatus(s) {
   if (!s) return;
   sv.status = s;
-  $("supervise").hidden = false;
+  flag("supervise", "hidden", false);
+  // while the robot may walk, the 3D view draws at most ARMED_VIEW_FPS frames a second
+  window.ptnavViewer?.set_max_fps?.(s.gate === "walk" ? ARMED_VIEW_FPS : 0);
   // our lease was taken over by another page
   if (sv.lease && s.lease && s.lease.page !== page) { sv.lease = ""; stopHeartbeat(); note(`page '${s.lease.page}' took over`, true); }
   render();
@@ -145,12 +157,27 @@ const MODES = { 0: "idle", 1: "stand", 2: "walk", 3: "walk to", 5: "stand down",
 const GAITS = { 0: "idle", 1: "trot", 2: "trot run", 3: "stairs" };
 
 // One value cell: its text, and STALE (greyed) when `stale`.
+// Written only when it changed: every DOM write costs this page's main thread style, layout and
+// paint work, and that thread must stay free for the e-stop's input events.
 function cell(id, text, stale) {
   const el = $(id);
   if (!el) return;
-  el.textContent = stale ? `${text} STALE` : text;
-  el.classList.toggle("stale", stale);
-  el.dataset.stale = stale ? "1" : "0";
+  const shown = stale ? `${text} STALE` : text;
+  if (el.textContent !== shown) el.textContent = shown;
+  if ((el.dataset.stale === "1") !== stale) {
+    el.classList.toggle("stale", stale);
+    el.dataset.stale = stale ? "1" : "0";
+  }
+}
+// The same for a plain element's text, class, hidden and disabled state.
+function put(id, text, className) {
+  const el = $(id);
+  if (text !== undefined && el.textContent !== text) el.textContent = text;
+  if (className !== undefined && el.className !== className) el.className = className;
+}
+function flag(id, prop, value) {
+  const el = $(id);
+  if (el[prop] !== value) el[prop] = value;
 }
 
 function render() {
@@ -158,18 +185,16 @@ function render() {
   if (s) {
     const l = s.lease || {};
     const mine = sv.lease && l.page === page;
-    $("sv-gate").textContent = s.gate.toUpperCase();
-    $("sv-gate").className = `gate-${s.gate}`;
-    $("sv-stop").textContent = s.stop === "none" ? "no stop latched" : `${s.stop.toUpperCase()} latched: ${s.stop_cause}`;
-    $("sv-lease").textContent = !l.held ? "no page controls the robot"
+    put("sv-gate", s.gate.toUpperCase(), `gate-${s.gate}`);
+    put("sv-stop", s.stop === "none" ? "no stop latched" : `${s.stop.toUpperCase()} latched: ${s.stop_cause}`);
+    put("sv-lease", !l.held ? "no page controls the robot"
       : mine ? `this page controls the robot${l.stale ? " (heartbeat stale)" : ""}`
-      : `page ${l.page} controls the robot${l.stale ? " (stale)" : ""}; this page watches read-only`;
-    $("sv-take").hidden = !!mine;
-    $("sv-release").hidden = !mine;
-    for (const id of ["sv-arm", "sv-disarm", "sv-reset"]) $(id).disabled = !mine;
-    $("sv-arm").disabled = !mine || s.stop !== "none" || s.armed;
-    $("sv-disarm").disabled = !mine || !s.armed;
-    $("sv-reset").disabled = !mine;
+      : `page ${l.page} controls the robot${l.stale ? " (stale)" : ""}; this page watches read-only`);
+    flag("sv-take", "hidden", !!mine);
+    flag("sv-release", "hidden", !mine);
+    flag("sv-arm", "disabled", !mine || s.stop !== "none" || s.armed);
+    flag("sv-disarm", "disabled", !mine || !s.armed);
+    flag("sv-reset", "disabled", !mine);
   }
   const t = sv.telemetry;
   const age = t ? performance.now() - sv.telemetryAt : Infinity;  // since the push arrived [ms]
@@ -193,7 +218,7 @@ function render() {
   cell("sv-sent", `${fmt(robot.sent?.[0])} ${fmt(robot.sent?.[1])} ${fmt(robot.sent?.[2])}`, age > STALE_MS);
   cell("sv-meas", `${fmt(m[0])} ${fmt(m[1])} ${fmt(m[2])}`, robotStale);
 }
-setInterval(render, 50);  // staleness grows without pushes
+setInterval(render, 100);  // staleness grows without pushes (a STALE mark is at most 100 ms late)
 
 // ---- buttons and keys ----
 $("sv-estop").addEventListener("pointerdown", (e) => { e.preventDefault(); estop("stop", performance.timeOrigin + e.timeStamp); });

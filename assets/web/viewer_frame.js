@@ -4,11 +4,45 @@
 // rendering (WebAssembly and WebGL, heavy when the GPU is emulated in software) no longer holds
 // up the control page's main thread, where the e-stop's input events are handled.
 // Protocol (window.postMessage, both ways checked against the other side's origin):
-//   page → frame  {ptnav: "viewer-call", method, args}   one WebViewer call (see ALLOWED)
+//   page → frame  {ptnav: "viewer-call", method, args}   one WebViewer call (see ALLOWED), or
+//                                                        set_max_fps(n) (0: no cap)
 //   frame → page  {ptnav: "viewer-event", name, event}   one WebViewer event, JSON-cloned
 //                 {ptnav: "viewer-started"} / {ptnav: "viewer-failed", error}
 // Query: ?parent=ORIGIN (the control page's origin; required), ?backend=webgl|webgpu.
 import { WebViewer } from "./node_modules/@rerun-io/web-viewer/index.js";
+
+// The viewer's text input asks for autofocus; Chromium refuses that in a cross-origin frame and
+// logs an error for it. The frame asks for nothing it cannot get (focus() still works on a click).
+const autofocus = Object.getOwnPropertyDescriptor(HTMLElement.prototype, "autofocus");
+Object.defineProperty(HTMLElement.prototype, "autofocus", { get: autofocus.get, set() {}, configurable: true });
+
+// A frame-rate cap (set_max_fps): the viewer draws through requestAnimationFrame, so spacing its
+// frames spaces the rendering work. While a robot is armed the control page caps the view (the
+// operator still sees it move) to leave the machine's cores to the page and the robot link.
+let minFrameMs = 0;  // 0: no cap
+let lastFrame = 0;
+let nextId = 1;
+const pending = new Map();  // our id -> {timer} or {raf}
+const raf = window.requestAnimationFrame.bind(window);
+const caf = window.cancelAnimationFrame.bind(window);
+window.requestAnimationFrame = (callback) => {
+  const id = nextId++;
+  const draw = () => {
+    pending.set(id, { raf: raf((t) => { pending.delete(id); lastFrame = performance.now(); callback(t); }) });
+  };
+  const wait = minFrameMs ? lastFrame + minFrameMs - performance.now() : 0;
+  if (wait > 0) pending.set(id, { timer: setTimeout(draw, wait) });
+  else draw();
+  return id;
+};
+window.cancelAnimationFrame = (id) => {
+  const p = pending.get(id);
+  if (!p) return;
+  pending.delete(id);
+  if (p.timer) clearTimeout(p.timer);
+  else caf(p.raf);
+};
+function setMaxFps(fps) { minFrameMs = fps > 0 ? 1000 / fps : 0; }
 
 const params = new URLSearchParams(window.location.search);
 const parentOrigin = params.get("parent") || "";
@@ -34,6 +68,7 @@ if (window.parent === window || !trusted(parentOrigin)) {
   const queue = [];  // calls before the viewer started
   let started = false;
   const call = ({ method, args }) => {
+    if (method === "set_max_fps") { setMaxFps(Number(args[0]) || 0); return; }
     if (!ALLOWED.has(method)) return;
     // a relative recording URL is this frame's (same server, this origin: no cross-origin fetch)
     if (method === "open" && typeof args[0] === "string") args[0] = new URL(args[0], location.href).href;

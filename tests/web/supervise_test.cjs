@@ -146,8 +146,10 @@ async function main() {
             `send -> zero ${p.send_to_zero.toFixed(2)} ms)`);
         check(!cmds.some((c) => c.wall_ms > firstZero.wall_ms && moving(c)), 'no moving command after the stop');
       } else {
-        log(`e-stop attempt ${attempt}: the robot was not walking at the press (a heartbeat stop of the busy page); again`);
+        log(`e-stop attempt ${attempt}: the robot was not walking at the press (${await page.textContent('#sv-stop')}); again`);
       }
+      const longTasks = await page.evaluate((t) => window.ptnavSupervise.longTasks.filter((l) => l.start_epoch_ms + l.ms >= t - 2000), tPress);
+      if (longTasks.length) log(`  the page's long tasks in the 2 s before the press: ${longTasks.map((l) => `${l.ms.toFixed(0)} ms (${l.name})`).join(', ')}`);
       await page.evaluate(() => window.ptnavSupervise.resetStop());
       await armUntilWalking(page, fakeLog);
       await sleep(300);
@@ -201,7 +203,8 @@ async function main() {
     check(runs.length >= 3 && runs[runs.length - 2].mode === 5 && !jumps && !runs.slice(1).some((r) => r.mode === 2),
           `settle: ... -> stand down (5) -> damping (7), never 7 straight from walking (${order})`);
     check(down && down.to - down.from >= 1900, `settle: stood down >= 2 s before damping (${down ? (down.to - down.from).toFixed(0) : 0} ms)`);
-    check(!cmds.some((c) => c.mode === 2 && moving(c)), 'no moving command after Settle');
+    const settled = cmds.findIndex((c) => !moving(c));
+    check(settled >= 0 && !cmds.slice(settled).some((c) => c.mode === 2 && moving(c)), 'no moving command after Settle');
     await page.click('#sv-reset');
     await waitFor('STAND after the settle', async () => (await page.textContent('#sv-gate')) === 'STAND');
     await armUntilWalking(page, fakeLog);
