@@ -41,7 +41,8 @@ std::string refuse_unless_goal(const net::EditMessage& m, const std::vector<std:
     case Op::kReorderGoal:
       return "";
     case Op::kAdd:
-      return m.kind && *m.kind == net::ItemKind::kGoal ? "" : fmt::format("add {}", net::kind_name(*m.kind));
+      if (!m.kind) return "add";
+      return *m.kind == net::ItemKind::kGoal ? "" : fmt::format("add {}", net::kind_name(*m.kind));
     case Op::kUpdate: case Op::kMove: case Op::kRotate: case Op::kRemove:
       return is_goal(m.id) ? "" : fmt::format("{} '{}' (not a goal)", net::op_name(m.op), m.id);
     default:
