@@ -106,7 +106,16 @@ RunChannel::RunChannel(rerun::LiveServer* server, rerun::RecordingStream* rec, c
     const nlohmann::json doc = editor::ScenarioDocument::open(options.scenario_file).to_json();
     handlers.snapshot = [doc] { return doc; };
   }
+  on_message_ = handlers.on_message;
   channel_ = std::make_unique<net::ControlChannel>(server, std::move(handlers));
+}
+
+net::ControlReply RunChannel::handle(const net::EditMessage& m) {
+  if (on_message_) return on_message_(m);
+  net::ControlReply r;
+  r.http_status = 409;
+  r.answer = {{"ok", false}, {"error", "op: no editor in this run"}};
+  return r;
 }
 
 // The channel goes first: it stops the server, so no callback reaches the session afterwards.

@@ -61,8 +61,11 @@ class RunChannel final {
   net::ControlChannel& channel() { return *channel_; }
   // Editing is on.
   bool editing() const { return static_cast<bool>(session_); }
-  // The editor session (tests drive edits through it as a page would), or null without editing.
+  // The editor session, or null without editing.
   editor::EditSession* session() { return session_.get(); }
+  // One editor message as the page's POST /api/edit or WebSocket reaches it (the goals-only rule
+  // included); 409 without editing. Tests drive edits through it.
+  net::ControlReply handle(const net::EditMessage& m);
 
   // Connects the run once its parts exist (before Navigator::run; same thread as the run):
   // `scenario` is what the run loaded, `truth` makes the true geometry of an edited scenario.
@@ -81,6 +84,7 @@ class RunChannel final {
   std::unique_ptr<LiveWorld> world_;
   std::unique_ptr<net::ControlChannel> channel_;
   RunChannelOptions options_;
+  std::function<net::ControlReply(const net::EditMessage&)> on_message_;  // what the channel calls
   std::vector<TickHook> actions_;
   // Filled on the server's thread, taken on the control thread:
   std::mutex m_;

@@ -134,14 +134,15 @@ TEST(RunEdit, ASupervisedRunTakesGoalsFromThePageAndRefusesTheRest) {
   r.on_channel = [&](RunChannel& channel) {
     ASSERT_TRUE(channel.editing());
     editor::EditSession* session = channel.session();
-    channel.add_tick_action([&, session](double t, NavStep*) {
+    RunChannel* ch = &channel;  // what the page's messages reach
+    channel.add_tick_action([&, session, ch](double t, NavStep*) {
       if (goal || t < 2.0) return;
-      box = session->handle(message(R"({"v":1,"op":"add","kind":"box","value":{"center":[3,0,0.4],"size":[0.3,1.6,0.8]}})"));
-      start = session->handle(message(R"({"v":1,"op":"set_start","pose":[1,1,0]})"));
-      load = session->handle(message(R"({"v":1,"op":"load","path":"straight.yaml"})"));
+      box = ch->handle(message(R"({"v":1,"op":"add","kind":"box","value":{"center":[3,0,0.4],"size":[0.3,1.6,0.8]}})"));
+      start = ch->handle(message(R"({"v":1,"op":"set_start","pose":[1,1,0]})"));
+      load = ch->handle(message(R"({"v":1,"op":"load","path":"straight.yaml"})"));
       // the goal tool's click: a second goal, beside the course
-      goal = session->handle(message(R"({"v":1,"op":"add","kind":"goal","value":[4.0,1.5]})"));
-      move_box = session->handle(message(R"({"v":1,"op":"move","id":"box-1","position":[3,0]})"));
+      goal = ch->handle(message(R"({"v":1,"op":"add","kind":"goal","value":[4.0,1.5]})"));
+      move_box = ch->handle(message(R"({"v":1,"op":"move","id":"box-1","position":[3,0]})"));
       session->with_document([&](editor::ScenarioDocument* d) { goal_ids = d->ids().goals; });
     });
   };
