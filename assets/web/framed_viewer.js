@@ -48,6 +48,12 @@ export class FramedViewer {
         if (e.source !== frame.contentWindow || e.origin !== this.origin) return;
         const m = e.data || {};
         if (m.ptnav === "viewer-event") for (const cb of this.handlers.get(m.name) || []) cb(m.event);
+        else if (m.ptnav === "viewer-key" && (m.type === "keydown" || m.type === "keyup")) {
+          // the page's own key handlers (on window) see the key as if pressed here
+          const { type, ...init } = m;
+          delete init.ptnav;
+          window.dispatchEvent(new KeyboardEvent(type, { ...init, bubbles: true, cancelable: true }));
+        }
         else if (m.ptnav === "viewer-started") {
           this.ready = true;
           while (this.queue.length) frame.contentWindow.postMessage(this.queue.shift(), this.origin);

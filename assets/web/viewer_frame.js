@@ -7,6 +7,7 @@
 //   page → frame  {ptnav: "viewer-call", method, args}   one WebViewer call (see ALLOWED), or
 //                                                        set_max_fps(n) (0: no cap)
 //   frame → page  {ptnav: "viewer-event", name, event}   one WebViewer event, JSON-cloned
+//                 {ptnav: "viewer-key", type, key, code, …}     a key pressed in the view
 //                 {ptnav: "viewer-started"} / {ptnav: "viewer-failed", error}
 // Query: ?parent=ORIGIN (the control page's origin; required), ?backend=webgl|webgpu.
 import { WebViewer } from "./node_modules/@rerun-io/web-viewer/index.js";
@@ -83,6 +84,14 @@ if (window.parent === window || !trusted(parentOrigin)) {
     if (started) call(e.data);
     else queue.push(e.data);
   });
+  // Keys pressed while the 3D view has the focus go to the control page too (Space: e-stop; Esc,
+  // the tool keys, Ctrl+Z): the page's shortcuts work wherever the operator clicked last.
+  for (const type of ["keydown", "keyup"]) {
+    window.addEventListener(type, (e) => {
+      tell({ ptnav: "viewer-key", type, key: e.key, code: e.code, repeat: e.repeat, ctrlKey: e.ctrlKey,
+             shiftKey: e.shiftKey, altKey: e.altKey, metaKey: e.metaKey });
+    }, true);
+  }
   for (const name of EVENTS) {
     viewer.on(name, (event) => tell({ ptnav: "viewer-event", name, event: event === undefined ? null : JSON.parse(JSON.stringify(event)) }));
   }
