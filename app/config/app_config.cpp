@@ -197,6 +197,7 @@ std::string validate(const AppConfig& c) {
   if (!(p.ompl.propagation_step > 0.0)) return "planner.ompl.propagation_step: must be positive";
   if (p.ompl.max_control_steps < 1) return "planner.ompl.max_control_steps: must be >= 1";
   if (!(p.budget_s > 0.0)) return "planner.budget_s: must be positive";
+  if (!(p.warm_start_distance >= 0.0)) return "planner.warm_start_distance: must be >= 0 m";
   if (!(p.check_dt > 0.0 && p.check_dt <= 0.05)) return "planner.check_dt: must be in (0, 0.05] s";
   const LocalTargetParams& l = c.local_target;
   if (!(l.look_ahead > 0.0)) return "local_target.look_ahead: must be positive";

@@ -48,6 +48,9 @@ struct HighLevelResult {
   bool fatal{false};                        // kFailed: retrying cannot help (goal inside an obstacle, out of bounds)
   double search_s{0.0};                     // compute time of the search [s, wall]
   double optimise_s{0.0};                   // compute time of the optimisation [s, wall]
+  double plan_cpu_s{0.0};                   // the whole plan() call on the planning thread's CPU clock [s]
+  double search_cpu_s{0.0};                 // … of the search [s, CPU]
+  double optimise_cpu_s{0.0};               // … of the optimisation [s, CPU]
   double map_update_s{0.0};                 // compute time of the map update [s, wall]
   // Map visuals (filled only when the job asked for them; cheap copies for the viewer).
   std::vector<Eigen::Vector3f> occupied;    // occupied voxel centres [m]

@@ -123,6 +123,9 @@ void NavStep::adopt(const HighLevelResult& r, double t) {
       res_.planner_total_s.add(r.search_s + r.optimise_s);
       res_.planner_search_s.add(r.search_s);
       res_.planner_optimise_s.add(r.optimise_s);
+      res_.replan_cpu_s.push_back(r.plan_cpu_s);
+      res_.replan_search_cpu_s.push_back(r.search_cpu_s);
+      res_.replan_optimise_cpu_s.push_back(r.optimise_cpu_s);
       trajectory_ = r.trajectory;
       has_plan_ = !trajectory_.empty();
       new_plan_ = true;

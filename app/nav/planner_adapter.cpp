@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -29,6 +30,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// The calling thread's CPU time [s] (the planner's own cost, whatever else the machine runs).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 
 // The sensed map as the planner sees it near the robot: within `radius` of the robot (inside the
@@ -151,9 +158,19 @@ class PtnavHighLevel final : public HighLevelPlanner {
     PlanBudget budget;
     budget.seconds = params_.budget_s;
     budget.now = [t_plan] { return since(t_plan); };
+    budget.cpu_now = thread_cpu_s;
+    const double cpu0 = thread_cpu_s();
     PlanResult a = plan(view, q, PlannerKind::kPtnav, params_, budget);
+    r.plan_cpu_s = thread_cpu_s() - cpu0;
     r.search_s = a.stats.search_time_s;
     r.optimise_s = a.stats.optimisation_time_s;
+    r.search_cpu_s = a.stats.search_cpu_s;
+    r.optimise_cpu_s = a.stats.optimisation_cpu_s;
+    spdlog::debug("plan at t = {:.2f} s: {} in {:.2f} ms CPU (search {:.2f} ms, {} expansions, {} nodes; optimiser "
+                  "{:.2f} ms, {} iterations{}{})",
+                  job.t, ptnav::to_string(a.status), 1e3 * r.plan_cpu_s, 1e3 * r.search_cpu_s, a.stats.expansions,
+                  a.stats.nodes, 1e3 * r.optimise_cpu_s, a.stats.optimiser_iterations,
+                  a.stats.warm_started ? ", warm" : "", a.stats.optimised ? "" : ", A* path kept");
     if (a.status != PlanStatus::kSuccess) {
       r.event = PlanEvent::kFailed;
       // Retrying cannot help on the exact map when the goal itself is blocked, outside the map or

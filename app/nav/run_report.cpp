@@ -28,6 +28,17 @@ json stats(const SampleStats& s) {
   return {{"count", s.count}, {"mean", num(s.mean())}, {"min", num(s.min)}, {"max", num(s.max)}, {"stddev", num(s.stddev())}};
 }
 
+// count, p50, p95, max (nearest rank) of the samples; null without samples.
+json quantiles(std::vector<double> v) {
+  if (v.empty()) return {{"count", 0}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};
+  std::sort(v.begin(), v.end());
+  const auto rank = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    return v[std::clamp<std::size_t>(k, 1, v.size()) - 1];
+  };
+  return {{"count", v.size()}, {"p50", num(rank(0.5))}, {"p95", num(rank(0.95))}, {"max", num(v.back())}};
+}
+
 json goal_json(const GoalResult& g) {
   json j{{"position_m", {g.position.x(), g.position.y()}},
          {"yaw_rad", g.yaw ? num(*g.yaw) : json(nullptr)},
@@ -118,7 +129,9 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
                              {"r_at_T", stats(a.r_at_T)},
                              {"r_at_T_all", stats(a.r_at_T_all)}};
   j["planner_time_s"] = {{"total", stats(r.planner_total_s)}, {"search", stats(r.planner_search_s)},
-                         {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)}};
+                         {"optimise", stats(r.planner_optimise_s)}, {"map_update", stats(r.map_update_s)},
+                         {"replan_cpu", {{"total", quantiles(r.replan_cpu_s)}, {"search", quantiles(r.replan_search_cpu_s)},
+                                         {"optimise", quantiles(r.replan_optimise_cpu_s)}}}};
   j["control_loop"] = {{"ticks", r.ticks}, {"period_s", stats(r.loop_period_s)}, {"misses", r.loop_misses},
                        {"tick_compute_s", stats(r.tick_compute_s)}};
   j["events"] = r.events;

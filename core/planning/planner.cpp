@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -93,10 +94,99 @@ namespace {
 // first_collision_time's deep-collision test): collision-free and within
 // (1 + limit_tolerance) of v/a/j (the start may keep a start speed above v_max); otherwise the
 // search trajectory stays and the detail says why.
+// Points at n + 1 equal steps of arc length along `tr` from time `from` to its end (sampled every
+// 0.05 s, linear between samples).
+std::vector<Eigen::Vector2d> arc_samples(const Trajectory& tr, double from, int n) {
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> arc;
+  const double end = tr.duration();
+  for (double t = std::clamp(from, 0.0, end);; t = std::min(t + 0.05, end)) {
+    const Eigen::Vector2d p = tr.position(t);
+    arc.push_back(pts.empty() ? 0.0 : arc.back() + (p - pts.back()).norm());
+    pts.push_back(p);
+    if (t >= end) break;
+  }
+  std::vector<Eigen::Vector2d> out;
+  std::size_t j = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double s = arc.back() * k / n;
+    while (j + 2 < arc.size() && arc[j + 1] < s) ++j;
+    if (j + 1 >= arc.size()) {
+      out.push_back(pts.back());
+      continue;
+    }
+    const double seg = arc[j + 1] - arc[j];
+    const double w = seg > 1e-12 ? std::clamp((s - arc[j]) / seg, 0.0, 1.0) : 0.0;
+    out.push_back((1.0 - w) * pts[j] + w * pts[j + 1]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<OptimizerInput> warm_start_input(const PlanningMap& map, const PlanRequest& request,
+                                               const Trajectory& search, const PlannerParams& params) {
+  const Trajectory* prev = request.previous;
+  if (prev == nullptr || prev->empty()) return std::nullopt;
+  const double tp = request.previous_time, end = prev->duration();
+  if (!(tp >= 0.0) || tp > end - 1e-3) return std::nullopt;
+  // Same goal, reached at rest.
+  if ((prev->position(end) - request.goal).norm() > 1e-3 || prev->velocity(end).norm() > 1e-3) return std::nullopt;
+  // The rest of the previous trajectory follows the new search path (same way round every obstacle).
+  const int n = 32;
+  const std::vector<Eigen::Vector2d> a = arc_samples(*prev, tp, n), b = arc_samples(search, 0.0, n);
+  for (int k = 0; k <= n; ++k)
+    if ((a[static_cast<std::size_t>(k)] - b[static_cast<std::size_t>(k)]).norm() > params.warm_start_distance) return std::nullopt;
+  // … and is free on this map (the map may have changed since it was planned).
+  bool free = true;
+  const double slack = kSampleSlackCells * map.resolution();
+  for_each_sample(*prev, params.check_dt, [&](double t, const PolyPiece& piece, double s) {
+    if (t < tp) return true;
+    free = !deep_collision(map, piece.eval(s), slack);
+    return free;
+  });
+  if (!free) return std::nullopt;
+  // Its remaining junctions and durations, the first piece now from the request's start; a
+  // junction less than half its piece after tp is dropped (no stub piece).
+  OptimizerInput in;
+  in.head.col(0) = request.start;
+  in.head.col(1) = request.start_velocity;
+  in.head.col(2) = request.start_acceleration;
+  in.tail.col(0) = request.goal;
+  std::vector<Eigen::Vector2d> q;
+  std::vector<double> durations;
+  double t = 0.0, last = tp;
+  for (std::size_t i = 0; i + 1 < prev->pieces.size(); ++i) {
+    const double d = prev->pieces[i].duration;
+    t += d;
+    if (t - tp < 0.5 * d) continue;
+    q.push_back(prev->position(t));
+    durations.push_back(t - last);
+    last = t;
+  }
+  durations.push_back(end - last);
+  in.waypoints.resize(2, static_cast<Eigen::Index>(q.size()));
+  for (std::size_t i = 0; i < q.size(); ++i) in.waypoints.col(static_cast<Eigen::Index>(i)) = q[i];
+  in.durations = Eigen::Map<const Eigen::VectorXd>(durations.data(), static_cast<Eigen::Index>(durations.size()));
+  return in;
+}
+
+namespace {
+
+// Search → optimisation (Section III-C-2). The optimiser works on the norm limits of
+// params.limits (per_axis_limits = false, like the A*), from the search result with the request's
+// start acceleration as head boundary and rest at the goal — or, with warm_start, from the rest of
+// the previous trajectory when warm_start_input() allows it (a warm result that fails the checks
+// is solved again from the search result). Its result replaces the search's only
+// when it passes the facade's checks, read from the optimiser's own post-check (sampled every check_dt with
+// first_collision_time's deep-collision test): collision-free and within
+// (1 + limit_tolerance) of v/a/j (the start may keep a start speed above v_max); otherwise the
+// search trajectory stays and the detail says why.
 void optimise_search_result(const PlanningMap& map, const PlanRequest& request, const PlannerParams& params,
                             const Trajectory& guess, const std::function<double()>& elapsed,
-                            const std::function<bool()>& expired, PlanResult* out) {
-  const double t0 = elapsed();
+                            const std::function<double()>& cpu, const std::function<bool()>& expired,
+                            PlanResult* out) {
+  const double t0 = elapsed(), c0 = cpu();
   TrajectoryOptimizerParams op = params.optimizer;
   op.max_vel = params.limits.v_max;
   op.max_acc = params.limits.a_max;
@@ -106,24 +196,46 @@ void optimise_search_result(const PlanningMap& map, const PlanRequest& request, 
   // (first_collision_time), so its TrajectoryCheck decides here without sampling again.
   op.collision_slack = kSampleSlackCells;
   op.check_dt = params.check_dt;
-  OptimizerInput input = make_optimizer_input(guess, op.piece_length);
-  input.head.col(2) = request.start_acceleration;
-  const OptimizeResult opt = optimize_trajectory(op, map, input, expired);
-  out->stats.optimisation_time_s = elapsed() - t0;
-  out->stats.optimiser_iterations = opt.iterations;
-  out->stats.optimiser_detail = std::string(to_string(opt.status)) + ": " + opt.detail;
-  if (opt.trajectory.empty()) return;
-  if (opt.check.collisions > 0) {
-    out->stats.optimiser_detail += "; collides on the final check: search trajectory kept";
-    return;
+  // Why the optimiser's result cannot replace the search's ("" = it can).
+  const auto rejection = [&](const OptimizeResult& opt) -> std::string {
+    if (opt.trajectory.empty()) return "; no trajectory";
+    if (opt.check.collisions > 0) return "; collides on the final check: search trajectory kept";
+    const double tol = 1.0 + op.limit_tolerance;
+    const TrajectoryCheck& peak = opt.check;
+    const double v_lim = std::max(params.limits.v_max * tol, request.start_velocity.norm() + 1e-9);
+    if (peak.max_vel > v_lim || peak.max_acc > params.limits.a_max * tol || peak.max_jerk > params.limits.j_max * tol)
+      return "; exceeds the limits (v " + std::to_string(peak.max_vel) + ", a " + std::to_string(peak.max_acc) +
+             ", j " + std::to_string(peak.max_jerk) + "): search trajectory kept";
+    return "";
+  };
+  std::optional<OptimizerInput> warm = params.warm_start ? warm_start_input(map, request, guess, params) : std::nullopt;
+  OptimizeResult opt;
+  std::string note;
+  if (warm) {
+    opt = optimize_trajectory(op, map, *warm, expired);
+    out->stats.optimiser_iterations += opt.iterations;
+    if (rejection(opt).empty()) {
+      out->stats.warm_started = true;
+    } else if (!expired()) {
+      note = "; warm start (" + std::string(to_string(opt.status)) + ") solved again from the search path";
+      warm.reset();
+    }
   }
-  const double tol = 1.0 + op.limit_tolerance;
-  const TrajectoryCheck& peak = opt.check;
-  const double v_lim = std::max(params.limits.v_max * tol, request.start_velocity.norm() + 1e-9);
-  if (peak.max_vel > v_lim || peak.max_acc > params.limits.a_max * tol || peak.max_jerk > params.limits.j_max * tol) {
-    out->stats.optimiser_detail += "; exceeds the limits (v " + std::to_string(peak.max_vel) + ", a " +
-                                   std::to_string(peak.max_acc) + ", j " + std::to_string(peak.max_jerk) +
-                                   "): search trajectory kept";
+  if (!warm) {
+    OptimizerInput input = make_optimizer_input(guess, op.piece_length);
+    input.head.col(2) = request.start_acceleration;
+    opt = optimize_trajectory(op, map, input, expired);
+    out->stats.optimiser_iterations += opt.iterations;
+  }
+  out->stats.optimisation_time_s = elapsed() - t0;
+  out->stats.optimisation_cpu_s = cpu() - c0;
+  out->stats.optimiser_detail = std::string(to_string(opt.status)) + ": " + opt.detail + note;
+  if (out->stats.warm_started) out->stats.optimiser_detail += " (warm start from the previous trajectory)";
+  const std::string why = rejection(opt);
+  if (opt.trajectory.empty()) return;
+  if (!why.empty()) {
+    out->stats.warm_started = false;
+    out->stats.optimiser_detail += why;
     return;
   }
   out->trajectory = opt.trajectory;
@@ -172,6 +284,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
   const double t0 = budget.now ? budget.now() : 0.0;
   auto elapsed = [&] { return budget.now ? budget.now() - t0 : 0.0; };
   const std::function<bool()> expired = [&] { return budget.now && elapsed() > budget.seconds; };
+  const double cpu0 = budget.cpu_now ? budget.cpu_now() : 0.0;
+  const std::function<double()> cpu = [&] { return budget.cpu_now ? budget.cpu_now() - cpu0 : 0.0; };
 
   if (planner == PlannerKind::kPtnav) {
     const AstarResult search = kinodynamic_astar(params.astar, params.limits, map,
@@ -179,6 +293,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
                                                             request.previous, request.previous_time},
                                                  expired);
     out.stats.search_time_s = elapsed();
+    out.stats.search_cpu_s = cpu();
     out.stats.expansions = search.expansions;
     out.stats.nodes = search.nodes;
     out.stats.search_cost = search.cost;
@@ -194,7 +309,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     out.trajectory = search.trajectory;
     out.search_trajectory = search.trajectory;
     out.detail = "kinodynamic A*: " + search.detail;
-    if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, expired, &out);
+    if (params.optimise) optimise_search_result(map, request, params, search.trajectory, elapsed, cpu, expired, &out);
     else out.stats.optimiser_detail = "optimisation disabled";
   } else {
     const OmplPlanner which = planner == PlannerKind::kRrtStar ? OmplPlanner::kRrtStar
@@ -209,6 +324,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     const OmplResult r = plan_with_ompl(which, params.ompl, params.limits, map, request.start, request.start_velocity,
                                         request.goal, stop, budget.now ? expired : std::function<bool()>{});
     out.stats.search_time_s = elapsed();
+    out.stats.search_cpu_s = cpu();
     out.stats.expansions = r.vertices;
     if (!r.solved) return fail(PlanStatus::kBudgetExhausted, "OMPL " + r.detail + " (no solution within the budget)");
     out.trajectory = r.trajectory;

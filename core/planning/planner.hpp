@@ -15,6 +15,7 @@
 // planners (ompl_planners.hpp) all stop on it. With no clock only the search's node budget and
 // the optimiser's iteration cap limit the run.
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -43,6 +44,15 @@ struct PlannerParams {
   double budget_s{1.0};             // default time budget per plan [s]
   double check_dt{0.01};            // final collision re-check spacing [s]
   bool literal{false};              // the paper-literal mode (app: apply_paper_literal sets the switches; unused here)
+  // Warm start (issue 14): on a replan, start the optimiser from the rest of the previous
+  // trajectory (PlanRequest::previous from previous_time on, its first piece from the new start)
+  // instead of the search path, when that rest ends at the same goal, is free on the map and
+  // stays within warm_start_distance of the new search path at every 1/32 of both arc lengths
+  // (so it goes the same way round every obstacle). It sits near an optimum already, so L-BFGS
+  // stops after a fraction of the iterations; a warm result that fails the checks is solved
+  // again from the search path.
+  bool warm_start{true};
+  double warm_start_distance{0.5};  // [m]
   bool operator==(const PlannerParams&) const = default;
 };
 
@@ -72,16 +82,21 @@ struct PlanRequest {
 struct PlanBudget {
   double seconds{1.0};               // wall-time budget for the whole plan [s]
   std::function<double()> now;       // monotonic clock [s] supplied by the caller; empty = no timing
+  std::function<double()> cpu_now;   // optional second clock for PlanStats' *_cpu_s only (e.g. the calling
+                                     // thread's CPU time, unaffected by other processes); empty = not measured
 };
 
 struct PlanStats {
   double search_time_s{0.0};        // A* / OMPL solve [s]
   double optimisation_time_s{0.0};  // spatiotemporal optimisation [s]
+  double search_cpu_s{0.0};         // the same two on PlanBudget::cpu_now (0 without it) [s]
+  double optimisation_cpu_s{0.0};
   int expansions{0};                // A* expansions (OMPL: path vertices or controls)
   int nodes{0};                     // A* nodes created
   double search_cost{0.0};          // e_c (12) of the search result
   bool optimised{false};            // the trajectory is the optimiser's (false: the search's)
-  int optimiser_iterations{0};      // L-BFGS iterations
+  int optimiser_iterations{0};      // L-BFGS iterations (all solves)
+  bool warm_started{false};         // the trajectory is the optimiser's from the previous trajectory (warm_start)
   std::string optimiser_detail;     // the optimiser's status, or why it did not run
 };
 
@@ -99,6 +114,11 @@ struct [[nodiscard]] PlanResult {
 // for invalid params.
 PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind planner, const PlannerParams& params,
                 const PlanBudget& budget);
+
+// The optimiser's input for PlannerParams::warm_start, or nullopt when the previous trajectory
+// does not qualify (see there); `search` is the new search path.
+std::optional<OptimizerInput> warm_start_input(const PlanningMap& map, const PlanRequest& request,
+                                               const Trajectory& search, const PlannerParams& params);
 
 // True when a chain of 8-connected free cell centres joins the cells of a and b.
 bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b);

@@ -10,11 +10,20 @@
 //   inflation), optimised (fraction of ptnav plans that kept the optimiser's trajectory).
 // ptnav runs each map 5 times (median time); OMPL planners are anytime and use the whole budget
 // (seeded per plan by PlannerParams::ompl.seed, so a run is repeatable up to the wall-clock budget).
+// Tail latency (issue 14 item 4), all on this thread's CPU clock: cpu_{p50,p95,max} of the whole
+// plan() call over the maps, and search_cpu_* / opt_cpu_* of its two phases (PlanBudget::cpu_now);
+// tail = cpu_max / cpu_p50. BM_PlanTail does the same on 100 disc maps (seeds 1000…1099), and
+// BM_Replan replans along each §9 map as a robot would (every 1 s, from the trajectory's state
+// 0.1 s ahead with a seeded tracking offset, `previous` = the trajectory being followed), cold
+// (warm_start off) and warm; its cost_ratio is the mean e_c-free quality figure duration_s.
 // Run: build/release/tests/planner_bench [--benchmark_filter=...]   (env PTNAV_BENCH_BUDGET_S, default 0.5)
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <numeric>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -53,13 +62,13 @@ Scenario disc_map(std::uint64_t seed) {
   return s;
 }
 
-const std::vector<Query>& queries(bool random_set) {
-  static std::vector<Query> indoor, discs;
-  std::vector<Query>& out = random_set ? discs : indoor;
+const std::vector<Query>& queries(bool random_set, int maps = 20) {
+  static std::vector<Query> indoor, discs, discs100;
+  std::vector<Query>& out = !random_set ? indoor : maps == 20 ? discs : discs100;
   if (!out.empty()) return out;
   const MappingParams mp;
   if (random_set) {
-    for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
+    for (std::uint64_t seed = 1000; seed < 1000 + static_cast<std::uint64_t>(maps); ++seed) {
       const Scenario s = disc_map(seed);
       out.push_back({s.name, GridPlanningMap::from_scenario(s, {}, mp), s.robot.start.head<2>(), s.goals[0].position});
     }
@@ -84,23 +93,41 @@ double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double wall_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// Nearest-rank quantile of v (q in (0, 1]).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(k, 1, v.size()) - 1];
+}
+
+// name_p50, name_p95, name_max of v.
+void tail_counters(benchmark::State& state, const std::string& name, const std::vector<double>& v) {
+  state.counters[name + "_p50"] = quantile(v, 0.5);
+  state.counters[name + "_p95"] = quantile(v, 0.95);
+  state.counters[name + "_max"] = quantile(v, 1.0);
+}
+
 double budget_s() {
   const char* e = std::getenv("PTNAV_BENCH_BUDGET_S");
   return e ? std::atof(e) : 0.5;
 }
 
-void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
+void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int maps = 20) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const PlannerParams params;
   using Clock = std::chrono::steady_clock;
   std::vector<double> search_ms, opt_ms, total_ms, cpu_ms, duration, length, clearance, iterations;
+  std::vector<double> search_cpu, opt_cpu;
   int reachable = 0, solved = 0, optimised = 0;
   for (auto _ : state) {
-    for (const Query& q : queries(random_set)) {
+    for (const Query& q : queries(random_set, maps)) {
       if (!grid_reachable(q.map, q.start, q.goal)) continue;
       ++reachable;
       const int repeats = kind == PlannerKind::kPtnav ? 5 : 1;
-      std::vector<double> tot, se, op, cpu;
+      std::vector<double> tot, se, op, cpu, sec, opc;
       PlanResult r;
       for (int k = 0; k < repeats; ++k) {
         PlanRequest req;
@@ -108,12 +135,14 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
         req.goal = q.goal;
         const auto t0 = Clock::now();
         const double c0 = thread_cpu_s();
-        PlanBudget budget{budget_s(), [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }};
+        PlanBudget budget{budget_s(), wall_s, thread_cpu_s};
         r = plan(q.map, req, kind, params, budget);
         tot.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
         cpu.push_back(1e3 * (thread_cpu_s() - c0));
         se.push_back(1e3 * r.stats.search_time_s);
         op.push_back(1e3 * r.stats.optimisation_time_s);
+        sec.push_back(1e3 * r.stats.search_cpu_s);
+        opc.push_back(1e3 * r.stats.optimisation_cpu_s);
       }
       if (r.status != PlanStatus::kSuccess) continue;
       ++solved;
@@ -122,6 +151,8 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
       cpu_ms.push_back(median(cpu));
       search_ms.push_back(median(se));
       opt_ms.push_back(median(op));
+      search_cpu.push_back(median(sec));
+      opt_cpu.push_back(median(opc));
       iterations.push_back(r.stats.optimiser_iterations);
       duration.push_back(r.trajectory.duration());
       length.push_back(r.trajectory.length());
@@ -146,6 +177,85 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set) {
   state.counters["duration_s"] = median(duration);
   state.counters["length_m"] = median(length);
   state.counters["clearance_m"] = median(clearance);
+  state.counters["count"] = static_cast<double>(cpu_ms.size());
+  tail_counters(state, "cpu_ms", cpu_ms);
+  tail_counters(state, "search_cpu_ms", search_cpu);
+  tail_counters(state, "opt_cpu_ms", opt_cpu);
+  state.counters["tail"] = quantile(cpu_ms, 0.5) > 0 ? quantile(cpu_ms, 1.0) / quantile(cpu_ms, 0.5) : 0.0;
+}
+
+// Replanning along each §9 map as the navigator does: plan once from the start, then every
+// `period` s of the trajectory being followed plan again from its state `latency` s ahead (the
+// position offset by a seeded tracking error of up to 0.15 m, the velocity by up to 0.05 m/s),
+// with `previous` = that trajectory, until less than 2 s of it is left (or 40 replans). Counters
+// over all replans (the first plan of each map excluded): cpu_ms_* of the whole plan() call,
+// search/opt phases, success (fraction of replans that returned a trajectory), warm (fraction
+// whose optimiser started from the previous trajectory), optimised, and per map the arrival time
+// (sum of the kept stretches plus the last trajectory) and min clearance.
+void BM_Replan(benchmark::State& state) {
+  PlannerParams params;
+  params.warm_start = state.range(0) != 0;
+  const double period = 1.0, latency = 0.1;
+  std::vector<double> cpu_ms, search_cpu, opt_cpu, arrival, clearance, iterations;
+  int replans = 0, solved = 0, warm = 0, optimised = 0, maps = 0;
+  for (auto _ : state) {
+    for (const Query& q : queries(true)) {
+      if (!grid_reachable(q.map, q.start, q.goal)) continue;
+      std::mt19937_64 rng(77);
+      std::uniform_real_distribution<double> unit(-1.0, 1.0);
+      PlanRequest req;
+      req.start = q.start;
+      req.goal = q.goal;
+      PlanResult first = plan(q.map, req, PlannerKind::kPtnav, params, PlanBudget{budget_s(), wall_s, thread_cpu_s});
+      if (first.status != PlanStatus::kSuccess) continue;
+      ++maps;
+      Trajectory current = first.trajectory;
+      double travelled = 0.0, clear = 1e9;
+      for (int k = 0; k < 40 && current.duration() > period + latency + 2.0; ++k) {
+        const double ts = period + latency;
+        const Eigen::Vector2d off(0.15 * unit(rng), 0.15 * unit(rng)), dv(0.05 * unit(rng), 0.05 * unit(rng));
+        req = PlanRequest{};
+        req.start = current.position(ts) + off;
+        req.start_velocity = current.velocity(ts) + dv;
+        req.start_acceleration = current.acceleration(ts);
+        req.goal = q.goal;
+        req.previous = &current;
+        req.previous_time = ts;
+        if (q.map.in_collision(req.start)) req.start = current.position(ts);  // the offset is a tracking error, not a crash
+        ++replans;
+        const double c0 = thread_cpu_s();
+        PlanResult r = plan(q.map, req, PlannerKind::kPtnav, params, PlanBudget{budget_s(), wall_s, thread_cpu_s});
+        const double c = 1e3 * (thread_cpu_s() - c0);
+        if (r.status != PlanStatus::kSuccess) break;  // the robot follows `current` on to the goal
+        for (double t = 0.0; t <= ts; t += 0.01) clear = std::min(clear, q.map.clearance(current.position(t)));
+        travelled += ts;
+        ++solved;
+        cpu_ms.push_back(c);  // successful replans only, as the navigator's replan_cpu
+        search_cpu.push_back(1e3 * r.stats.search_cpu_s);
+        opt_cpu.push_back(1e3 * r.stats.optimisation_cpu_s);
+        iterations.push_back(r.stats.optimiser_iterations);
+        warm += r.stats.warm_started ? 1 : 0;
+        optimised += r.stats.optimised ? 1 : 0;
+        current = std::move(r.trajectory);
+      }
+      for (double t = 0.0; t <= current.duration(); t += 0.01) clear = std::min(clear, q.map.clearance(current.position(t)));
+      arrival.push_back(travelled + current.duration());
+      clearance.push_back(clear);
+    }
+  }
+  state.counters["maps"] = maps;
+  state.counters["count"] = replans;
+  state.counters["success"] = replans ? static_cast<double>(solved) / replans : 0.0;
+  state.counters["warm"] = solved ? static_cast<double>(warm) / solved : 0.0;
+  state.counters["optimised"] = solved ? static_cast<double>(optimised) / solved : 0.0;
+  state.counters["opt_iters"] = median(iterations);
+  state.counters["arrival_s_mean"] = arrival.empty() ? 0.0 : std::accumulate(arrival.begin(), arrival.end(), 0.0) / arrival.size();
+  state.counters["clearance_m_min"] = clearance.empty() ? 0.0 : *std::min_element(clearance.begin(), clearance.end());
+  state.counters["clearance_m"] = median(clearance);
+  tail_counters(state, "cpu_ms", cpu_ms);
+  tail_counters(state, "search_cpu_ms", search_cpu);
+  tail_counters(state, "opt_cpu_ms", opt_cpu);
+  state.counters["tail"] = quantile(cpu_ms, 0.5) > 0 ? quantile(cpu_ms, 1.0) / quantile(cpu_ms, 0.5) : 0.0;
 }
 
 // Same maps, ptnav only: per-map duration ratio against each baseline is in the table above;
@@ -188,6 +298,8 @@ BENCHMARK_CAPTURE(BM_Plan, ptnav_discs, PlannerKind::kPtnav, true)->Iterations(1
 BENCHMARK_CAPTURE(BM_Plan, rrtstar_discs, PlannerKind::kRrtStar, true)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, bitstar_discs, PlannerKind::kBitStar, true)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, sst_discs, PlannerKind::kSst, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Plan, ptnav_discs100, PlannerKind::kPtnav, true, 100)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replan)->ArgName("warm")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AstarLambda)->Arg(1)->Arg(2)->Arg(3)->Arg(5)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
