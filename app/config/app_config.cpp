@@ -323,6 +323,7 @@ void apply_paper_literal(AppConfig* c) {
   c->planner.astar.lambda_heu = 1.0;              // h_c = g_e + w_tb g_t, no inflation
   c->planner.astar.cost_per_duration = false;     // (12) as printed
   c->planner.astar.obstacle_count = true;         // m_o: "the number of the obstacle grids around the node"
+  c->planner.astar.geodesic_heuristic = false;    // the OBVP heuristic on the straight line only
   c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
   c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
   c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e

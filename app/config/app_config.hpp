@@ -229,6 +229,7 @@ template <class V> void describe_fields(V& v, KinodynamicAstarParams* p) {
   v.field("start_speed_tolerance", &p->start_speed_tolerance, "accepted relative start speed excess");
   v.field("cost_per_duration", &p->cost_per_duration, "every term of (12) times the primitive's duration (false: as printed)");
   v.field("obstacle_count", &p->obstacle_count, "m_o = occupied cells within d_s of the node (true, as printed) or their fraction");
+  v.field("geodesic_heuristic", &p->geodesic_heuristic, "heuristic time bound from the distance around the obstacles (false: the straight line, as printed)");
 }
 template <class V> void describe_fields(V& v, OmplParams* p) {
   v.field("sst_selection_radius", &p->sst_selection_radius, "SST selection radius (state units)");
@@ -251,7 +252,7 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.field("warm_start", &p->warm_start, "on a replan, start the optimiser from the rest of the previous trajectory when it follows the new search path");
   v.field("warm_start_distance", &p->warm_start_distance, "largest distance between the previous trajectory and the new search path for a warm start [m]");
   v.field("literal", &p->literal,
-          "paper-literal mode: lambda_heu 1, (12) as printed, m_o a count, J_o/J_d at the waypoints, {s,v} pairs, "
+          "paper-literal mode: lambda_heu 1, (12) as printed, m_o a count, straight-line heuristic, J_o/J_d at the waypoints, {s,v} pairs, "
           "no J_e, the law unmodified on narrow terrain (sets those switches; apply_paper_literal)");
 }
 template <class V> void describe_fields(V& v, LocalTargetParams* p) {

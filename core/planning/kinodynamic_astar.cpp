@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <stdexcept>
@@ -49,6 +51,86 @@ const char* to_string(AstarStatus status) {
     case AstarStatus::kStartTooFast: return "start_too_fast";
   }
   return "unknown";
+}
+
+GoalDistanceField::GoalDistanceField(const PlanningMap& map, const Eigen::Vector2d& goal, const Eigen::Vector2d& start)
+    : lo_(map.min_corner()), res_(map.resolution()) {
+  const Eigen::Vector2d hi = map.max_corner();
+  nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo_.x()) / res_ - 1e-9)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo_.y()) / res_ - 1e-9)));
+  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  units_.assign(cells, kUnset);
+  std::vector<std::uint8_t> state(cells, 0);  // 0 unknown, 1 free, 2 blocked
+  auto index = [&](const Eigen::Vector2d& p) {
+    const int i = std::clamp(static_cast<int>(std::floor((p.x() - lo_.x()) / res_)), 0, nx_ - 1);
+    const int j = std::clamp(static_cast<int>(std::floor((p.y() - lo_.y()) / res_)), 0, ny_ - 1);
+    return j * nx_ + i;
+  };
+  const int g = index(goal), s = index(start);
+  state[static_cast<std::size_t>(g)] = 1;
+  state[static_cast<std::size_t>(s)] = 1;
+  auto free = [&](int i, int j) {
+    std::uint8_t& st = state[static_cast<std::size_t>(j * nx_ + i)];
+    if (st == 0) st = map.in_collision(lo_ + res_ * Eigen::Vector2d(i + 0.5, j + 0.5)) ? 2 : 1;
+    return st == 1;
+  };
+  // Dial's algorithm: tentative distances in a ring of 15 buckets (largest step 14).
+  constexpr int kRing = 15;
+  std::vector<std::vector<int>> ring(kRing);
+  std::vector<std::uint32_t> tentative(cells, kUnset);
+  tentative[static_cast<std::size_t>(g)] = 0;
+  ring[0].push_back(g);
+  std::size_t queued = 1;
+  static constexpr int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static constexpr std::uint32_t w[8] = {10, 10, 10, 10, 14, 14, 14, 14};
+  for (std::uint32_t d = 0; queued > 0; ++d) {
+    if (d > radius_units_) break;
+    std::vector<int>& bucket = ring[d % kRing];
+    while (!bucket.empty()) {
+      const int c = bucket.back();
+      bucket.pop_back();
+      --queued;
+      if (units_[static_cast<std::size_t>(c)] != kUnset || tentative[static_cast<std::size_t>(c)] != d) continue;
+      units_[static_cast<std::size_t>(c)] = d;
+      ++settled_;
+      if (c == s) {
+        start_units_ = d;
+        // Cells far beyond the start matter little to the search: settle up to 1.5 × its distance + 2 m.
+        radius_units_ = d + d / 2 + static_cast<std::uint32_t>(std::ceil(20.0 / res_));
+      }
+      const int ci = c % nx_, cj = c / nx_;
+      for (int k = 0; k < 8; ++k) {
+        const int i = ci + di[k], j = cj + dj[k];
+        if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+        const std::size_t n = static_cast<std::size_t>(j * nx_ + i);
+        if (units_[n] != kUnset || tentative[n] <= d + w[k] || !free(i, j)) continue;
+        tentative[n] = d + w[k];
+        ring[(d + w[k]) % kRing].push_back(static_cast<int>(n));
+        ++queued;
+      }
+    }
+  }
+}
+
+double GoalDistanceField::distance(const Eigen::Vector2d& p) const {
+  const int i = std::clamp(static_cast<int>(std::floor((p.x() - lo_.x()) / res_)), 0, nx_ - 1);
+  const int j = std::clamp(static_cast<int>(std::floor((p.y() - lo_.y()) / res_)), 0, ny_ - 1);
+  std::uint32_t best = units_[static_cast<std::size_t>(j * nx_ + i)];
+  if (best == kUnset) {
+    static constexpr int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    static constexpr std::uint32_t w[8] = {10, 10, 10, 10, 14, 14, 14, 14};
+    for (int k = 0; k < 8; ++k) {
+      const int a = i + di[k], b = j + dj[k];
+      if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+      const std::uint32_t u = units_[static_cast<std::size_t>(b * nx_ + a)];
+      if (u != kUnset) best = std::min(best, u + w[k]);
+    }
+  }
+  if (best == kUnset) {
+    // Not settled: beyond the settled radius (at least that far), or cut off from the goal.
+    return radius_units_ != kUnset ? 0.1 * res_ * radius_units_ : std::numeric_limits<double>::infinity();
+  }
+  return 0.1 * res_ * best;
 }
 
 double path_cost(const KinodynamicAstarParams& params, const PlanningMap& map, const Trajectory& trajectory, double dt) {
@@ -114,8 +196,19 @@ AstarResult kinodynamic_astar(const KinodynamicAstarParams& params, const Planni
   const double check_step = 0.9 * res;
   const double v_tol = limits.v_max * (1.0 + 1e-9), a_tol = limits.a_max * (1.0 + 1e-9);
 
+  // The geodesic distance to the goal (geodesic_heuristic): the caller's field or our own.
+  std::unique_ptr<GoalDistanceField> own_field;
+  const GoalDistanceField* field = nullptr;
+  if (params.geodesic_heuristic) {
+    if (query.goal_distance == nullptr) own_field = std::make_unique<GoalDistanceField>(map, query.goal, query.start);
+    field = query.goal_distance != nullptr ? query.goal_distance : own_field.get();
+  }
   auto heuristic = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& v, double t) {
-    const double t_min = (query.goal - p).norm() / limits.v_max;
+    double dist = (query.goal - p).norm();
+    // The cell values are on the 8-connected grid (up to 8 % over the Euclidean length) between
+    // cell centres: a cell diagonal less keeps the bound below any path from p.
+    if (field != nullptr) dist = std::max(dist, std::min(field->distance(p) / 1.0824 - 1.5 * res, 1e6));
+    const double t_min = dist / limits.v_max;
     double hval = params.lambda_heu *
                   obvp_optimal(p, v, query.goal, Eigen::Vector2d::Zero(), params.w_t, params.w_e, t_min).cost;
     if (query.previous && !query.previous->empty() && params.w_tb > 0.0) {

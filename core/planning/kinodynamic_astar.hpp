@@ -21,8 +21,10 @@
 // Hash key: the position cell at the map resolution (Fast-Planner's choice; not complete in v).
 // A start faster than v_max by at most start_speed_tolerance is searched as is (the first
 // primitive must brake into the limit, §8 issue #184); faster starts are refused.
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -58,6 +60,11 @@ struct KinodynamicAstarParams {
   // primitive's end), as the paper words it; false: the occupied fraction of the disc, averaged
   // over the checks (so w_o does not depend on the map's resolution).
   bool obstacle_count{false};
+  // geodesic_heuristic (issue 14, the tail in narrow gaps): the OBVP bound's T >= d/v_max uses the
+  // larger of the straight-line and the geodesic distance to the goal around the obstacles
+  // (GoalDistanceField), as hybrid A* takes the larger of a kinematic heuristic without obstacles
+  // and a holonomic one with them; false: the straight line only (the paper's (12) heuristic).
+  bool geodesic_heuristic{true};
   bool operator==(const KinodynamicAstarParams&) const = default;
 };
 
@@ -72,6 +79,8 @@ enum class AstarStatus {
 };
 const char* to_string(AstarStatus status);
 
+class GoalDistanceField;
+
 // One search request.
 struct AstarQuery {
   Eigen::Vector2d start{0.0, 0.0};           // p0 in W [m]
@@ -79,6 +88,8 @@ struct AstarQuery {
   Eigen::Vector2d goal{0.0, 0.0};            // goal position, reached at rest [m]
   const Trajectory* previous{nullptr};       // last optimised trajectory for the tie-breaker (may be null)
   double previous_time{0.0};                 // time on `previous` that corresponds to the search start [s]
+  const GoalDistanceField* goal_distance{nullptr};        // for geodesic_heuristic: a field of this map and
+                                                           // goal (null: the search builds its own)
 };
 
 struct [[nodiscard]] AstarResult {
@@ -88,6 +99,32 @@ struct [[nodiscard]] AstarResult {
   double cost{0.0};         // e_c (12) of the returned path, shot included
   int expansions{0};        // nodes expanded
   int nodes{0};             // nodes created
+};
+
+// Geodesic distance to a goal over the map's collision grid: Dijkstra from the goal's cell over
+// 8-connected free cell centres (the connectivity of grid_reachable in planner.hpp; steps of 1 and
+// 1.4 cells, integer weights 10 / 14 in a bucket queue, so O(cells)). It settles cells up to
+// 1.5 × the start's distance + 2 m (unsettled cells answer that radius, a lower bound), or all
+// reachable cells when the start is unreachable.
+class GoalDistanceField {
+ public:
+  GoalDistanceField(const PlanningMap& map, const Eigen::Vector2d& goal, const Eigen::Vector2d& start);
+  // A chain of free cell centres joins the start's cell and the goal's.
+  bool reachable() const { return start_units_ != kUnset; }
+  // Distance from p's cell to the goal [m]: a cell whose centre is blocked takes its nearest settled
+  // neighbour's value plus the step; +inf for a cell the goal cannot reach.
+  double distance(const Eigen::Vector2d& p) const;
+  int settled() const { return settled_; }  // cells settled (work done)
+
+ private:
+  static constexpr std::uint32_t kUnset = 0xffffffffu;
+  Eigen::Vector2d lo_;
+  double res_{0.1};
+  int nx_{0}, ny_{0};
+  std::vector<std::uint32_t> units_;  // distance in tenths of a cell, kUnset = not settled
+  std::uint32_t start_units_{kUnset};
+  std::uint32_t radius_units_{kUnset};  // settled up to this (kUnset: every reachable cell)
+  int settled_{0};
 };
 
 // Runs the search on `map`. `should_stop` (may be empty) is polled every 64 expansions; return

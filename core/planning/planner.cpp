@@ -277,7 +277,11 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
                                                std::to_string(params.limits.v_max) + " m/s by more than " +
                                                std::to_string(100.0 * params.astar.start_speed_tolerance) + " %");
   }
-  if (!grid_reachable(map, request.start, request.goal)) {
+  // ptnav with geodesic_heuristic: the search's goal distance field answers reachability too (the same
+  // 8-connected cell chains as grid_reachable), so the grid is walked once.
+  std::optional<GoalDistanceField> field;
+  if (planner == PlannerKind::kPtnav && params.astar.geodesic_heuristic) field.emplace(map, request.goal, request.start);
+  if (field ? !field->reachable() : !grid_reachable(map, request.start, request.goal)) {
     return fail(PlanStatus::kUnreachable, "goal " + fmt(request.goal) + " is unreachable: no collision-free corridor joins it to the start");
   }
 
@@ -290,7 +294,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
   if (planner == PlannerKind::kPtnav) {
     const AstarResult search = kinodynamic_astar(params.astar, params.limits, map,
                                                  AstarQuery{request.start, request.start_velocity, request.goal,
-                                                            request.previous, request.previous_time},
+                                                            request.previous, request.previous_time,
+                                                            field ? &*field : nullptr},
                                                  expired);
     out.stats.search_time_s = elapsed();
     out.stats.search_cpu_s = cpu();

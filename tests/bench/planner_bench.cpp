@@ -15,7 +15,8 @@
 // tail = cpu_max / cpu_p50. BM_PlanTail does the same on 100 disc maps (seeds 1000…1099), and
 // BM_Replan replans along each §9 map as a robot would (every 1 s, from the trajectory's state
 // 0.1 s ahead with a seeded tracking offset, `previous` = the trajectory being followed), cold
-// (warm_start off) and warm; its cost_ratio is the mean e_c-free quality figure duration_s.
+// (warm_start off) and warm; quality: success, arrival time, clearance. PTNAV_BENCH_BASELINE=1: the
+// planner without this issue's tail measures, for before/after in one binary.
 // Run: build/release/tests/planner_bench [--benchmark_filter=...]   (env PTNAV_BENCH_BUDGET_S, default 0.5)
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,18 @@ void tail_counters(benchmark::State& state, const std::string& name, const std::
   state.counters[name + "_max"] = quantile(v, 1.0);
 }
 
+// The planner's parameters; PTNAV_BENCH_BASELINE=1 turns this session's tail measures off (the
+// straight-line heuristic, no warm start: the planner as before issue 14 item 4) for before/after.
+PlannerParams bench_params() {
+  PlannerParams p;
+  const char* e = std::getenv("PTNAV_BENCH_BASELINE");
+  if (e && std::string(e) == "1") {
+    p.astar.geodesic_heuristic = false;
+    p.warm_start = false;
+  }
+  return p;
+}
+
 double budget_s() {
   const char* e = std::getenv("PTNAV_BENCH_BUDGET_S");
   return e ? std::atof(e) : 0.5;
@@ -117,10 +130,10 @@ double budget_s() {
 
 void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int maps = 20) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const PlannerParams params;
+  const PlannerParams params = bench_params();
   using Clock = std::chrono::steady_clock;
   std::vector<double> search_ms, opt_ms, total_ms, cpu_ms, duration, length, clearance, iterations;
-  std::vector<double> search_cpu, opt_cpu;
+  std::vector<double> search_cpu, opt_cpu, expansions;
   int reachable = 0, solved = 0, optimised = 0;
   for (auto _ : state) {
     for (const Query& q : queries(random_set, maps)) {
@@ -151,6 +164,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int map
       cpu_ms.push_back(median(cpu));
       search_ms.push_back(median(se));
       opt_ms.push_back(median(op));
+      expansions.push_back(r.stats.expansions);
       search_cpu.push_back(median(sec));
       opt_cpu.push_back(median(opc));
       iterations.push_back(r.stats.optimiser_iterations);
@@ -181,6 +195,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int map
   tail_counters(state, "cpu_ms", cpu_ms);
   tail_counters(state, "search_cpu_ms", search_cpu);
   tail_counters(state, "opt_cpu_ms", opt_cpu);
+  tail_counters(state, "expansions", expansions);
   state.counters["tail"] = quantile(cpu_ms, 0.5) > 0 ? quantile(cpu_ms, 1.0) / quantile(cpu_ms, 0.5) : 0.0;
 }
 
@@ -193,10 +208,10 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int map
 // whose optimiser started from the previous trajectory), optimised, and per map the arrival time
 // (sum of the kept stretches plus the last trajectory) and min clearance.
 void BM_Replan(benchmark::State& state) {
-  PlannerParams params;
-  params.warm_start = state.range(0) != 0;
+  PlannerParams params = bench_params();
+  params.warm_start = params.warm_start && state.range(0) != 0;
   const double period = 1.0, latency = 0.1;
-  std::vector<double> cpu_ms, search_cpu, opt_cpu, arrival, clearance, iterations;
+  std::vector<double> cpu_ms, search_cpu, opt_cpu, arrival, clearance, iterations, expansions;
   int replans = 0, solved = 0, warm = 0, optimised = 0, maps = 0;
   for (auto _ : state) {
     for (const Query& q : queries(true)) {
@@ -217,6 +232,7 @@ void BM_Replan(benchmark::State& state) {
         req = PlanRequest{};
         req.start = current.position(ts) + off;
         req.start_velocity = current.velocity(ts) + dv;
+        if (req.start_velocity.norm() > params.limits.v_max) req.start_velocity *= params.limits.v_max / req.start_velocity.norm();
         req.start_acceleration = current.acceleration(ts);
         req.goal = q.goal;
         req.previous = &current;
@@ -234,6 +250,7 @@ void BM_Replan(benchmark::State& state) {
         search_cpu.push_back(1e3 * r.stats.search_cpu_s);
         opt_cpu.push_back(1e3 * r.stats.optimisation_cpu_s);
         iterations.push_back(r.stats.optimiser_iterations);
+        expansions.push_back(r.stats.expansions);
         warm += r.stats.warm_started ? 1 : 0;
         optimised += r.stats.optimised ? 1 : 0;
         current = std::move(r.trajectory);
@@ -255,13 +272,14 @@ void BM_Replan(benchmark::State& state) {
   tail_counters(state, "cpu_ms", cpu_ms);
   tail_counters(state, "search_cpu_ms", search_cpu);
   tail_counters(state, "opt_cpu_ms", opt_cpu);
+  tail_counters(state, "expansions", expansions);
   state.counters["tail"] = quantile(cpu_ms, 0.5) > 0 ? quantile(cpu_ms, 1.0) / quantile(cpu_ms, 0.5) : 0.0;
 }
 
 // Same maps, ptnav only: per-map duration ratio against each baseline is in the table above;
 // this one reports λ_heu's effect (§10.10: expansions and cost for λ_heu in {1, 2, 5}).
 void BM_AstarLambda(benchmark::State& state) {
-  PlannerParams params;
+  PlannerParams params = bench_params();
   params.astar.lambda_heu = static_cast<double>(state.range(0));
   params.optimise = false;
   std::vector<double> expansions, cost, ms, duration;
