@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -133,10 +134,21 @@ std::optional<OptimizerInput> warm_start_input(const PlanningMap& map, const Pla
   // Same goal, reached at rest.
   if ((prev->position(end) - request.goal).norm() > 1e-3 || prev->velocity(end).norm() > 1e-3) return std::nullopt;
   // The rest of the previous trajectory follows the new search path (same way round every obstacle).
-  const int n = 32;
-  const std::vector<Eigen::Vector2d> a = arc_samples(*prev, tp, n), b = arc_samples(search, 0.0, n);
-  for (int k = 0; k <= n; ++k)
-    if ((a[static_cast<std::size_t>(k)] - b[static_cast<std::size_t>(k)]).norm() > params.warm_start_distance) return std::nullopt;
+  // Both ways: every one of 33 points at equal arc length along one lies within warm_start_distance
+  // of a point of the other, sampled at 129 points (a Hausdorff distance; the two may differ in
+  // length and timing, the A* path wanders more).
+  const std::vector<Eigen::Vector2d> a = arc_samples(*prev, tp, 32), b = arc_samples(search, 0.0, 32);
+  const std::vector<Eigen::Vector2d> a_fine = arc_samples(*prev, tp, 128), b_fine = arc_samples(search, 0.0, 128);
+  const double d2 = params.warm_start_distance * params.warm_start_distance;
+  const auto covered = [&](const std::vector<Eigen::Vector2d>& pts, const std::vector<Eigen::Vector2d>& other) {
+    for (const Eigen::Vector2d& p : pts) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& o : other) best = std::min(best, (p - o).squaredNorm());
+      if (best > d2) return false;
+    }
+    return true;
+  };
+  if (!covered(a, b_fine) || !covered(b, a_fine)) return std::nullopt;
   // … and is free on this map (the map may have changed since it was planned).
   bool free = true;
   const double slack = kSampleSlackCells * map.resolution();
@@ -212,7 +224,11 @@ void optimise_search_result(const PlanningMap& map, const PlanRequest& request, 
   OptimizeResult opt;
   std::string note;
   if (warm) {
-    opt = optimize_trajectory(op, map, *warm, expired);
+    // Started near an optimum, the solve stalls early: a 10× stricter stall test costs a few
+    // iterations and reaches the cost a cold solve reaches.
+    TrajectoryOptimizerParams wp = op;
+    wp.rel_cost_tol = 0.1 * op.rel_cost_tol;
+    opt = optimize_trajectory(wp, map, *warm, expired);
     out->stats.optimiser_iterations += opt.iterations;
     if (rejection(opt).empty()) {
       out->stats.warm_started = true;

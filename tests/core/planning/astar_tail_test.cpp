@@ -4,9 +4,12 @@
 // with the same success on random maps.
 #include "core/planning/kinodynamic_astar.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +95,102 @@ TEST(KinodynamicAstar, GeodesicHeuristicStaysOutOfADeadEnd) {
               b.expansions, a.cost, b.cost);
   EXPECT_LT(a.expansions * 3, b.expansions);
   EXPECT_LE(a.cost, 1.2 * b.cost);
+}
+
+}  // namespace
+}  // namespace ptnav
+
+namespace ptnav {
+namespace {
+
+// Not a check: prints the tail figures of the §9 disc maps (planner_bench's set: 20 x 20 m, 60
+// discs r 0.3-1.0 m, start (1, 1), goal (19, 19), seeds 1000-1019) on this thread's CPU clock,
+// before (no geodesic heuristic, no warm start) and after, one cold plan per map plus replans
+// every 1 s along it. planner_bench (BM_Plan, BM_Replan) is the benchmark; this runs without the app.
+// Run: astar_tail_test --gtest_also_run_disabled_tests --gtest_filter=*TailFigures*
+TEST(PlannerTail, DISABLED_TailFiguresOnTheDiscMaps) {
+  auto cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  auto q = [](std::vector<double> v, double f) {
+    std::sort(v.begin(), v.end());
+    const auto k = static_cast<std::size_t>(std::ceil(f * static_cast<double>(v.size())));
+    return v.empty() ? 0.0 : v[std::clamp<std::size_t>(k, 1, v.size()) - 1];
+  };
+  for (int variant = 0; variant < 2; ++variant) {
+    PlannerParams pp;
+    pp.astar.geodesic_heuristic = variant == 1;
+    pp.warm_start = variant == 1;
+    std::vector<double> first, first_search, first_opt, re, re_search, re_opt, dur, clear;
+    int maps = 0, solved = 0, replans = 0, re_ok = 0, warm = 0;
+    for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
+      Scenario s;
+      s.bounds.min = Eigen::Vector2d(0, 0);
+      s.bounds.max = Eigen::Vector2d(20, 20);
+      std::mt19937_64 rng(seed);
+      std::uniform_real_distribution<double> pos(0.0, 20.0), rad(0.3, 1.0);
+      while (s.obstacles.size() < 60) {
+        const Eigen::Vector2d c(pos(rng), pos(rng));
+        const double r = rad(rng);
+        if ((c - Eigen::Vector2d(1, 1)).norm() < r + 1.0 || (c - Eigen::Vector2d(19, 19)).norm() < r + 1.0) continue;
+        s.obstacles.emplace_back(CylinderObstacle{c, r, 1.5});
+      }
+      const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+      if (!grid_reachable(map, {1, 1}, {19, 19})) continue;
+      ++maps;
+      PlanRequest req;
+      req.start = {1, 1};
+      req.goal = {19, 19};
+      PlanBudget b{1.0, cpu, cpu};
+      const double c0 = cpu();
+      const PlanResult r = plan(map, req, PlannerKind::kPtnav, pp, b);
+      first.push_back(1e3 * (cpu() - c0));
+      if (r.status != PlanStatus::kSuccess) continue;
+      ++solved;
+      first_search.push_back(1e3 * r.stats.search_cpu_s);
+      first_opt.push_back(1e3 * r.stats.optimisation_cpu_s);
+      dur.push_back(r.trajectory.duration());
+      double cl = 1e9;
+      for (double t = 0; t <= r.trajectory.duration(); t += 0.01) cl = std::min(cl, map.clearance(r.trajectory.position(t)));
+      clear.push_back(cl);
+      Trajectory cur = r.trajectory;
+      std::mt19937_64 noise(77);
+      std::uniform_real_distribution<double> unit(-1.0, 1.0);
+      for (int k = 0; k < 40 && cur.duration() > 3.1; ++k) {
+        const double ts = 1.1;
+        PlanRequest rq;
+        rq.start = cur.position(ts) + Eigen::Vector2d(0.15 * unit(noise), 0.15 * unit(noise));
+        if (map.in_collision(rq.start)) rq.start = cur.position(ts);
+        rq.start_velocity = cur.velocity(ts);
+        rq.start_acceleration = cur.acceleration(ts);
+        rq.goal = {19, 19};
+        rq.previous = &cur;
+        rq.previous_time = ts;
+        ++replans;
+        const double c1 = cpu();
+        PlanResult rr = plan(map, rq, PlannerKind::kPtnav, pp, b);
+        const double ms = 1e3 * (cpu() - c1);
+        if (rr.status != PlanStatus::kSuccess) break;
+        ++re_ok;
+        warm += rr.stats.warm_started;
+        re.push_back(ms);
+        re_search.push_back(1e3 * rr.stats.search_cpu_s);
+        re_opt.push_back(1e3 * rr.stats.optimisation_cpu_s);
+        cur = std::move(rr.trajectory);
+      }
+    }
+    std::printf("%s: first plans %d/%d solved, CPU ms p50/p95/max total %.2f/%.2f/%.2f search %.2f/%.2f/%.2f opt "
+                "%.2f/%.2f/%.2f; duration median %.2f s, clearance median %.3f min %.3f m\n",
+                variant ? "after " : "before", solved, maps, q(first, 0.5), q(first, 0.95), q(first, 1.0),
+                q(first_search, 0.5), q(first_search, 0.95), q(first_search, 1.0), q(first_opt, 0.5), q(first_opt, 0.95),
+                q(first_opt, 1.0), q(dur, 0.5), q(clear, 0.5), q(clear, 0.0001));
+    std::printf("%s: replans %d/%d ok (%d warm), CPU ms p50/p95/max total %.2f/%.2f/%.2f search %.2f/%.2f/%.2f opt "
+                "%.2f/%.2f/%.2f\n",
+                variant ? "after " : "before", re_ok, replans, warm, q(re, 0.5), q(re, 0.95), q(re, 1.0), q(re_search, 0.5),
+                q(re_search, 0.95), q(re_search, 1.0), q(re_opt, 0.5), q(re_opt, 0.95), q(re_opt, 1.0));
+  }
 }
 
 }  // namespace
