@@ -224,11 +224,7 @@ void optimise_search_result(const PlanningMap& map, const PlanRequest& request, 
   OptimizeResult opt;
   std::string note;
   if (warm) {
-    // Started near an optimum, the solve stalls early: a 10× stricter stall test costs a few
-    // iterations and reaches the cost a cold solve reaches.
-    TrajectoryOptimizerParams wp = op;
-    wp.rel_cost_tol = 0.1 * op.rel_cost_tol;
-    opt = optimize_trajectory(wp, map, *warm, expired);
+    opt = optimize_trajectory(op, map, *warm, expired);
     out->stats.optimiser_iterations += opt.iterations;
     if (rejection(opt).empty()) {
       out->stats.warm_started = true;

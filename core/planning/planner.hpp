@@ -50,8 +50,10 @@ struct PlannerParams {
   // stays within warm_start_distance of the new search path at every 1/32 of both arc lengths
   // (so it goes the same way round every obstacle). It sits near an optimum already, so L-BFGS
   // stops after a fraction of the iterations; a warm result that fails the checks is solved
-  // again from the search path.
-  bool warm_start{true};
+  // again from the search path. Off by default: on seeded replans it took ~3x fewer L-BFGS
+  // iterations but ended 0.5-1.8 % above the cold solve's cost (13) in 5 of 9 cases
+  // (planner_warm_start_test), and it did not lower the replan maximum (astar_tail_test's figures).
+  bool warm_start{false};
   double warm_start_distance{0.5};  // [m]
   bool operator==(const PlannerParams&) const = default;
 };

@@ -209,7 +209,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int map
 // (sum of the kept stretches plus the last trajectory) and min clearance.
 void BM_Replan(benchmark::State& state) {
   PlannerParams params = bench_params();
-  params.warm_start = params.warm_start && state.range(0) != 0;
+  params.warm_start = state.range(0) != 0;  // Arg(1): warm_start on (off by default)
   const double period = 1.0, latency = 0.1;
   std::vector<double> cpu_ms, search_cpu, opt_cpu, arrival, clearance, iterations, expansions;
   int replans = 0, solved = 0, warm = 0, optimised = 0, maps = 0;

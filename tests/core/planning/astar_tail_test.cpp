@@ -119,10 +119,10 @@ TEST(PlannerTail, DISABLED_TailFiguresOnTheDiscMaps) {
     const auto k = static_cast<std::size_t>(std::ceil(f * static_cast<double>(v.size())));
     return v.empty() ? 0.0 : v[std::clamp<std::size_t>(k, 1, v.size()) - 1];
   };
-  for (int variant = 0; variant < 2; ++variant) {
-    PlannerParams pp;
-    pp.astar.geodesic_heuristic = variant == 1;
-    pp.warm_start = variant == 1;
+  for (int variant = 0; variant < 3; ++variant) {
+    PlannerParams pp;  // 0 before, 1 the defaults after (geodesic heuristic), 2 also warm_start
+    pp.astar.geodesic_heuristic = variant >= 1;
+    pp.warm_start = variant == 2;
     std::vector<double> first, first_search, first_opt, re, re_search, re_opt, dur, clear;
     int maps = 0, solved = 0, replans = 0, re_ok = 0, warm = 0;
     for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
@@ -183,12 +183,12 @@ TEST(PlannerTail, DISABLED_TailFiguresOnTheDiscMaps) {
     }
     std::printf("%s: first plans %d/%d solved, CPU ms p50/p95/max total %.2f/%.2f/%.2f search %.2f/%.2f/%.2f opt "
                 "%.2f/%.2f/%.2f; duration median %.2f s, clearance median %.3f min %.3f m\n",
-                variant ? "after " : "before", solved, maps, q(first, 0.5), q(first, 0.95), q(first, 1.0),
+                variant == 0 ? "before" : variant == 1 ? "after " : "after+warm", solved, maps, q(first, 0.5), q(first, 0.95), q(first, 1.0),
                 q(first_search, 0.5), q(first_search, 0.95), q(first_search, 1.0), q(first_opt, 0.5), q(first_opt, 0.95),
                 q(first_opt, 1.0), q(dur, 0.5), q(clear, 0.5), q(clear, 0.0001));
     std::printf("%s: replans %d/%d ok (%d warm), CPU ms p50/p95/max total %.2f/%.2f/%.2f search %.2f/%.2f/%.2f opt "
                 "%.2f/%.2f/%.2f\n",
-                variant ? "after " : "before", re_ok, replans, warm, q(re, 0.5), q(re, 0.95), q(re, 1.0), q(re_search, 0.5),
+                variant == 0 ? "before" : variant == 1 ? "after " : "after+warm", re_ok, replans, warm, q(re, 0.5), q(re, 0.95), q(re, 1.0), q(re_search, 0.5),
                 q(re_search, 0.95), q(re_search, 1.0), q(re_opt, 0.5), q(re_opt, 0.95), q(re_opt, 1.0));
   }
 }
