@@ -197,6 +197,7 @@ std::string validate(const AppConfig& c) {
   if (!(p.ompl.propagation_step > 0.0)) return "planner.ompl.propagation_step: must be positive";
   if (p.ompl.max_control_steps < 1) return "planner.ompl.max_control_steps: must be >= 1";
   if (!(p.budget_s > 0.0)) return "planner.budget_s: must be positive";
+  if (!(p.warm_start_distance >= 0.0)) return "planner.warm_start_distance: must be >= 0 m";
   if (!(p.check_dt > 0.0 && p.check_dt <= 0.05)) return "planner.check_dt: must be in (0, 0.05] s";
   const LocalTargetParams& l = c.local_target;
   if (!(l.look_ahead > 0.0)) return "local_target.look_ahead: must be positive";
@@ -322,6 +323,7 @@ void apply_paper_literal(AppConfig* c) {
   c->planner.astar.lambda_heu = 1.0;              // h_c = g_e + w_tb g_t, no inflation
   c->planner.astar.cost_per_duration = false;     // (12) as printed
   c->planner.astar.obstacle_count = true;         // m_o: "the number of the obstacle grids around the node"
+  c->planner.astar.geodesic_heuristic = false;    // the OBVP heuristic on the straight line only
   c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
   c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
   c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e
