@@ -210,6 +210,9 @@ std::string validate(const AppConfig& c) {
   if (!(w.width > 0.0)) return "narrow_terrain.width: must be positive";
   if (!(w.search_half_width > 0.0)) return "narrow_terrain.search_half_width: must be positive";
   if (!(w.look_ahead > 0.0)) return "narrow_terrain.look_ahead: must be positive";
+  if (!(w.hold_look_ahead > 0.0)) return "narrow_terrain.hold_look_ahead: must be positive";
+  if (!(w.steer_gain >= 0.0)) return "narrow_terrain.steer_gain: must be >= 0";
+  if (!(w.steer_max > 0.0 && w.steer_max < 1.5)) return "narrow_terrain.steer_max: must be in (0, 1.5) rad";
   if (!(w.speed > 0.0)) return "narrow_terrain.speed: must be positive";
   if (!(w.retarget_period_s > 0.0)) return "narrow_terrain.retarget_period_s: must be positive";
   if (!(w.shadow_radius >= 0.0)) return "narrow_terrain.shadow_radius: must be >= 0";
@@ -324,9 +327,11 @@ void apply_paper_literal(AppConfig* c) {
   c->planner.astar.obstacle_count = true;         // m_o: "the number of the obstacle grids around the node"
   c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
   c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
+  c->planner.optimizer.corridor_clearance = false; // J_o from the distance itself (also off with waypoint_penalties)
   c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e
   c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain,
-  c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp)
+  c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp),
+  c->narrow_terrain.steer_gain = 0.0;             // on the centre line itself (no steering), renewed at arrival
 }
 
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }

@@ -132,6 +132,8 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("limit_tolerance", &p->limit_tolerance, "allowed relative limit excess in the post-check");
   v.field("waypoint_penalties", &p->waypoint_penalties, "paper-literal J_o/J_d: at the waypoints with max{.}, not sampled");
   v.field("sv_pairs", &p->sv_pairs, "paper-literal J_o distance from the nearest {s, v} obstacle pair, not the interpolated field");
+  v.field("corridor_clearance", &p->corridor_clearance,
+          "J_o beside an uninflated drop measured in units of the clearance the guess keeps there (2-cell planks; false: the field alone)");
 }
 template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
   v.field("step_s", &p->step_s, "fixed physics step [s]");
@@ -267,13 +269,17 @@ template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("enabled", &p->enabled, "use the narrow-terrain target rule");
   v.field("width", &p->width, "free interval across the path below which it is narrow [m]");
   v.field("search_half_width", &p->search_half_width, "interval search along the normal, each side [m]");
-  v.field("look_ahead", &p->look_ahead, "target distance along the centre line [m]");
+  v.field("look_ahead", &p->look_ahead, "target distance from the robot, the law unmodified [m]");
+  v.field("hold_look_ahead", &p->hold_look_ahead, "with heading_hold: centre-line target distance [m]");
+  v.field("steer_gain", &p->steer_gain,
+          "target turned towards the centre line by atan(steer_gain * offset), renewed every retarget_period_s (0: centre-line target) [1/m]");
+  v.field("steer_max", &p->steer_max, "largest turn of the steered target [rad]");
   v.field("speed", &p->speed, "PT law initial speed towards each narrow-terrain target [m/s]");
-  v.field("retarget_period_s", &p->retarget_period_s, "with periodic_retarget: new narrow-terrain target this often [s]");
+  v.field("retarget_period_s", &p->retarget_period_s, "with periodic_retarget or steering: new narrow-terrain target this often [s]");
   v.field("periodic_retarget", &p->periodic_retarget,
           "renew narrow-terrain targets every retarget_period_s (false: at arrival, at T or on a new plan)");
   v.field("heading_hold", &p->heading_hold,
-          "true: hold the corridor heading (replaces the law's omega, scales its translation); false: the law (6)/(7) unmodified");
+          "true (an addition): hold the corridor heading (replaces the law's omega, scales its translation); false (default): the law (6)/(7) unmodified");
   v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");
 }
 template <class V> void describe_fields(V& v, AppConfig* c) {
@@ -291,7 +297,8 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
 // planner.literal (issue 17): the paper's method as printed, one switch per departure. When
 // config->planner.literal is true, sets planner.astar.lambda_heu = 1, astar.cost_per_duration =
 // false, astar.obstacle_count = true, optimizer.waypoint_penalties = true, optimizer.sv_pairs =
-// true, optimizer.weight_energy = 0, narrow_terrain.heading_hold = false and narrow_terrain.look_ahead = 1.0 (over any value given
+// true, optimizer.corridor_clearance = false, optimizer.weight_energy = 0, narrow_terrain.heading_hold = false,
+// narrow_terrain.look_ahead = 1.0 and narrow_terrain.steer_gain = 0 (over any value given
 // for them); otherwise leaves the config alone. To measure one departure, leave literal false and
 // flip that switch alone (ptnav experiments --ablation).
 void apply_paper_literal(AppConfig* config);

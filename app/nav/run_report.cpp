@@ -58,12 +58,25 @@ std::string describe_law(const std::string& controller, const NarrowTerrainParam
 
 std::string describe_narrow_rule(const NarrowTerrainParams& n) {
   if (!n.enabled) return "off: the trajectory's look-ahead target everywhere";
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "centre-line target %.2f m on where the free width < %.2f m, T for an initial speed of %.2f m/s, renewed %s; "
-                "heading %s",
-                n.look_ahead, n.width, n.speed, n.periodic_retarget ? "periodically" : "at arrival, at T or on a new plan",
-                n.heading_hold ? "held along the corridor by the controller" : "from the law itself (the target lies on the centre line ahead)");
+  char buf[480];
+  if (n.heading_hold) {
+    std::snprintf(buf, sizeof buf,
+                  "centre-line target %.2f m on where the free width < %.2f m, T for an initial speed of %.2f m/s, renewed %s; "
+                  "heading held along the corridor by the controller (an addition: the law's omega replaced, its translation scaled)",
+                  n.hold_look_ahead, n.width, n.speed,
+                  n.periodic_retarget ? "periodically" : "at arrival, at T or on a new plan");
+  } else if (narrow_steers(n)) {
+    std::snprintf(buf, sizeof buf,
+                  "target %.2f m from the robot where the free width < %.2f m, in the corridor direction turned towards the "
+                  "centre line by atan(%.1f/m x offset) (at most %.2f rad; an addition to the target choice), T for an initial "
+                  "speed of %.2f m/s, renewed every %.2f s; the law (6)/(7) unmodified (heading from the law itself)",
+                  n.look_ahead, n.width, n.steer_gain, n.steer_max, n.speed, n.retarget_period_s);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "centre-line target %.2f m on where the free width < %.2f m, T for an initial speed of %.2f m/s, renewed %s; "
+                  "the law (6)/(7) unmodified (heading from the law itself: the target lies on the centre line ahead)",
+                  n.look_ahead, n.width, n.speed, n.periodic_retarget ? "periodically" : "at arrival, at T or on a new plan");
+  }
   return buf;
 }
 

@@ -131,9 +131,10 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
   bool any = false;
   std::size_t k = k0;
   double along = 0.0;
+  const double look_ahead = params.heading_hold ? params.hold_look_ahead : params.look_ahead;
   // Walk on along the centre line; on narrow terrain never past a point that the map now shows
   // in collision (the plan leaving a ramp over a drop just seen): wait short of it for the replan.
-  for (; k + 1 < c.size() && along < params.look_ahead; ++k) {
+  for (; k + 1 < c.size() && along < look_ahead; ++k) {
     any = any || c[k].narrow;
     if (any && c[k + 1].blocked) break;
     along += (c[k + 1].centre - c[k].centre).norm();
@@ -187,6 +188,20 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
     }
   }
   if (approach && !fitted) return false;
+  const bool final = k + 1 == c.size();
+  // Steering (narrow_steers): the target look_ahead from the robot (no further than the walk got:
+  // short of a blocked point it waits there) in the axis direction turned towards the centre line
+  // by atan(steer_gain * y), so that the law's bearing delta reflects the lateral offset y and, at
+  // r ~ sqrt(alpha), the allocation (6) corrects it mostly by turning. Not for the trajectory's
+  // end, which the law must reach.
+  if (fitted && !final && narrow_steers(params)) {
+    const Eigen::Vector2d normal(-axis.y(), axis.x());
+    const double y = normal.dot(p - target);  // signed offset of the robot from the fitted centre line
+    const double turn = std::clamp(-std::atan(params.steer_gain * y), -params.steer_max, params.steer_max);
+    const double dist = std::min(params.look_ahead, (target - p).norm());
+    const double base = std::atan2(axis.y(), axis.x());
+    target = p + dist * Eigen::Vector2d(std::cos(base + turn), std::sin(base + turn));
+  }
   // T: the rule's bound, and no faster than the law's initial speed params.speed.
   const double r0 = (target - p).norm();
   const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m,
@@ -197,7 +212,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
   // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it params.speed.
   out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.speed);
   out->t0 = t;
-  out->final = k + 1 == c.size();
+  out->final = final;
   out->narrow = true;
   Eigen::Vector2d dir = axis;
   if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);

@@ -1,11 +1,15 @@
 #pragma once
 // Tracking on narrow terrain (a plank, a ramp, a doorway). Where the free interval across the
-// trajectory (the planning map's free cells along its normal) is narrower than `width`, the local
-// target is the centre of that interval `look_ahead` metres on from the point of the trajectory
-// nearest the robot, renewed at arrival, at T or on a new plan, its T chosen so that the PT law
-// starts at `speed`. With heading_hold (the default, an addition) the controller also holds the
-// corridor's heading; without it the rule changes only WHICH targets and T the law gets and the
-// law (6)/(7) runs unmodified (the heading follows from δ → 0 towards a centre-line target).
+// trajectory (the planning map's free cells along its normal) is narrower than `width`, the rule
+// chooses the local targets and T the law gets; by default the law (6)/(7) itself runs unmodified
+// (issue 17). The target lies `look_ahead` from the robot in the direction of the corridor's fitted
+// centre line turned towards that line by atan(steer_gain * offset) (an addition to the paper's
+// choice of target: the bearing of a near centre-line point, at the distance where allocation (6)
+// turns rather than strafes), renewed every retarget_period_s, its T chosen so that the PT law
+// starts at `speed`. With steer_gain 0 it is the centre-line point look_ahead on, renewed at
+// arrival, at T or on a new plan. With heading_hold (an addition, the default before issue 17)
+// the controller instead replaces the law's omega by a hold of the corridor's heading towards a
+// centre-line target hold_look_ahead on.
 // On the A1 the feet stand at y = ±0.13 m (the thigh planes of the URDF), so on a 0.35 m plank the
 // trunk centre must stay within ±0.045 m of the centre line.
 //
@@ -28,29 +32,49 @@ struct NarrowTerrainParams {
   bool enabled{true};              // use the narrow-terrain rule at all
   double width{0.6};               // free interval narrower than this is narrow: the 2 × 0.3 m footprint radius [m]
   double search_half_width{0.5};   // how far along the normal the interval is searched [m]
-  // Target distance along the centre line [m]: 0.35 (about the trunk's half length + 0.1) with the
-  // heading hold. The law unmodified (heading_hold false) needs about 1.0: (6) corrects the bearing
-  // δ with ω in the ratio r²cos²δ : α (α = 1 m²), so at 0.35 m it turns little and strafes, the
-  // heading error stays and a foot goes over the edge (bridge, default start: falls at 0.35 and
-  // 0.7 m, crosses at 1.0 m; from 3 of 12 start poses at 1.0 m, issue 17).
-  double look_ahead{0.35};
+  // Target distance [m] with the law unmodified (heading_hold false): about 1.0 = sqrt(alpha).
+  // Allocation (6) corrects the bearing delta by turning and by strafing in the ratio
+  // r^2 cos^2(delta) : alpha (alpha = 1 m^2), so a near target (0.35 m) gets mostly strafing and a
+  // heading error stays (bridge, issue 17: a centre-line target 0.35 or 0.7 m on falls; 1.0 m on,
+  // renewed at arrival, crosses from 3 of 13 start poses). The turning rate the law gives for a
+  // bearing delta at initial speed v is v r delta / (r^2 + alpha), largest at r = sqrt(alpha).
+  double look_ahead{1.0};
+  // With heading_hold: the centre-line target this far on (about the trunk's half length + 0.1) [m].
+  double hold_look_ahead{0.35};
+  // Lateral steering of the target (the law unmodified, an addition to the paper's target choice):
+  // the target lies look_ahead from the robot in the corridor's direction turned towards the
+  // centre line by atan(steer_gain * y) (y the robot's signed offset from the fitted centre line,
+  // at most steer_max), renewed every retarget_period_s. Its bearing is that of a centre-line point
+  // 1/steer_gain ahead (pure pursuit with a short look-ahead, which brings the robot onto the line
+  // within about a metre), but at r = look_ahead the allocation (6) turns rather than strafes. On the
+  // linearised walk (r = alpha = 1, law speed v) y and the heading error decay as exp(-lambda s) per metre s
+  // walked, lambda = 1.5 and 2 at steer_gain 6. 0: the target is the centre-line point look_ahead on, renewed
+  // at arrival (the simplest reading; planner.literal sets it).
+  double steer_gain{6.0};          // [1/m]
+  double steer_max{0.7};           // [rad]
   double speed{0.25};              // the law's initial speed towards each target (half the planner's 0.5 m/s) [m/s]
-  double retarget_period_s{0.2};   // with periodic_retarget: a new target this often [s]
-  // true: a new narrow-terrain target every retarget_period_s (before issue 14). false: only when the
-  // current one is reached (within reach_radius or at t0 + T), on a new plan, or on entering narrow
-  // terrain from a look-ahead target, so the law (7) runs each target to its T as the paper has it.
+  double retarget_period_s{0.2};   // with periodic_retarget or steering: a new target this often [s]
+  // true: a new narrow-terrain target every retarget_period_s (before issue 14; implied by steering,
+  // whose target moves with the robot). false and no steering: only when the current one is reached
+  // (within reach_radius or at t0 + T), on a new plan, or on entering narrow terrain from a
+  // look-ahead target, so the law (7) runs each target to its T as the paper has it.
   bool periodic_retarget{false};
-  // true (the default, an addition to the paper): the controller replaces the law's ω by a heading
-  // hold along the corridor and scales its translation by cos² of the heading error
-  // (core/control/heading_hold.hpp). false (planner.literal sets it, with look_ahead 1.0): the
-  // paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which targets
-  // (centre line, look_ahead on) and which T (params.speed) it gets, and the heading follows from
-  // the law driving the bearing δ to 0 towards a target on the centre line.
-  bool heading_hold{true};
+  // false (the default): the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only
+  // chooses which targets (steered towards the centre line, look_ahead on) and which T
+  // (params.speed) it gets, and the heading follows from the law driving the bearing delta to 0.
+  // true (an addition to the paper, the default before issue 17): the controller replaces the
+  // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
+  // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
+  // hold_look_ahead on (no steering).
+  bool heading_hold{false};
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;
 };
+
+// Whether the rule steers its target (steer_gain > 0 without heading_hold): then it is renewed
+// every retarget_period_s.
+[[nodiscard]] inline bool narrow_steers(const NarrowTerrainParams& p) { return !p.heading_hold && p.steer_gain > 0.0; }
 
 // One sample of the corridor record of a trajectory.
 struct CorridorSample {

@@ -26,7 +26,8 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
   const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
   if (is_narrow) {
-    const bool periodic = params.narrow.periodic_retarget && t >= cur.t0 + params.narrow.retarget_period_s;
+    const bool periodic = (params.narrow.periodic_retarget || narrow_steers(params.narrow)) &&
+                          t >= cur.t0 + params.narrow.retarget_period_s;
     const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic;
     if (!stale) return cur;
     fit_body_limits(params, pose, &narrow);

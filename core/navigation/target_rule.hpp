@@ -1,8 +1,9 @@
 #pragma once
 // The local-target rule of the navigator: which NavTarget the PT law drives to at sim time t,
 // given the trajectory being followed, the robot pose and the target now active. On narrow terrain
-// (core/navigation/narrow_terrain.hpp) a near target on the corridor's centre line, renewed every
-// retarget_period_s or at arrival (narrow.periodic_retarget); elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
+// (core/navigation/narrow_terrain.hpp) a target steered towards the corridor's centre line and
+// renewed every retarget_period_s (or, unsteered, on the centre line and renewed at arrival unless
+// narrow.periodic_retarget); elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
 // it is reached (t >= t0 + T or within reach_radius) or a new plan is adopted; the goal itself,
 // once it is the target, is held (the law's extension (9) after T). Pure.
 #include <vector>

@@ -162,6 +162,37 @@ TrajectoryCost::TrajectoryCost(const TrajectoryOptimizerParams& params, const Pl
   q_ = input.waypoints;
   grad_q_ = Eigen::Matrix2Xd::Zero(2, n_ - 1);
   t_ = input.durations;
+  obstacle_scale_ = Eigen::VectorXd::Ones(n_);
+  if (params_.corridor_clearance && !params_.waypoint_penalties && params_.weight_obstacle != 0.0 &&
+      input.waypoints.allFinite() && input.durations.allFinite() && (input.durations.array() > 0.0).all())
+    certify_corridor(input);
+}
+
+// A point the map reports free keeps at least the robot radius + safety margin from every
+// obstacle it inflates (0.4 m of the grid map's 0.59 m inflation radius; the whole radius on the
+// analytic maps of the tests), so a guess closer than this fraction of the inflation radius
+// passes an obstacle the map does not inflate: a drop or a step (a plank's, a ramp's edge).
+constexpr double kDropFraction = 0.5;
+
+void TrajectoryCost::certify_corridor(const OptimizerInput& input) {
+  const double inflation = map_.inflation_radius();
+  if (!(inflation > 0.0)) return;
+  const double dc = inflation + params_.clearance_margin;
+  // The floor of g: a guess that touches an obstacle cell still gets a finite scale.
+  const double floor = 0.25 * map_.resolution();
+  minco_.set_parameters(input.waypoints, input.durations);
+  const Trajectory guess = minco_.trajectory();
+  const int samples = 4 * std::max(1, params_.samples_per_piece);
+  for (int i = 0; i < n_; ++i) {
+    const PolyPiece& piece = guess.pieces[static_cast<std::size_t>(i)];
+    double g = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= samples; ++j) {
+      double d = 0.0;
+      Eigen::Vector2d grad;
+      if (obstacle_distance(piece.eval(piece.duration * j / samples), dc, &d, &grad)) g = std::min(g, d);
+    }
+    if (g < kDropFraction * inflation) obstacle_scale_(i) = dc / std::max(g, floor);
+  }
 }
 
 void TrajectoryCost::set_weights(double weight_obstacle, double weight_dynamics) {
@@ -244,13 +275,16 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
       // J_o: virtual collision force.
       double dist = 0.0;
       Eigen::Vector2d dist_grad;
-      if (!p.waypoint_penalties && p.weight_obstacle != 0.0 && obstacle_distance(pos, dc, &dist, &dist_grad)) {
+      // corridor_clearance: d' = scale * d on a piece whose guess passes a drop closer than the
+      // inflation radius (scale = d_c / g), so only d < d_c / scale is looked up.
+      const double scale = obstacle_scale_(i);
+      if (!p.waypoint_penalties && p.weight_obstacle != 0.0 && obstacle_distance(pos, dc / scale, &dist, &dist_grad)) {
         double dpen = 0.0;
-        const double pen = collision_penalty(dc - dist, dc, &dpen);
+        const double pen = collision_penalty(dc - scale * dist, dc, &dpen);
         if (pen > 0.0) {
           j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
           f += p.weight_obstacle * pen;
-          gp -= p.weight_obstacle * dpen * dist_grad;
+          gp -= p.weight_obstacle * dpen * scale * dist_grad;
         }
       }
       if (p.weight_obstacle != 0.0) {

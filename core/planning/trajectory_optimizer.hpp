@@ -105,6 +105,15 @@ struct TrajectoryOptimizerParams {
   // the pairs of the paper's reference [28], here the nearest occupied cell, the simplest reading),
   // instead of the grid map's bilinearly interpolated distance field.
   bool sv_pairs{false};
+  // corridor_clearance: where the guess itself passes closer to an obstacle cell than half the map's
+  // inflation radius (only possible beside a drop or a step that the map does not inflate: a plank,
+  // a ramp), J_o on that piece measures the distance in units of the clearance g the guess keeps
+  // there: d' = d * d_c / g. The guess then sits at the edge of the penalty and an obstacle surface
+  // still costs d_c^3, as in open space. Without it a 2-cell plank lies deep inside d_c everywhere
+  // (d ~ 0.1 m against d_c ~ 0.7 m): the time-integrated penalty pushes the time down into the
+  // limits and its side gradients off the plank (bridge: 21 of 25 plans kept the A* path, issue 14).
+  // Pieces whose guess keeps more than half the inflation radius are unchanged.
+  bool corridor_clearance{true};
   bool operator==(const TrajectoryOptimizerParams&) const = default;
 };
 
@@ -148,6 +157,8 @@ class TrajectoryCost final {
   double evaluate_x(const Eigen::VectorXd& x, Eigen::VectorXd* grad);
   Eigen::VectorXd pack(const Eigen::Matrix2Xd& q, const Eigen::VectorXd& durations) const;
   void unpack(const Eigen::VectorXd& x, Eigen::Matrix2Xd* q, Eigen::VectorXd* durations) const;
+  // corridor_clearance: the factor piece i's obstacle distance is multiplied by (1: unchanged).
+  double obstacle_scale(int piece) const { return obstacle_scale_(piece); }
   // Changes lambda_o / lambda_d (restarts).
   void set_weights(double weight_obstacle, double weight_dynamics);
   // The trajectory at the last evaluated parameters.
@@ -159,9 +170,13 @@ class TrajectoryCost final {
   bool obstacle_distance(const Eigen::Vector2d& p, double max_range, double* d, Eigen::Vector2d* g) const {
     return params_.sv_pairs ? map_.PlanningMap::obstacle_distance(p, max_range, d, g) : map_.obstacle_distance(p, max_range, d, g);
   }
+  // corridor_clearance: the scale d_c / g of piece i's obstacle distance (1 where unchanged), and
+  // how it is computed from the input guess.
+  void certify_corridor(const OptimizerInput& input);
   TrajectoryOptimizerParams params_;
   const PlanningMap& map_;
   int n_{0};
+  Eigen::VectorXd obstacle_scale_;
   MincoS3 minco_;
   Eigen::MatrixX2d grad_c_;
   Eigen::VectorXd grad_t_;

@@ -125,7 +125,9 @@ const std::vector<Variant> kAblation = {
     {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}},
     {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}},
     {"no J_e", {"planner.optimizer.weight_energy=0"}},
-    {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false", "narrow_terrain.look_ahead=1.0"}},
+    {"J_o without corridor scaling", {"planner.optimizer.corridor_clearance=false"}},
+    {"narrow targets not steered", {"narrow_terrain.steer_gain=0"}},
+    {"+ heading hold (an addition)", {"narrow_terrain.heading_hold=true"}},
 };
 
 std::string slug(const std::string& name) {

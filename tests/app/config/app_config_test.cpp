@@ -205,9 +205,12 @@ TEST(AppConfig, PaperLiteralSetsEverySwitch) {
   EXPECT_DOUBLE_EQ(c.planner.optimizer.weight_energy, 0.0);
   EXPECT_FALSE(c.narrow_terrain.heading_hold);
   EXPECT_DOUBLE_EQ(c.narrow_terrain.look_ahead, 1.0);
+  EXPECT_DOUBLE_EQ(c.narrow_terrain.steer_gain, 0.0);
+  EXPECT_FALSE(c.planner.optimizer.corridor_clearance);
   const std::vector<std::string> keys = config_keys();
   for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
-                        "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold"})
+                        "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold",
+                        "narrow_terrain.steer_gain", "planner.optimizer.corridor_clearance"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
 }
 

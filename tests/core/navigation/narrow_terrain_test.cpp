@@ -143,31 +143,62 @@ TEST(Corridor, WideTerrainIsNotNarrow) {
 }
 
 TEST(NarrowTarget, AimsAlongTheCentreLineAtWalkingSpeed) {
-  const NarrowTerrainParams params;
+  NarrowTerrainParams hold;
+  hold.heading_hold = true;  // the heading hold (an addition): centre-line target hold_look_ahead on
   const PtTimeBound bound{1.0, 0.01, 1, 0.5};
   const CorridorMap map(0.08, 0.2);
   const ElevationMap unknown(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), MappingParams{});
   const Trajectory tr = straight({1, 0}, {11, 0}, 0.5);
   const Eigen::Vector2d robot(3.0, 0.02);
-  const std::vector<CorridorSample> c = annotate_corridor(params, map, unknown, tr, 4.0, robot);
+  const std::vector<CorridorSample> c = annotate_corridor(hold, map, unknown, tr, 4.0, robot);
   NavTarget t;
-  ASSERT_TRUE(narrow_target(params, bound, c, tr, 4.0, robot, &t));
+  ASSERT_TRUE(narrow_target(hold, bound, c, tr, 4.0, robot, &t));
   EXPECT_TRUE(t.valid);
-  EXPECT_NEAR(t.target_W.y(), 0.08, 0.011);                            // on the centre line, not the path
-  EXPECT_NEAR(t.target_W.x(), robot.x() + params.look_ahead, 0.06);    // look_ahead on
-  ASSERT_TRUE(t.has_heading);                                          // heading_hold (the default addition)
-  EXPECT_NEAR(t.heading, 0.0, 0.02);                                   // along the corridor
-  NarrowTerrainParams law = params;
-  law.heading_hold = false;                                            // the law unmodified: no hold
-  NavTarget th;
-  ASSERT_TRUE(narrow_target(law, bound, c, tr, 4.0, robot, &th));
-  EXPECT_FALSE(th.has_heading);
-  EXPECT_EQ(th.target_W, t.target_W);                                  // the same target and T either way
-  EXPECT_EQ(th.T, t.T);
+  EXPECT_NEAR(t.target_W.y(), 0.08, 0.011);                               // on the centre line, not the path
+  EXPECT_NEAR(t.target_W.x(), robot.x() + hold.hold_look_ahead, 0.06);    // hold_look_ahead on
+  ASSERT_TRUE(t.has_heading);
+  EXPECT_NEAR(t.heading, 0.0, 0.02);                                      // along the corridor
   const double r0 = (t.target_W - robot).norm();
-  EXPECT_NEAR(t.T, 2.0 * r0 / params.speed, 1e-9);                     // (1 + m)·r0 / speed
+  EXPECT_NEAR(t.T, 2.0 * r0 / hold.speed, 1e-9);                          // (1 + m)·r0 / speed
   EXPECT_DOUBLE_EQ(t.t0, 4.0);
   EXPECT_FALSE(t.final);
+  // The law unmodified without steering (planner.literal): the centre-line point look_ahead on, no hold.
+  NarrowTerrainParams literal;
+  literal.steer_gain = 0.0;
+  NavTarget tl;
+  ASSERT_TRUE(narrow_target(literal, bound, c, tr, 4.0, robot, &tl));
+  EXPECT_FALSE(tl.has_heading);
+  EXPECT_NEAR(tl.target_W.y(), 0.08, 0.011);
+  EXPECT_NEAR(tl.target_W.x(), robot.x() + literal.look_ahead, 0.06);
+  EXPECT_NEAR(tl.T, 2.0 * (tl.target_W - robot).norm() / literal.speed, 1e-9);
+}
+
+// The default (issue 17): the target look_ahead from the robot, turned from the corridor's
+// direction towards its centre line by atan(steer_gain * offset), at most steer_max; no heading
+// for the controller; T from the walking speed.
+TEST(NarrowTarget, SteersTowardsTheCentreLineFromTheRobot) {
+  const NarrowTerrainParams params;
+  ASSERT_TRUE(narrow_steers(params));
+  const PtTimeBound bound{1.0, 0.01, 1, 0.5};
+  const CorridorMap map(0.08, 0.2);
+  const ElevationMap unknown(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  const Trajectory tr = straight({1, 0}, {11, 0}, 0.5);
+  struct Case {
+    double y;         // robot's y (the centre line is y = 0.08)
+    double expected;  // bearing of the target from +x [rad]
+  };
+  for (const Case k : {Case{0.08, 0.0}, Case{0.02, std::atan(params.steer_gain * 0.06)},
+                       Case{0.13, -std::atan(params.steer_gain * 0.05)}, Case{-0.15, params.steer_max}}) {
+    const Eigen::Vector2d robot(3.0, k.y);
+    const std::vector<CorridorSample> c = annotate_corridor(params, map, unknown, tr, 4.0, robot);
+    NavTarget t;
+    ASSERT_TRUE(narrow_target(params, bound, c, tr, 4.0, robot, &t)) << k.y;
+    const Eigen::Vector2d d = t.target_W - robot;
+    EXPECT_NEAR(d.norm(), params.look_ahead, 1e-6) << k.y;
+    EXPECT_NEAR(std::atan2(d.y(), d.x()), k.expected, 0.03) << k.y;
+    EXPECT_FALSE(t.has_heading);
+    EXPECT_NEAR(t.T, 2.0 * params.look_ahead / params.speed, 1e-9);
+  }
 }
 
 TEST(NarrowTarget, DoesNotApplyOnWideTerrainOrWhenDisabled) {

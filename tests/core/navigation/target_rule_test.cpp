@@ -78,6 +78,7 @@ class Corridor final : public PlanningMap {
 TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
   TargetRuleParams r = rule();
   r.narrow.periodic_retarget = true;  // the rule before issue 14, still available
+  r.narrow.heading_hold = true;       // with the heading hold (an addition, the default before issue 17)
   const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
   const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
@@ -85,7 +86,7 @@ TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
   ASSERT_TRUE(a.valid);
   ASSERT_TRUE(a.has_heading);
   EXPECT_NEAR(a.heading, 0.0, 0.02);
-  EXPECT_NEAR((a.target_W - Eigen::Vector2d(2, 0)).norm(), r.narrow.look_ahead, 0.06);
+  EXPECT_NEAR((a.target_W - Eigen::Vector2d(2, 0)).norm(), r.narrow.hold_look_ahead, 0.06);
   // Within the retarget period: kept; after it: renewed from the robot's new position.
   EXPECT_EQ(next_nav_target(r, &c, tr, 4.1, Eigen::Vector3d(2.05, 0, 0), a, false), a);
   const NavTarget b = next_nav_target(r, &c, tr, 4.0 + r.narrow.retarget_period_s, Eigen::Vector3d(2.1, 0, 0), a, false);
@@ -97,8 +98,9 @@ TEST(TargetRule, NarrowTerrainRetargetsEveryPeriodWithTheCorridorHeading) {
 // reached (or its T passes, or a new plan comes), so the law runs each target to its T; a
 // look-ahead target is replaced by the centre-line target as soon as the terrain turns narrow.
 TEST(TargetRule, NarrowTerrainRenewsAtArrivalOnly) {
-  const TargetRuleParams r = rule();
+  TargetRuleParams r = rule();
   ASSERT_FALSE(r.narrow.periodic_retarget);
+  r.narrow.steer_gain = 0.0;  // the centre-line target itself (planner.literal), not steered
   const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
   const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
@@ -115,6 +117,29 @@ TEST(TargetRule, NarrowTerrainRenewsAtArrivalOnly) {
   const NavTarget b = next_nav_target(r, &c, tr, 4.6, Eigen::Vector3d(a.target_W.x() - 0.03, 0, 0), a, false);
   EXPECT_DOUBLE_EQ(b.t0, 4.6);
   EXPECT_GT(b.target_W.x(), a.target_W.x());
+}
+
+// Issue 17: by default (the law unmodified, the target steered towards the centre line) the
+// target moves with the robot: it is renewed every retarget period, from the robot's position,
+// and carries no heading for the controller.
+TEST(TargetRule, SteeredNarrowTargetIsRenewedEveryPeriodWithoutAHeading) {
+  const TargetRuleParams r = rule();
+  ASSERT_TRUE(narrow_steers(r.narrow));
+  ASSERT_FALSE(r.narrow.heading_hold);
+  const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  const std::vector<CorridorSample> c = annotate_corridor(r.narrow, Corridor{}, unknown, tr, 4.0, Eigen::Vector2d(2, 0));
+  const NavTarget a = next_nav_target(r, &c, tr, 4.0, Eigen::Vector3d(2, 0, 0), NavTarget{}, false);
+  ASSERT_TRUE(a.valid);
+  EXPECT_TRUE(a.narrow);
+  EXPECT_FALSE(a.has_heading);
+  EXPECT_NEAR((a.target_W - Eigen::Vector2d(2, 0)).norm(), r.narrow.look_ahead, 1e-6);
+  EXPECT_EQ(next_nav_target(r, &c, tr, 4.1, Eigen::Vector3d(2.02, 0, 0), a, false), a);
+  const NavTarget b =
+      next_nav_target(r, &c, tr, 4.0 + r.narrow.retarget_period_s, Eigen::Vector3d(2.05, 0.03, 0), a, false);
+  EXPECT_DOUBLE_EQ(b.t0, 4.0 + r.narrow.retarget_period_s);
+  EXPECT_NEAR((b.target_W - Eigen::Vector2d(2.05, 0.03)).norm(), r.narrow.look_ahead, 1e-6);  // from the robot
+  EXPECT_LT(b.target_W.y(), 0.03);  // turned towards the centre line y = 0
 }
 
 }  // namespace

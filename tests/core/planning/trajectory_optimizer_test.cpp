@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/mapping/grid_planning_map.hpp"
 #include "tests/core/planning/disc_map.hpp"
 
 namespace ptnav {
@@ -313,6 +314,53 @@ TEST(OptimizeTrajectory, StaysInsideTheMapBoundsInANarrowPassageAtTheEdge) {
   const OptimizeResult r = optimize_trajectory(TrajectoryOptimizerParams{}, map, rest_to_rest(guess));
   EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
   EXPECT_EQ(r.check.collisions, 0) << r.detail;
+}
+
+// Issue 14 item 4: a 0.35 m plank 0.3 m high (ramps at both ends) on the exact grid map leaves
+// the robot centre two free cells across (|y| < 0.1 m) with its edges (steps, not inflated) as
+// obstacle cells 0.1-0.2 m away, deep inside d_c (~0.79 m) everywhere. With J_o measured against
+// the clearance the guess keeps there (corridor_clearance) the optimiser succeeds from the
+// straight guess along the plank and stays on it; measured the old way it did not.
+TEST(OptimizeTrajectory, SucceedsOnATwoCellPlankAndStaysOnIt) {
+  Scenario s;
+  s.name = "plank";
+  s.bounds.min = Eigen::Vector2d(0, -3);
+  s.bounds.max = Eigen::Vector2d(14, 3);
+  s.terrain.emplace_back(Ramp{{1.0, 0.0}, {3.0, 0.0}, 0.35, 0.3});
+  s.terrain.emplace_back(Plank{{3.0, 0.0}, {11.0, 0.0}, 0.35, 0.3});
+  s.terrain.emplace_back(Ramp{{13.0, 0.0}, {11.0, 0.0}, 0.35, 0.3});
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  // The guess: the search's kind of path, on the middle of the plank at 0.5 m/s, from rest on the
+  // plank to rest beyond the far ramp.
+  const Trajectory guess = polyline({{4.0, 0.0}, {13.5, 0.0}}, 0.5);
+  ASSERT_EQ(check_trajectory(TrajectoryOptimizerParams{}, map, guess, 0.01).collisions, 0);
+  int free_cells = 0;
+  for (double y = -0.3; y <= 0.3; y += 0.1) free_cells += map.in_collision(Eigen::Vector2d(7.0, y)) ? 0 : 1;
+  ASSERT_EQ(free_cells, 2) << "the plank is not a 2-cell corridor on this map";
+  TrajectoryOptimizerParams p;
+  p.collision_slack = 0.45;  // as the planner facade (kSampleSlackCells)
+  const OptimizerInput in = rest_to_rest(guess, 1.0);
+  const OptimizeResult r = optimize_trajectory(p, map, in);
+  EXPECT_EQ(r.status, OptimizeStatus::kSuccess) << r.detail;
+  EXPECT_EQ(r.check.collisions, 0) << r.detail;
+  EXPECT_LE(r.check.max_vel, 1.05 * p.max_vel) << r.detail;
+  EXPECT_LT(r.trajectory.duration(), guess.duration()) << "no faster than the guess";
+  double worst = 0.0;
+  for (double t = 0.0; t <= r.trajectory.duration(); t += 0.02) {
+    const Eigen::Vector2d q = r.trajectory.position(t);
+    if (q.x() < 3.2 || q.x() > 10.8) continue;
+    worst = std::max(worst, std::abs(q.y()));
+    const Eigen::Vector2i c = map.elevation().cell_of(q);
+    ASSERT_GT(map.elevation().ground(c.x(), c.y()), 0.29) << "off the plank at t = " << t << ", y = " << q.y();
+  }
+  EXPECT_LT(worst, 0.1) << "left the plank's two free cells";
+  RecordProperty("plank_max_offset_m", fmt_g(worst));
+  // The old measure (the distance field alone) on the same input, for the record.
+  TrajectoryOptimizerParams old = p;
+  old.corridor_clearance = false;
+  const OptimizeResult o = optimize_trajectory(old, map, in);
+  std::printf("2-cell plank: corridor_clearance %s (%d iterations, %.2f s); distance field alone %s\n",
+              to_string(r.status), r.iterations, r.trajectory.duration(), o.detail.c_str());
 }
 
 TEST(CheckTrajectory, CollisionSlackCountsOnlySamplesDeepInsideTheInflation) {
