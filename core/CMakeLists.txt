@@ -3,6 +3,7 @@
 add_library(ptnav_core)
 target_sources(ptnav_core PRIVATE
   scenario/scenario.cpp
+  scenario/disc_maps.cpp
   planning/trajectory.cpp
   control/polar_model.cpp
   control/reactive_laws.cpp

@@ -129,6 +129,8 @@ add_ptnav_test(walk_command_test app/cli/commands/walk_command_test.cpp LABEL in
 set_tests_properties(walk_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_test(plan_command_test app/cli/commands/plan_command_test.cpp LABEL integration)
 set_tests_properties(plan_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
+add_ptnav_test(experiments_command_test app/cli/commands/experiments_command_test.cpp LABEL integration TIMEOUT 300)
+set_tests_properties(experiments_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 add_ptnav_test(run_command_test app/cli/commands/run_command_test.cpp LABEL integration TIMEOUT 300)
 set_tests_properties(run_command_test PROPERTIES ENVIRONMENT "PTNAV_BIN=$<TARGET_FILE:ptnav>")
 # End to end: the five experiments (sensed map, simulated A1, --fast) and the fault paths.

@@ -262,6 +262,9 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("goal_tolerance", &p->goal_tolerance, "goal move that counts as a new goal [m]");
   v.field("body_limits", &p->body_limits, "T keeps the law's command within every body-frame limit after (6)");
   v.field("limit_margin", &p->limit_margin, "fraction of each body-frame limit the law's first command may use");
+  v.field("renew_at_T", &p->renew_at_T,
+          "open terrain: renew the local target at its prescribed time t0 + T or on a new plan (false: also at "
+          "reach_radius)");
 }
 template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("enabled", &p->enabled, "use the narrow-terrain target rule");

@@ -18,7 +18,8 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
                           const Trajectory& tr, double t, const Eigen::Vector3d& pose, const NavTarget& cur,
                           bool new_plan) {
   const Eigen::Vector2d p = pose.head<2>();
-  const bool reached = cur.valid && (t >= cur.t0 + cur.T || (cur.target_W - p).norm() <= params.local.reach_radius);
+  const bool time_up = cur.valid && t >= cur.t0 + cur.T;
+  const bool reached = time_up || (cur.valid && (cur.target_W - p).norm() <= params.local.reach_radius);
   // Narrow terrain (a plank, a ramp, a doorway): a near target on the corridor's centre line at a
   // walking speed of narrow.speed, renewed when reached, on a new plan or when the robot enters
   // narrow terrain with a look-ahead target (or every retarget_period_s with periodic_retarget).
@@ -32,8 +33,10 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
     fit_body_limits(params, pose, &narrow);
     return narrow;
   }
-  // Elsewhere: keep the target until it is reached or a new plan comes; hold the goal itself.
-  if (cur.valid && !new_plan && !reached) return cur;
+  // Elsewhere: keep the target until its time is up (renew_at_T; or also until it is reached) or
+  // a new plan comes; hold the goal itself.
+  const bool renew = params.local.renew_at_T ? time_up : reached;
+  if (cur.valid && !new_plan && !renew) return cur;
   if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
   const LocalTarget lt =
       choose_local_target(params.local, params.law_limits, params.k_r, params.m, tr, t - tr.start_time, p);

@@ -3,7 +3,8 @@
 // given the trajectory being followed, the robot pose and the target now active. On narrow terrain
 // (core/navigation/narrow_terrain.hpp) a near target on the corridor's centre line, renewed every
 // retarget_period_s or at arrival (narrow.periodic_retarget); elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
-// it is reached (t >= t0 + T or within reach_radius) or a new plan is adopted; the goal itself,
+// its time is up (t >= t0 + T; with local.renew_at_T = false also within reach_radius) or a new
+// plan is adopted; the goal itself,
 // once it is the target, is held (the law's extension (9) after T). Pure.
 #include <vector>
 

@@ -11,8 +11,8 @@
 // body-frame limits after the allocation (6) (core/control's choose_prescribed_time() with this T as
 // its t_min): the isotropic bound knows only v_x, while (6) turns part of v_r into v_y and omega
 // when the target is not straight ahead, and the A1's v_y and omega limits are the tighter ones.
-// The target and clock stay fixed until the robot reaches it (t >= T or r <= reach_radius) or the
-// planner replans; the caller then asks for the next one.
+// The target and clock stay fixed until its prescribed time t0 + T (renew_at_T; or also until the
+// robot is within reach_radius) or the planner replans; the caller then asks for the next one.
 //
 // Replanning policy (§10.17, the paper's "only when the plan turns infeasible or the robot is too
 // close to an obstacle"): replan when there is no plan, when the goal changed, when the rest of the
@@ -43,6 +43,12 @@ struct LocalTargetParams {
   // false: the isotropic v_x bound only (before issue 14).
   bool body_limits{true};
   double limit_margin{0.8};    // fraction of each limit the first command may use (room for the body's lag) [-]
+  // When an open-terrain target is renewed (issue 14, "renew local targets only when the law's
+  // promise allows it"): true = at its prescribed time t0 + T (or on a new plan), so the law runs
+  // its whole window and r(T) is observed for every target; false = also as soon as the robot is
+  // within reach_radius (before T: the next target comes early and r(T) is seen only for the
+  // targets missed at T). Narrow terrain keeps its own rule (core/navigation/narrow_terrain.hpp).
+  bool renew_at_T{true};
   bool operator==(const LocalTargetParams&) const = default;
 };
 

@@ -24,6 +24,7 @@
 #include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/planning/planner.hpp"
+#include "core/scenario/disc_maps.hpp"
 
 namespace ptnav {
 namespace {
@@ -34,32 +35,13 @@ struct Query {
   Eigen::Vector2d start, goal;
 };
 
-Scenario disc_map(std::uint64_t seed) {
-  Scenario s;
-  s.name = "discs-" + std::to_string(seed);
-  s.bounds.min = Eigen::Vector2d(0, 0);
-  s.bounds.max = Eigen::Vector2d(20, 20);
-  s.robot.start = Eigen::Vector3d(1, 1, 0);
-  s.goals.push_back(Goal{Eigen::Vector2d(19, 19), std::nullopt});
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> pos(0.0, 20.0), rad(0.3, 1.0);
-  while (s.obstacles.size() < 60) {
-    const Eigen::Vector2d c(pos(rng), pos(rng));
-    const double r = rad(rng);
-    // Keep start and goal themselves free (the §9 generator's rule).
-    if ((c - Eigen::Vector2d(1, 1)).norm() < r + 1.0 || (c - Eigen::Vector2d(19, 19)).norm() < r + 1.0) continue;
-    s.obstacles.emplace_back(CylinderObstacle{c, r, 1.5});
-  }
-  return s;
-}
-
 const std::vector<Query>& queries(bool random_set) {
   static std::vector<Query> indoor, discs;
   std::vector<Query>& out = random_set ? discs : indoor;
   if (!out.empty()) return out;
   const MappingParams mp;
   if (random_set) {
-    for (std::uint64_t seed = 1000; seed < 1020; ++seed) {
+    for (std::uint64_t seed = kFirstDiscMapSeed; seed < kFirstDiscMapSeed + 20; ++seed) {
       const Scenario s = disc_map(seed);
       out.push_back({s.name, GridPlanningMap::from_scenario(s, {}, mp), s.robot.start.head<2>(), s.goals[0].position});
     }

@@ -1,13 +1,16 @@
 // `ptnav experiments [SCENARIO...] [--controller ptc,clf] [--backend sim,kinematic] [--jobs N] --out DIR`:
 // the five experiments of Section IV-B (and any scenario files given), each run as its own process
 // (this binary's `run SCENARIO --headless --fast --report`, so runs are isolated and parallel), with
-// a progress bar on stderr. Writes DIR/<scenario>-<controller>-<backend>.json (the run reports),
-// DIR/report.json (every run's headline figures), DIR/table.md (the README's tables) and, with
+// progress on stderr (a bar on a terminal, one line per finished run otherwise). Writes
+// DIR/<scenario>-<controller>-<backend>.json (the run reports), DIR/report.json (every run's headline
+// figures, the load and the CPU time of each run), DIR/table.md (the README's table) and, with
 // gnuplot, DIR/*.png from DIR/*.dat (arrival promise, time to goals, PT vs CLF).
-// With --ablation: ours, the paper-literal mode and one row per departure (kAblation), PT law only,
-// DIR/ablation.md instead of table.md.
+// With --ablation (issue 17): ours, the paper-literal mode and one row per departure (kAblation), PT law
+// only, on the five experiments and, planner only (`ptnav plan`), on the random disc maps of the
+// paper's Section IX (--discs N, core/scenario/disc_maps.hpp); DIR/ablation.md instead of table.md.
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,40 +18,52 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
-#include <cstring>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "app/cli/cli.hpp"
+#include "app/config/scenario_io.hpp"
+#include "core/mapping/grid_planning_map.hpp"
+#include "core/planning/planner.hpp"
+#include "core/scenario/disc_maps.hpp"
 
 extern char** environ;
 
 namespace ptnav::app {
 namespace {
 
+using nlohmann::json;
+
 const std::vector<std::string> kExperiments = {"indoor", "disturbances", "bridge", "bridge-detour", "grassland"};
 
-// One run of the matrix.
+// One child process of the matrix.
 struct Job {
+  bool plan_only{false};   // `ptnav plan` on a disc map (ablation) instead of `ptnav run`
   std::string scenario;    // built-in name or file
-  std::string controller;  // ptc | clf
-  std::string backend;     // sim | kinematic
-  std::string variant;     // --ablation: the row's name ("ours", "literal", one per departure); empty otherwise
+  std::string controller;  // ptc | clf (run jobs)
+  std::string backend;     // sim | kinematic (run jobs)
+  std::string variant;     // --ablation: the row's name ("ours", "literal (all)", one per departure); empty otherwise
   std::vector<std::string> sets;  // --ablation: the row's --set overrides
+  bool reachable{true};    // plan jobs: the map has a grid path at our inflation (else not counted)
   std::string report;      // DIR/<name>.json
-  std::string log;         // DIR/<name>.log (the run's stderr and stdout)
+  std::string log;         // DIR/<name>.log (the child's stderr and stdout)
   int exit_code{-1};
   double wall_s{0.0};
+  double cpu_s{0.0};       // user + sys CPU of the child (all its threads)
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -74,6 +89,20 @@ std::string self_exe() {
   return p.string();
 }
 
+// The 1-minute load average (/proc/loadavg), or nullopt where it cannot be read.
+std::optional<double> load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = 0.0;
+  if (in >> l) return l;
+  return std::nullopt;
+}
+std::string load_text(const std::optional<double>& l) { return l ? fmt::format("{:.1f}", *l) : std::string("unknown"); }
+
+int online_cpus() {
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -89,25 +118,77 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
-void progress(std::size_t done, std::size_t total, std::size_t running, const std::string& last) {
-  constexpr int kWidth = 30;
-  const int filled = total ? static_cast<int>(kWidth * done / total) : kWidth;
-  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-            << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << done << "/" << total << " done, "
-            << running << " running" << (last.empty() ? "" : "; last: " + last) << "\x1b[K" << std::flush;
+std::string job_name(const Job& j) {
+  if (j.plan_only) return fmt::format("{} {} (plan)", stem(j.scenario), j.variant);
+  return j.variant.empty() ? fmt::format("{} {} {}", stem(j.scenario), j.controller, j.backend)
+                           : fmt::format("{} {} {}", stem(j.scenario), j.variant, j.backend);
 }
 
-// Formatting helpers for the tables (a missing figure is "–").
-std::string f(const nlohmann::json& v, const char* spec = "{:.2f}") {
-  return v.is_number() ? fmt::format(fmt::runtime(spec), v.get<double>()) : std::string("–");
+// Progress on stderr: a bar redrawn in place on a terminal; elsewhere (a log file, CI) one plain
+// line per finished job, so the output stays readable.
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) == 1) {}
+  void update(std::size_t done, std::size_t running, const std::string& last) {
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+                << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << done << "/" << total_
+                << " done, " << running << " running" << (last.empty() ? "" : "; last: " + last) << "\x1b[K" << std::flush;
+    } else if (!last.empty()) {
+      std::cerr << "experiments: [" << done << "/" << total_ << "] " << last << "\n" << std::flush;
+    }
+  }
+  void finish() {
+    if (tty_) std::cerr << "\n" << std::flush;
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+};
+
+// Safe readers: a missing or non-numeric field is nullopt, never an exception.
+std::optional<double> num(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return j[key].get<double>();
 }
-nlohmann::json at(const nlohmann::json& j, std::initializer_list<const char*> path) {
-  const nlohmann::json* p = &j;
+std::optional<int> integer(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return static_cast<int>(j[key].get<double>());
+}
+std::string text(const json& j, const char* key, const std::string& none = "?") {
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : none;
+}
+json at(const json& j, std::initializer_list<const char*> path) {
+  const json* p = &j;
   for (const char* k : path) {
     if (!p->is_object() || !p->contains(k)) return nullptr;
     p = &(*p)[k];
   }
   return *p;
+}
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+// Formatting for the tables (a missing figure is "–").
+std::string f(const std::optional<double>& v, const char* spec = "{:.2f}") {
+  return v && std::isfinite(*v) ? fmt::format(fmt::runtime(spec), *v) : std::string("–");
+}
+std::string cell(const json& s, const char* key, const char* spec = "{:.2f}") { return f(num(s, key), spec); }
+std::string count_cell(const json& s, const char* key) {
+  const auto v = integer(s, key);
+  return v ? std::to_string(*v) : std::string("–");
+}
+// A table cell never breaks the table: '|' and newlines are escaped.
+std::string md(const std::string& t) {
+  std::string o;
+  for (char c : t) {
+    if (c == '|') o += "\\|";
+    else if (c == '\n') o += ' ';
+    else o += c;
+  }
+  return o;
 }
 
 // --ablation (issue 17): ours, the paper-literal mode, and one row per departure from the paper,
@@ -115,17 +196,18 @@ nlohmann::json at(const nlohmann::json& j, std::initializer_list<const char*> pa
 struct Variant {
   const char* name;
   std::vector<std::string> sets;
+  bool planner;  // the variant changes the planner (so the disc maps' planner-only rows differ from ours)
 };
 const std::vector<Variant> kAblation = {
-    {"ours", {}},
-    {"literal (all)", {"planner.literal=true"}},
-    {"lambda_heu 1", {"planner.astar.lambda_heu=1"}},
-    {"(12) as printed", {"planner.astar.cost_per_duration=false"}},
-    {"m_o a count", {"planner.astar.obstacle_count=true"}},
-    {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}},
-    {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}},
-    {"no J_e", {"planner.optimizer.weight_energy=0"}},
-    {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false", "narrow_terrain.look_ahead=1.0"}},
+    {"ours", {}, true},
+    {"literal (all)", {"planner.literal=true"}, true},
+    {"lambda_heu 1", {"planner.astar.lambda_heu=1"}, true},
+    {"(12) as printed", {"planner.astar.cost_per_duration=false"}, true},
+    {"m_o a count", {"planner.astar.obstacle_count=true"}, true},
+    {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}, true},
+    {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}, true},
+    {"no J_e", {"planner.optimizer.weight_energy=0"}, true},
+    {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false", "narrow_terrain.look_ahead=1.0"}, false},
 };
 
 std::string slug(const std::string& name) {
@@ -134,144 +216,300 @@ std::string slug(const std::string& name) {
   return o;
 }
 
-// The headline figures of one run report.
-nlohmann::json summary(const Job& job, const nlohmann::json& r) {
-  nlohmann::json s;
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    json r;
+    in >> r;
+    return r;
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+json job_fields(const Job& job) {
+  json s;
   s["scenario"] = stem(job.scenario);
   if (!job.variant.empty()) s["variant"] = job.variant;
-  s["controller"] = job.controller;
-  s["backend"] = job.backend;
+  if (!job.sets.empty()) s["sets"] = job.sets;
+  s["kind"] = job.plan_only ? "plan" : "run";
+  if (!job.plan_only) {
+    s["controller"] = job.controller;
+    s["backend"] = job.backend;
+  }
   s["exit_code"] = job.exit_code;
   s["wall_s"] = job.wall_s;
+  s["cpu_s"] = job.cpu_s;
   s["report"] = std::filesystem::path(job.report).filename().string();
-  if (r.is_null()) {
-    s["outcome"] = "no report";
-    return s;
-  }
-  int reached = 0, goals = 0;
-  for (const auto& g : r.value("goals", nlohmann::json::array())) {
-    ++goals;
-    reached += g.value("reached", false) ? 1 : 0;
-  }
-  s["outcome"] = r.value("outcome", "?");
-  s["goals_reached"] = reached;
-  s["goals"] = goals;
-  s["time_to_goals_s"] = reached == goals && goals > 0 ? r["sim_time_s"] : nlohmann::json(nullptr);
-  s["sim_time_s"] = r["sim_time_s"];
-  s["real_time_factor"] = r["real_time_factor"];
-  s["collisions"] = r["collisions"];
-  s["falls"] = r["falls"];
-  s["replans"] = r["replans"];
-  s["min_clearance_m"] = r["min_clearance_m"];
-  const nlohmann::json a = r.value("arrival_time_error", nlohmann::json::object());
-  s["r_at_T_mean_m"] = at(a, {"r_at_T", "count"}).is_number() && at(a, {"r_at_T", "count"}).get<int>() > 0
-                           ? at(a, {"r_at_T", "mean"}) : nlohmann::json(0.0);
-  s["r_at_T_count"] = at(a, {"r_at_T", "count"});
-  s["r_at_T_all_mean_m"] = at(a, {"r_at_T_all", "mean"});
-  s["targets"] = a.value("targets", nlohmann::json(nullptr));
-  s["reached_by_T"] = a.value("reached_by_T", nlohmann::json(nullptr));
-  s["reached_by_T_fraction"] = a.value("reached_by_T_fraction", nlohmann::json(nullptr));
-  s["superseded"] = a.value("superseded", nlohmann::json(nullptr));
-  s["arrival_error_mean_s"] = a.value("mean_s", nlohmann::json(nullptr));
-  const double ticks = at(r, {"control_loop", "ticks"}).is_number() ? at(r, {"control_loop", "ticks"}).get<double>() : 0.0;
-  s["saturated_fraction"] = ticks > 0 ? nlohmann::json(r["saturated_ticks"].get<double>() / ticks) : nlohmann::json(nullptr);
-  s["map_update_mean_ms"] = at(r, {"planner_time_s", "map_update", "count"}).is_number() &&
-                                    at(r, {"planner_time_s", "map_update", "count"}).get<int>() > 0
-                                ? nlohmann::json(1e3 * at(r, {"planner_time_s", "map_update", "mean"}).get<double>())
-                                : nlohmann::json(nullptr);
-  s["replan_mean_ms"] = at(r, {"planner_time_s", "total", "count"}).is_number() &&
-                                at(r, {"planner_time_s", "total", "count"}).get<int>() > 0
-                            ? nlohmann::json(1e3 * at(r, {"planner_time_s", "total", "mean"}).get<double>())
-                            : nlohmann::json(nullptr);
-  s["replan_max_ms"] = at(r, {"planner_time_s", "total", "max"}).is_number()
-                           ? nlohmann::json(1e3 * at(r, {"planner_time_s", "total", "max"}).get<double>())
-                           : nlohmann::json(nullptr);
   return s;
 }
 
-std::string markdown(const std::vector<nlohmann::json>& runs, const std::string& command) {
+// The headline figures of one run report (`ptnav run --report`).
+json run_summary(const Job& job, const json& r) {
+  json s = job_fields(job);
+  if (!r.is_object()) {
+    s["outcome"] = fmt::format("no report (exit {}; see {})", job.exit_code, std::filesystem::path(job.log).filename().string());
+    return s;
+  }
+  int reached = 0, goals = 0;
+  if (r.contains("goals") && r["goals"].is_array()) {
+    for (const auto& g : r["goals"]) {
+      ++goals;
+      reached += g.is_object() && g.value("reached", false) ? 1 : 0;
+    }
+  }
+  s["outcome"] = text(r, "outcome");
+  s["success"] = goals > 0 && reached == goals;
+  s["goals_reached"] = reached;
+  s["goals"] = goals;
+  s["time_to_goals_s"] = s["success"].get<bool>() ? opt(num(r, "sim_time_s")) : json(nullptr);
+  s["sim_time_s"] = opt(num(r, "sim_time_s"));
+  s["real_time_factor"] = opt(num(r, "real_time_factor"));
+  const auto sim = num(r, "sim_time_s");
+  s["sim_s_per_cpu_s"] = sim && job.cpu_s > 0 ? json(*sim / job.cpu_s) : json(nullptr);
+  for (const char* k : {"collisions", "falls", "replans", "plan_failures", "saturated_ticks"}) s[k] = opt(num(r, k));
+  s["min_clearance_m"] = opt(num(r, "min_clearance_m"));
+  const json a = r.contains("arrival_time_error") ? r["arrival_time_error"] : json::object();
+  s["r_at_T_mean_m"] = at(a, {"r_at_T", "mean"});
+  s["r_at_T_max_m"] = at(a, {"r_at_T", "max"});
+  s["r_at_T_count"] = at(a, {"r_at_T", "count"});
+  s["r_at_T_all_mean_m"] = at(a, {"r_at_T_all", "mean"});
+  s["targets"] = opt(num(a, "targets"));
+  s["reached_by_T"] = opt(num(a, "reached_by_T"));
+  s["reached_by_T_fraction"] = opt(num(a, "reached_by_T_fraction"));
+  s["superseded"] = opt(num(a, "superseded"));
+  s["arrival_error_mean_s"] = opt(num(a, "mean_s"));
+  const auto ticks = num(at(r, {"control_loop"}), "ticks");
+  const auto sat = num(r, "saturated_ticks");
+  s["saturated_fraction"] = ticks && *ticks > 0 && sat ? json(*sat / *ticks) : json(nullptr);
+  const auto ms = [&](std::initializer_list<const char*> path, const char* field) {
+    const json st = at(r, path);
+    const auto c = num(st, "count");
+    const auto v = num(st, field);
+    return c && *c > 0 && v ? json(1e3 * *v) : json(nullptr);
+  };
+  s["map_update_mean_ms"] = ms({"planner_time_s", "map_update"}, "mean");
+  s["replan_mean_ms"] = ms({"planner_time_s", "total"}, "mean");
+  s["replan_max_ms"] = ms({"planner_time_s", "total"}, "max");
+  s["replan_count"] = at(r, {"planner_time_s", "total", "count"});
+  s["law"] = r.contains("law") ? r["law"] : json(nullptr);
+  return s;
+}
+
+// The headline figures of one plan report (`ptnav plan --json`, plan.schema.json).
+json plan_summary(const Job& job, const json& r) {
+  json s = job_fields(job);
+  s["reachable"] = job.reachable;
+  if (!r.is_object()) {
+    s["outcome"] = fmt::format("no report (exit {}; see {})", job.exit_code, std::filesystem::path(job.log).filename().string());
+    return s;
+  }
+  s["outcome"] = text(r, "status");
+  s["success"] = r.value("success", false);
+  s["duration_s"] = opt(num(r, "duration_s"));
+  s["length_m"] = opt(num(r, "length_m"));
+  s["min_clearance_m"] = opt(num(r, "min_clearance_m"));
+  s["optimised"] = r.value("optimised", false);
+  const auto total = num(at(r, {"compute_time"}), "total_s");
+  s["plan_ms"] = total ? json(1e3 * *total) : json(nullptr);
+  return s;
+}
+
+struct RunConditions {
+  std::size_t runs{0};
+  int jobs{1};
+  int cpus{1};
+  std::optional<double> load_start, load_end;
+  double wall_s{0.0};
+  double cpu_s{0.0};
+};
+
+std::string conditions_text(const RunConditions& c) {
+  return fmt::format("{} runs, --jobs {} on {} CPUs; load average {} at the start, {} at the end; {:.0f} s wall, "
+                     "{:.0f} s CPU (user + sys of the runs)",
+                     c.runs, c.jobs, c.cpus, load_text(c.load_start), load_text(c.load_end), c.wall_s, c.cpu_s);
+}
+
+std::string markdown(const std::vector<json>& runs, const std::string& command, const RunConditions& c) {
   std::ostringstream o;
-  o << "Generated by `" << command << "`.\n\n";
+  o << "Generated by `" << command << "` (" << conditions_text(c) << ").\n\n";
   o << "| experiment | controller | backend | goals | time to goals [s] | collisions | falls | replans "
-       "| reached by T | r(T) missed, mean [m] | r(T) all, mean [m] | saturated ticks | real-time factor | outcome |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| reached by T | r(T) mean (max) [m] | r(T) all, mean [m] | saturated ticks | real-time factor (wall) "
+       "| CPU [s] | outcome |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : runs) {
-    const std::string by_T = s.contains("reached_by_T") && s["reached_by_T"].is_number()
-                                 ? fmt::format("{} of {} ({} %)", s["reached_by_T"].get<int>(), s["targets"].get<int>(),
-                                               f(s["reached_by_T_fraction"].is_number()
-                                                     ? nlohmann::json(100 * s["reached_by_T_fraction"].get<double>())
-                                                     : nlohmann::json(nullptr),
-                                                 "{:.0f}"))
-                                 : "–";
-    o << "| " << s["scenario"].get<std::string>() << " | " << s["controller"].get<std::string>() << " | "
-      << s["backend"].get<std::string>() << " | "
-      << (s.contains("goals") ? fmt::format("{}/{}", s["goals_reached"].get<int>(), s["goals"].get<int>()) : "–") << " | "
-      << f(s.value("time_to_goals_s", nlohmann::json(nullptr)), "{:.1f}") << " | "
-      << (s.contains("collisions") ? s["collisions"].dump() : "–") << " | " << (s.contains("falls") ? s["falls"].dump() : "–")
-      << " | " << (s.contains("replans") ? s["replans"].dump() : "–") << " | " << by_T << " | "
-      << f(s.value("r_at_T_mean_m", nlohmann::json(nullptr))) << " (" << s.value("r_at_T_count", nlohmann::json(0)).dump()
-      << ") | " << f(s.value("r_at_T_all_mean_m", nlohmann::json(nullptr)), "{:.3f}") << " | "
-      << f(s.value("saturated_fraction", nlohmann::json(nullptr)).is_number()
-               ? nlohmann::json(100 * s["saturated_fraction"].get<double>())
-               : nlohmann::json(nullptr),
-           "{:.1f} %")
-      << " | " << f(s.value("real_time_factor", nlohmann::json(nullptr)), "{:.1f}") << " | "
-      << s["outcome"].get<std::string>() << " |\n";
+    const auto by_T = integer(s, "reached_by_T"), targets = integer(s, "targets");
+    const auto frac = num(s, "reached_by_T_fraction");
+    const std::string by_T_text =
+        by_T && targets ? fmt::format("{} of {} ({} %)", *by_T, *targets, f(frac ? std::optional(100 * *frac) : std::nullopt, "{:.0f}"))
+                        : "–";
+    const auto goals = integer(s, "goals"), reached = integer(s, "goals_reached");
+    const auto sat = num(s, "saturated_fraction");
+    o << "| " << md(text(s, "scenario")) << " | " << text(s, "controller") << " | " << text(s, "backend") << " | "
+      << (goals && reached ? fmt::format("{}/{}", *reached, *goals) : "–") << " | " << cell(s, "time_to_goals_s", "{:.1f}")
+      << " | " << count_cell(s, "collisions") << " | " << count_cell(s, "falls") << " | " << count_cell(s, "replans")
+      << " | " << by_T_text << " | " << cell(s, "r_at_T_mean_m", "{:.3f}") << " (" << cell(s, "r_at_T_max_m", "{:.3f}")
+      << ", n = " << count_cell(s, "r_at_T_count") << ") | " << cell(s, "r_at_T_all_mean_m", "{:.3f}") << " | "
+      << f(sat ? std::optional(100 * *sat) : std::nullopt, "{:.1f} %") << " | " << cell(s, "real_time_factor", "{:.1f}")
+      << " | " << cell(s, "cpu_s", "{:.1f}") << " | " << md(text(s, "outcome")) << " |\n";
   }
   o << "\nreached by T: local targets within the arrival tolerance by the first tick at or after t0 + T, of all set. "
-       "r(T) missed: the distance left at T over the targets still short then (their count in brackets); "
-       "r(T) all: every target not replaced before T (r at arrival for those reached earlier).\n";
+       "r(T): the report's arrival_time_error.r_at_T, the distance left at t0 + T over the targets still active "
+       "then (n of them); r(T) all: every target not replaced before T (r at arrival for those reached and left "
+       "earlier). Real-time factor: sim time over the run's wall time, which parallel runs and other load stretch; "
+       "CPU: user + sys of the run's process.\n";
   return o.str();
 }
 
-// The ablation table: one row per variant and experiment.
-std::string ablation_markdown(const std::vector<nlohmann::json>& runs, const std::string& command) {
-  std::ostringstream o;
-  o << "Generated by `" << command << "`.\n\n";
-  o << "| variant | experiment | goals | time to goals [s] | collisions | falls | replans | replan mean / max [ms] "
-       "| min clearance [m] | reached by T | r(T) all, mean [m] | outcome |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+// Aggregates of one variant's runs.
+struct VariantTotals {
+  int runs{0}, succeeded{0};
+  double time_sum{0.0};
+  int time_n{0};
+  double replan_weighted{0.0}, replan_n{0.0};
+  std::optional<double> replan_max, clearance_min;
+  double r_sum{0.0}, r_n{0.0};
+  double by_T{0.0}, targets{0.0};
+  // Disc maps (planner only).
+  int plans{0}, plans_ok{0};
+  std::vector<double> durations, plan_ms, clearances;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+std::optional<double> med(const std::vector<double>& v) {
+  return v.empty() ? std::nullopt : std::optional(median(v));
+}
+
+VariantTotals totals_of(const std::vector<json>& runs, const std::string& variant) {
+  VariantTotals t;
   for (const auto& s : runs) {
-    const std::string by_T = s.contains("reached_by_T") && s["reached_by_T"].is_number()
-                                 ? fmt::format("{} of {}", s["reached_by_T"].get<int>(), s["targets"].get<int>())
-                                 : "–";
-    o << "| " << s.value("variant", std::string("?")) << " | " << s["scenario"].get<std::string>() << " | "
-      << (s.contains("goals") ? fmt::format("{}/{}", s["goals_reached"].get<int>(), s["goals"].get<int>()) : "–") << " | "
-      << f(s.value("time_to_goals_s", nlohmann::json(nullptr)), "{:.1f}") << " | "
-      << (s.contains("collisions") ? s["collisions"].dump() : "–") << " | " << (s.contains("falls") ? s["falls"].dump() : "–")
-      << " | " << (s.contains("replans") ? s["replans"].dump() : "–") << " | "
-      << f(s.value("replan_mean_ms", nlohmann::json(nullptr)), "{:.1f}") << " / "
-      << f(s.value("replan_max_ms", nlohmann::json(nullptr)), "{:.1f}") << " | "
-      << f(s.value("min_clearance_m", nlohmann::json(nullptr)), "{:.3f}") << " | " << by_T << " | "
-      << f(s.value("r_at_T_all_mean_m", nlohmann::json(nullptr)), "{:.3f}") << " | " << s["outcome"].get<std::string>()
-      << " |\n";
+    if (text(s, "variant") != variant) continue;
+    const bool ok = s.value("success", false);
+    if (text(s, "kind") == "plan") {
+      if (!s.value("reachable", true)) continue;
+      ++t.plans;
+      if (!ok) continue;
+      ++t.plans_ok;
+      if (auto v = num(s, "duration_s")) t.durations.push_back(*v);
+      if (auto v = num(s, "plan_ms")) t.plan_ms.push_back(*v);
+      if (auto v = num(s, "min_clearance_m")) t.clearances.push_back(*v);
+      continue;
+    }
+    ++t.runs;
+    t.succeeded += ok ? 1 : 0;
+    if (auto v = num(s, "time_to_goals_s")) {
+      t.time_sum += *v;
+      ++t.time_n;
+    }
+    const auto rm = num(s, "replan_mean_ms"), rc = num(s, "replan_count");
+    if (rm && rc && *rc > 0) {
+      t.replan_weighted += *rm * *rc;
+      t.replan_n += *rc;
+    }
+    if (auto v = num(s, "replan_max_ms")) t.replan_max = std::max(t.replan_max.value_or(*v), *v);
+    if (auto v = num(s, "min_clearance_m")) t.clearance_min = std::min(t.clearance_min.value_or(*v), *v);
+    const auto r = num(s, "r_at_T_mean_m"), n = num(s, "r_at_T_count");
+    if (r && n && *n > 0) {
+      t.r_sum += *r * *n;
+      t.r_n += *n;
+    }
+    if (auto v = num(s, "reached_by_T")) t.by_T += *v;
+    if (auto v = num(s, "targets")) t.targets += *v;
+  }
+  return t;
+}
+
+// The ablation tables: a summary with one row per variant, then every run.
+std::string ablation_markdown(const std::vector<json>& runs, const std::string& command, const RunConditions& c,
+                              const std::vector<std::string>& backends, bool with_discs) {
+  std::ostringstream o;
+  o << "Generated by `" << command << "` (" << conditions_text(c) << "). PT law (ptc) only; backend "
+    << fmt::format("{}", fmt::join(backends, ", ")) << ".\n\n";
+  const VariantTotals ours = totals_of(runs, "ours");
+  o << "| variant | experiments: all goals | time to goals, sum [s] | replan mean / max [ms] | min clearance [m] "
+       "| r(T) mean [m] | reached by T";
+  if (with_discs) o << " | disc maps solved | disc: duration, median [s] | disc: plan time, median [ms] | disc: clearance, median [m]";
+  o << " |\n|---|---|---|---|---|---|---";
+  if (with_discs) o << "|---|---|---|---";
+  o << "|\n";
+  for (const Variant& v : kAblation) {
+    const VariantTotals t = totals_of(runs, v.name);
+    if (t.runs == 0 && t.plans == 0) continue;
+    std::string time = "–";
+    if (t.time_n > 0) {
+      time = fmt::format("{:.1f}", t.time_sum);
+      if (t.time_n < t.runs) time += fmt::format(" ({} of {})", t.time_n, t.runs);
+      else if (std::string(v.name) != "ours" && ours.time_n == t.time_n)
+        time += fmt::format(" ({:+.1f})", t.time_sum - ours.time_sum);
+    }
+    o << "| " << md(v.name) << " | " << (t.runs ? fmt::format("{}/{}", t.succeeded, t.runs) : "–") << " | " << time << " | "
+      << f(t.replan_n > 0 ? std::optional(t.replan_weighted / t.replan_n) : std::nullopt, "{:.1f}") << " / "
+      << f(t.replan_max, "{:.1f}") << " | " << f(t.clearance_min, "{:.3f}") << " | "
+      << f(t.r_n > 0 ? std::optional(t.r_sum / t.r_n) : std::nullopt, "{:.3f}") << " | "
+      << (t.targets > 0 ? fmt::format("{:.0f} of {:.0f}", t.by_T, t.targets) : "–");
+    if (with_discs) {
+      if (!v.planner) {
+        o << " | as ours (no planner switch) | | | ";
+      } else {
+        o << " | " << (t.plans ? fmt::format("{}/{}", t.plans_ok, t.plans) : "–") << " | " << f(med(t.durations), "{:.1f}")
+          << " | " << f(med(t.plan_ms), "{:.1f}") << " | " << f(med(t.clearances), "{:.3f}");
+      }
+    }
+    o << " |\n";
+  }
+  o << "\nexperiments: the five experiments (Section IV-B), `ptnav run S --headless --fast`; time to goals summed "
+       "over the runs that reached every goal (the difference to ours when the same runs did); replan: the planner's "
+       "full cycle time over all plans of the runs (wall clock, stretched by parallel runs and load); r(T): the "
+       "report's arrival_time_error.r_at_T pooled over the runs; disc maps: planner only (`ptnav plan`, exact map, "
+       "start (1, 1) to goal (19, 19)), counted over the maps with a grid path at our inflation.\n\n";
+  o << "| variant | experiment | success | goals | time to goals [s] | collisions | falls | replans | replan mean / max [ms] "
+       "| min clearance [m] | reached by T | r(T) mean [m] | r(T) all, mean [m] | CPU [s] | outcome |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : runs) {
+    if (text(s, "kind") == "plan") continue;
+    const auto by_T = integer(s, "reached_by_T"), targets = integer(s, "targets");
+    const auto goals = integer(s, "goals"), reached = integer(s, "goals_reached");
+    o << "| " << md(text(s, "variant")) << " | " << md(text(s, "scenario")) << " | "
+      << (s.value("success", false) ? "yes" : "no") << " | "
+      << (goals && reached ? fmt::format("{}/{}", *reached, *goals) : "–") << " | " << cell(s, "time_to_goals_s", "{:.1f}")
+      << " | " << count_cell(s, "collisions") << " | " << count_cell(s, "falls") << " | " << count_cell(s, "replans")
+      << " | " << cell(s, "replan_mean_ms", "{:.1f}") << " / " << cell(s, "replan_max_ms", "{:.1f}") << " | "
+      << cell(s, "min_clearance_m", "{:.3f}") << " | " << (by_T && targets ? fmt::format("{} of {}", *by_T, *targets) : "–")
+      << " | " << cell(s, "r_at_T_mean_m", "{:.3f}") << " | " << cell(s, "r_at_T_all_mean_m", "{:.3f}") << " | "
+      << cell(s, "cpu_s", "{:.1f}") << " | " << md(text(s, "outcome")) << " |\n";
   }
   o << "\nvariant: ours = the defaults; literal (all) = --set planner.literal=true; every other row flips one switch "
-       "of the literal mode alone on top of ours (its --set is in report.json). replan: the planner's full cycle time "
-       "(wall clock, this machine). r(T) all: the distance left at t0 + T over the local targets not replaced before T.\n";
+       "of the literal mode alone on top of ours (its --set is in report.json). Per-map disc rows are in report.json.\n";
   return o.str();
 }
 
 // Data files and a gnuplot script: per backend, one bar cluster per experiment (PT vs CLF).
-void plots(const std::vector<nlohmann::json>& runs, const std::string& dir, const std::string& gnuplot) {
-  std::map<std::string, std::map<std::string, std::map<std::string, nlohmann::json>>> by;  // backend/scenario/controller
+void plots(const std::vector<json>& runs, const std::string& dir, const std::string& gnuplot) {
+  std::map<std::string, std::map<std::string, std::map<std::string, json>>> by;  // backend/scenario/controller
   std::vector<std::string> order;
   for (const auto& s : runs) {
-    const std::string sc = s["scenario"].get<std::string>();
+    const std::string sc = text(s, "scenario");
     if (std::find(order.begin(), order.end(), sc) == order.end()) order.push_back(sc);
-    by[s["backend"].get<std::string>()][sc][s["controller"].get<std::string>()] = s;
+    by[text(s, "backend")][sc][text(s, "controller")] = s;
   }
-  const auto num = [](const nlohmann::json& s, const char* key, double scale) {
-    return s.contains(key) && s[key].is_number() ? fmt::format("{:.4f}", scale * s[key].get<double>()) : std::string("NaN");
+  const auto value = [](const json& s, const char* key, double scale) {
+    const auto v = num(s, key);
+    return v && std::isfinite(*v) ? fmt::format("{:.4f}", scale * *v) : std::string("NaN");
   };
   std::ofstream gp(dir + "/plots.gp");
   gp << "# Regenerate with: gnuplot plots.gp (in this directory)\nset terminal pngcairo size 900,420\n"
-        "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-        "set xtics rotate by -20\nset key top left\nset grid ytics\n";
+        "set datafile missing 'NaN'\nset style data histograms\nset style histogram clustered gap 1\n"
+        "set style fill solid 0.8 border -1\nset xtics rotate by -20\nset key top left\nset grid ytics\nset yrange [0:*]\n";
   const struct { const char* key; double scale; const char* title; const char* file; } charts[] = {
       {"time_to_goals_s", 1.0, "time to all goals [s]", "time_to_goals"},
       {"reached_by_T_fraction", 100.0, "local targets reached by T [%]", "reached_by_T"},
-      {"r_at_T_all_mean_m", 1.0, "r(T) over all targets, mean [m]", "r_at_T"},
+      {"r_at_T_mean_m", 1.0, "r(T) of the targets active at T, mean [m]", "r_at_T"},
   };
   for (const auto& [backend, scen] : by) {
     const std::string dat = fmt::format("{}/{}.dat", dir, backend);
@@ -281,11 +519,11 @@ void plots(const std::vector<nlohmann::json>& runs, const std::string& dir, cons
     d << "\n";
     for (const std::string& sc : order) {
       if (!scen.count(sc)) continue;
-      d << sc;
+      d << '"' << sc << '"';  // quoted: a scenario name with a space stays one column
       for (const auto& c : charts) {
         for (const char* ctl : {"ptc", "clf"}) {
           const auto it = scen.at(sc).find(ctl);
-          d << " " << (it == scen.at(sc).end() ? std::string("NaN") : num(it->second, c.key, c.scale));
+          d << " " << (it == scen.at(sc).end() ? std::string("NaN") : value(it->second, c.key, c.scale));
         }
       }
       d << "\n";
@@ -299,8 +537,16 @@ void plots(const std::vector<nlohmann::json>& runs, const std::string& dir, cons
   }
   gp.close();
   if (gnuplot.empty()) return;
-  const std::string cmd = fmt::format("cd '{}' && '{}' plots.gp 2>&1", dir, gnuplot);
-  if (std::system(cmd.c_str()) != 0) spdlog::warn("experiments: gnuplot failed; {}/plots.gp and the .dat files are written", dir);
+  // A missing gnuplot is not an error: the data and the script are there for later.
+  const bool has_path = gnuplot.find('/') != std::string::npos;
+  const std::string probe = has_path ? fmt::format("test -x '{}'", gnuplot) : fmt::format("command -v '{}' >/dev/null 2>&1", gnuplot);
+  if (std::system(probe.c_str()) != 0) {
+    spdlog::warn("experiments: '{}' not found; no PNGs ({}/plots.gp and the .dat files are written)", gnuplot, dir);
+    return;
+  }
+  const std::string cmd = fmt::format("cd '{}' && '{}' plots.gp > plots.log 2>&1", dir, gnuplot);
+  if (std::system(cmd.c_str()) != 0)
+    spdlog::warn("experiments: gnuplot failed (see {}/plots.log); {}/plots.gp and the .dat files are written", dir, dir);
 }
 
 }  // namespace
@@ -318,16 +564,20 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
     bool no_plots{false};
     bool only_given{false};
     bool ablation{false};
+    int discs{20};
   };
   static Options o;
   CLI::App* cmd = app->add_subcommand(
       "experiments", "run the five experiments of Section IV-B (and scenario files given) in parallel and tabulate them");
   cmd->add_option("SCENARIO", o.scenarios, "extra scenario files or names (added to the five experiments)");
   cmd->add_flag("--only", o.only_given, "run only the scenarios given, not the five experiments");
-  cmd->add_option("--controller", o.controllers, "comma-separated: ptc, clf")->capture_default_str();
+  cmd->add_option("--controller", o.controllers, "comma-separated: ptc, clf (not with --ablation, which runs ptc)")
+      ->capture_default_str();
   cmd->add_option("--backend", o.backends, "comma-separated: sim (Bullet A1, --map applies), kinematic (exact map)")
       ->capture_default_str();
-  cmd->add_option("--jobs", o.jobs, "runs in parallel (processes)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--jobs", o.jobs, "runs in parallel (processes; more than the CPUs stretches wall-clock figures)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--out", o.out, "output directory")->capture_default_str();
   cmd->add_option("--map", o.map, "map of the sim backend: sensed or exact")
       ->check(CLI::IsMember({"sensed", "exact"}))
@@ -336,10 +586,14 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("--gnuplot", o.gnuplot, "gnuplot program")->capture_default_str();
   cmd->add_flag("--ablation", o.ablation,
                 "run ours, the paper-literal mode (planner.literal) and one variant per departure from the paper "
-                "(PT law only); writes DIR/ablation.md");
+                "(PT law only) on the experiments and the --discs disc maps; writes DIR/ablation.md");
+  cmd->add_option("--discs", o.discs,
+                  "--ablation: how many random disc maps of Section IX (seeds 1000, 1001, ...) to plan on; 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_flag("--no-plots", o.no_plots, "no PNGs (the .dat files and plots.gp are still written)");
-  cmd->callback([ctx] {
-    guarded(ctx, [ctx] {
+  cmd->callback([ctx, cmd] {
+    guarded(ctx, [ctx, cmd] {
       const std::vector<std::string> controllers = split_list(o.controllers), backends = split_list(o.backends);
       for (const auto& c : controllers)
         if (c != "ptc" && c != "clf") throw LoadError("--controller", 0, o.controllers, "expected ptc and/or clf, got '" + c + "'");
@@ -347,10 +601,14 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
         if (b != "sim" && b != "kinematic")
           throw LoadError("--backend", 0, o.backends, "expected sim and/or kinematic, got '" + b + "'");
       if (controllers.empty() || backends.empty()) throw LoadError("--controller/--backend", 0, "", "nothing to run");
-      (void)ctx->config();  // a bad --config / --set fails here, once, not in every child
+      if (o.ablation && cmd->count("--controller") > 0)
+        throw LoadError("--controller", 0, o.controllers, "--ablation runs the PT law (ptc) only; leave --controller out");
+      const AppConfig& config = ctx->config();  // a bad --config / --set fails here, once, not in every child
       std::vector<std::string> scenarios = o.only_given ? std::vector<std::string>{} : kExperiments;
       scenarios.insert(scenarios.end(), o.scenarios.begin(), o.scenarios.end());
-      if (scenarios.empty()) throw LoadError("SCENARIO", 0, "", "--only needs at least one scenario");
+      const int discs = o.ablation ? o.discs : 0;
+      if (scenarios.empty() && discs == 0) throw LoadError("SCENARIO", 0, "", "--only needs at least one scenario");
+      for (const auto& s : scenarios) (void)resolve_scenario_path(s);  // an unknown name fails before any run
       std::filesystem::create_directories(o.out);
       const std::string exe = self_exe();
       std::vector<Job> jobs;
@@ -359,21 +617,69 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
           for (const Variant& v : kAblation)
             for (const auto& s : scenarios) {
               const std::string name = fmt::format("{}-{}-{}", stem(s), slug(v.name), b);
-              jobs.push_back(Job{s, "ptc", b, v.name, v.sets, o.out + "/" + name + ".json", o.out + "/" + name + ".log"});
+              Job j;
+              j.scenario = s;
+              j.controller = "ptc";
+              j.backend = b;
+              j.variant = v.name;
+              j.sets = v.sets;
+              j.report = o.out + "/" + name + ".json";
+              j.log = o.out + "/" + name + ".log";
+              jobs.push_back(j);
             }
+        // The disc maps, planner only: written as scenario files, planned by `ptnav plan` per variant.
+        if (discs > 0) std::filesystem::create_directories(o.out + "/discs");
+        for (int k = 0; k < discs; ++k) {
+          const Scenario map = disc_map(kFirstDiscMapSeed + static_cast<std::uint64_t>(k));
+          const std::string file = o.out + "/discs/" + map.name + ".yaml";
+          save_scenario(map, file);
+          const GridPlanningMap grid = GridPlanningMap::from_scenario(map, {}, config.mapping);
+          const bool reachable = grid_reachable(grid, map.robot.start.head<2>(), map.goals[0].position);
+          for (const Variant& v : kAblation) {
+            if (!v.planner) continue;
+            const std::string name = fmt::format("discs/{}-{}", map.name, slug(v.name));
+            Job j;
+            j.plan_only = true;
+            j.scenario = file;
+            j.variant = v.name;
+            j.sets = v.sets;
+            j.reachable = reachable;
+            j.report = o.out + "/" + name + ".json";
+            j.log = o.out + "/" + name + ".log";
+            jobs.push_back(j);
+          }
+        }
       } else {
         for (const auto& b : backends)
           for (const auto& s : scenarios)
             for (const auto& c : controllers) {
               const std::string name = fmt::format("{}-{}-{}", stem(s), c, b);
-              jobs.push_back(Job{s, c, b, {}, {}, o.out + "/" + name + ".json", o.out + "/" + name + ".log"});
+              Job j;
+              j.scenario = s;
+              j.controller = c;
+              j.backend = b;
+              j.report = o.out + "/" + name + ".json";
+              j.log = o.out + "/" + name + ".log";
+              jobs.push_back(j);
             }
       }
-      // Run: at most --jobs children at a time; each child is `ptnav [--config] [--set]... run ...`.
+      RunConditions cond;
+      cond.runs = jobs.size();
+      cond.jobs = o.jobs;
+      cond.cpus = online_cpus();
+      cond.load_start = load_average();
+      spdlog::info("experiments: {} runs, {} at a time on {} CPUs, load average {} now", jobs.size(), o.jobs, cond.cpus,
+                   load_text(cond.load_start));
+      if (o.jobs > cond.cpus)
+        spdlog::warn("experiments: --jobs {} > {} CPUs: the runs share cores, so their wall-clock figures (real-time "
+                     "factor, replan times) are stretched; CPU times are not",
+                     o.jobs, cond.cpus);
+      // Run: at most --jobs children at a time; each child is `ptnav [--config] [--set]... run|plan ...`.
+      const auto t_start = std::chrono::steady_clock::now();
       std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
       std::size_t next = 0, done = 0;
-      std::string last;
-      progress(0, jobs.size(), 0, "");
+      Progress progress(jobs.size());
+      progress.update(0, 0, "");
       while (done < jobs.size()) {
         while (next < jobs.size() && static_cast<int>(running.size()) < o.jobs) {
           const Job& j = jobs[next];
@@ -381,74 +687,85 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
           if (!ctx->config_path.empty()) args.insert(args.end(), {"--config", ctx->config_path});
           for (const auto& kv : ctx->overrides) args.insert(args.end(), {"--set", kv});
           for (const auto& kv : j.sets) args.insert(args.end(), {"--set", kv});
-          args.insert(args.end(), {"run", j.scenario, "--headless", "--fast", "--controller", j.controller, "--backend",
-                                   j.backend, "--map", j.backend == "kinematic" ? "exact" : o.map, "--seed",
-                                   std::to_string(o.seed), "--report", j.report});
+          if (j.plan_only) {
+            args.insert(args.end(), {"plan", j.scenario, "--json", j.report});
+          } else {
+            args.insert(args.end(), {"run", j.scenario, "--headless", "--fast", "--controller", j.controller, "--backend",
+                                     j.backend, "--map", j.backend == "kinematic" ? "exact" : o.map, "--seed",
+                                     std::to_string(o.seed), "--report", j.report});
+          }
           std::filesystem::remove(j.report);
           running[spawn(args, j.log)] = {next, std::chrono::steady_clock::now()};
           ++next;
         }
         int status = 0;
-        const pid_t pid = waitpid(-1, &status, 0);
-        if (pid < 0) throw std::runtime_error(std::string("experiments: waitpid: ") + std::strerror(errno));
+        rusage ru{};
+        const pid_t pid = wait4(-1, &status, 0, &ru);
+        if (pid < 0) {
+          if (errno == EINTR) continue;
+          throw std::runtime_error(std::string("experiments: wait4: ") + std::strerror(errno));
+        }
         const auto it = running.find(pid);
         if (it == running.end()) continue;
         Job& j = jobs[it->second.first];
         j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
         j.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
+        j.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                  1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+        cond.cpu_s += j.cpu_s;
         running.erase(it);
         ++done;
-        last = fmt::format("{} {} {}: exit {} in {:.0f} s", stem(j.scenario), j.controller, j.backend, j.exit_code, j.wall_s);
-        progress(done, jobs.size(), running.size(), last);
+        progress.update(done, running.size(),
+                        fmt::format("{}: exit {} in {:.0f} s wall, {:.0f} s CPU", job_name(j), j.exit_code, j.wall_s, j.cpu_s));
       }
-      std::cerr << "\n";
+      progress.finish();
+      cond.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      cond.load_end = load_average();
       // Collect.
-      std::vector<nlohmann::json> runs;
-      bool all_ok = true;
+      std::vector<json> runs;
+      bool all_reports = true, all_ok = true;
       for (const Job& j : jobs) {
-        nlohmann::json r;
-        std::ifstream in(j.report);
-        if (in) {
-          try {
-            in >> r;
-          } catch (const std::exception&) {
-            r = nullptr;
-          }
+        const json r = read_json(j.report);
+        if (!r.is_object()) {
+          spdlog::error("experiments: {} wrote no report (exit {}); see {}", j.report, j.exit_code, j.log);
+          all_reports = false;
         }
-        if (r.is_null()) spdlog::error("experiments: {} wrote no report (exit {}); see {}", j.report, j.exit_code, j.log);
         all_ok = all_ok && j.exit_code == 0;
-        runs.push_back(summary(j, r));
-        if (!j.sets.empty()) runs.back()["sets"] = j.sets;
+        runs.push_back(j.plan_only ? plan_summary(j, r) : run_summary(j, r));
       }
       std::string command = "ptnav";
       if (!ctx->config_path.empty()) command += " --config " + ctx->config_path;
       for (const auto& kv : ctx->overrides) command += " --set " + kv;
-      command += fmt::format(" experiments --controller {} --backend {} --map {} --seed {} --out {}", o.controllers,
-                             o.backends, o.map, o.seed, o.out);
+      command += " experiments";
       if (o.ablation) command += " --ablation";
+      else command += " --controller " + o.controllers;
+      command += fmt::format(" --backend {} --map {} --seed {}", o.backends, o.map, o.seed);
+      if (o.ablation) command += fmt::format(" --discs {}", o.discs);
+      command += fmt::format(" --jobs {} --out {}", o.jobs, o.out);
       if (o.only_given) command += " --only";
       for (const auto& s : o.scenarios) command += " " + s;
-      if (o.ablation) {
-        nlohmann::json report;
-        report["command"] = command;
-        report["runs"] = runs;
-        std::ofstream(o.out + "/report.json") << report.dump(2) << "\n";
-        std::ofstream(o.out + "/ablation.md") << ablation_markdown(runs, command);
-        std::cout << ablation_markdown(runs, command);
-        spdlog::info("experiments: {} runs, {}; {}/report.json, {}/ablation.md", runs.size(),
-                     all_ok ? "all exited 0" : "some failed (see the outcome column)", o.out, o.out);
-        return all_ok ? kExitOk : kExitFailure;
-      }
-      nlohmann::json report;
+      json report;
       report["command"] = command;
+      report["conditions"] = {{"runs", cond.runs},          {"jobs", cond.jobs},
+                              {"cpus", cond.cpus},          {"load_average_start", opt(cond.load_start)},
+                              {"load_average_end", opt(cond.load_end)}, {"wall_s", cond.wall_s},
+                              {"cpu_s", cond.cpu_s}};
       report["runs"] = runs;
       std::ofstream(o.out + "/report.json") << report.dump(2) << "\n";
-      std::ofstream(o.out + "/table.md") << markdown(runs, command);
-      plots(runs, o.out, o.no_plots ? std::string() : o.gnuplot);
-      std::cout << markdown(runs, command);
-      spdlog::info("experiments: {} runs, {}; {}/report.json, {}/table.md", runs.size(),
-                   all_ok ? "all exited 0" : "some failed (see the outcome column)", o.out, o.out);
-      return all_ok ? kExitOk : kExitFailure;
+      const std::string table = o.ablation ? ablation_markdown(runs, command, cond, backends, discs > 0)
+                                           : markdown(runs, command, cond);
+      const std::string table_file = o.out + (o.ablation ? "/ablation.md" : "/table.md");
+      std::ofstream(table_file) << table;
+      if (!o.ablation) plots(runs, o.out, o.no_plots ? std::string() : o.gnuplot);
+      std::cout << table;
+      spdlog::info("experiments: {}; {}/report.json, {}", conditions_text(cond), o.out, table_file);
+      // A run that failed its goals is a result of the ablation (its row says so); elsewhere it is a failure.
+      if (!all_reports) return kExitFailure;
+      if (!o.ablation && !all_ok) {
+        spdlog::warn("experiments: some runs failed (see the outcome column)");
+        return kExitFailure;
+      }
+      return kExitOk;
     });
   });
 }

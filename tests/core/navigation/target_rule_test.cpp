@@ -24,7 +24,8 @@ TargetRuleParams rule() {
 }
 
 TEST(TargetRule, LookAheadTargetKeptUntilReachedAndRenewedOnANewPlan) {
-  const TargetRuleParams r = rule();
+  TargetRuleParams r = rule();
+  r.local.renew_at_T = false;  // renewed at arrival too (the rule before issue 14's promise rule)
   Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   tr.start_time = 10.0;
   const NavTarget a = next_nav_target(r, nullptr, tr, 12.0, Eigen::Vector3d(1, 0, 0), NavTarget{}, true);
@@ -43,6 +44,30 @@ TEST(TargetRule, LookAheadTargetKeptUntilReachedAndRenewedOnANewPlan) {
   // Time is up (t >= t0 + T): the next one.
   const NavTarget d = next_nav_target(r, nullptr, tr, a.t0 + a.T, Eigen::Vector3d(1.5, 0, 0), a, false);
   EXPECT_DOUBLE_EQ(d.t0, a.t0 + a.T);
+}
+
+// The default: an open-terrain target is held through its whole prescribed window, even once the
+// robot is on it, so that r(T) is observed for every target; only T or a new plan renews it.
+TEST(TargetRule, OpenTerrainTargetIsHeldUntilItsPrescribedTime) {
+  const TargetRuleParams r = rule();
+  ASSERT_TRUE(r.local.renew_at_T);
+  Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
+  const NavTarget a = next_nav_target(r, nullptr, tr, 2.0, Eigen::Vector3d(1, 0, 0), NavTarget{}, true);
+  ASSERT_TRUE(a.valid);
+  ASSERT_FALSE(a.final);
+  ASSERT_GT(a.T, 0.2);
+  // On the target before T: still the same target (the law keeps r at 0 until T).
+  const Eigen::Vector3d on(a.target_W.x(), a.target_W.y(), 0.0);
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, a.t0 + 0.5 * a.T, on, a, false), a);
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, a.t0 + a.T - 1e-3, on, a, false), a);
+  // At T: the next target, from T.
+  const NavTarget b = next_nav_target(r, nullptr, tr, a.t0 + a.T, on, a, false);
+  ASSERT_TRUE(b.valid);
+  EXPECT_DOUBLE_EQ(b.t0, a.t0 + a.T);
+  EXPECT_GT(b.target_W.x(), a.target_W.x());
+  // A new plan renews it at once, before T.
+  const NavTarget c = next_nav_target(r, nullptr, tr, a.t0 + 0.5 * a.T, on, a, true);
+  EXPECT_DOUBLE_EQ(c.t0, a.t0 + 0.5 * a.T);
 }
 
 TEST(TargetRule, TheGoalIsHeldOnceItIsTheTarget) {
