@@ -716,7 +716,7 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
         running.erase(it);
         ++done;
         progress.update(done, running.size(),
-                        fmt::format("{}: exit {} in {:.0f} s wall, {:.0f} s CPU", job_name(j), j.exit_code, j.wall_s, j.cpu_s));
+                        fmt::format("{}: exit {} in {:.0f} s wall, {:.1f} s CPU", job_name(j), j.exit_code, j.wall_s, j.cpu_s));
       }
       progress.finish();
       cond.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
