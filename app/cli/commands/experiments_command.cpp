@@ -268,17 +268,18 @@ json run_summary(const Job& job, const json& r) {
   s["real_time_factor"] = opt(num(r, "real_time_factor"));
   const auto sim = num(r, "sim_time_s");
   s["sim_s_per_cpu_s"] = sim && job.cpu_s > 0 ? json(*sim / job.cpu_s) : json(nullptr);
-  for (const char* k : {"collisions", "falls", "replans", "plan_failures", "saturated_ticks"}) s[k] = opt(num(r, k));
+  for (const char* k : {"collisions", "falls", "replans", "plan_failures", "saturated_ticks"})
+    s[k] = r.contains(k) && r[k].is_number() ? r[k] : json(nullptr);  // counts stay integers
   s["min_clearance_m"] = opt(num(r, "min_clearance_m"));
   const json a = r.contains("arrival_time_error") ? r["arrival_time_error"] : json::object();
   s["r_at_T_mean_m"] = at(a, {"r_at_T", "mean"});
   s["r_at_T_max_m"] = at(a, {"r_at_T", "max"});
   s["r_at_T_count"] = at(a, {"r_at_T", "count"});
   s["r_at_T_all_mean_m"] = at(a, {"r_at_T_all", "mean"});
-  s["targets"] = opt(num(a, "targets"));
-  s["reached_by_T"] = opt(num(a, "reached_by_T"));
+  s["targets"] = a.contains("targets") && a["targets"].is_number() ? a["targets"] : json(nullptr);
+  s["reached_by_T"] = a.contains("reached_by_T") && a["reached_by_T"].is_number() ? a["reached_by_T"] : json(nullptr);
   s["reached_by_T_fraction"] = opt(num(a, "reached_by_T_fraction"));
-  s["superseded"] = opt(num(a, "superseded"));
+  s["superseded"] = a.contains("superseded") && a["superseded"].is_number() ? a["superseded"] : json(nullptr);
   s["arrival_error_mean_s"] = opt(num(a, "mean_s"));
   const auto ticks = num(at(r, {"control_loop"}), "ticks");
   const auto sat = num(r, "saturated_ticks");

@@ -69,7 +69,8 @@ TEST(ExperimentsCommand, RunsEveryControllerAndWritesTheTableWithItsConditions) 
   for (const auto& run : rep["runs"]) {
     controllers.insert(run["controller"].get<std::string>());
     EXPECT_EQ(run["backend"], "kinematic");
-    EXPECT_EQ(run["outcome"], "all_goals_reached") << run.dump();
+    EXPECT_EQ(run["outcome"], "all goals reached") << run.dump();
+    EXPECT_TRUE(run["collisions"].is_number_integer());  // counts stay counts
     EXPECT_TRUE(run["success"].get<bool>());
     EXPECT_GT(run["cpu_s"].get<double>(), 0.0);  // the child's own CPU time
     EXPECT_GT(run["time_to_goals_s"].get<double>(), 1.0);
