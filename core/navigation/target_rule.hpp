@@ -4,7 +4,8 @@
 // (core/navigation/narrow_terrain.hpp) a target steered towards the corridor's centre line and
 // renewed every retarget_period_s (or, unsteered, on the centre line and renewed at arrival unless
 // narrow.periodic_retarget); elsewhere the look-ahead target of core/planning/local_target.hpp, kept until
-// it is reached (t >= t0 + T or within reach_radius) or a new plan is adopted; the goal itself,
+// its time is up (t >= t0 + T; with local.renew_at_T = false also within reach_radius) or a new
+// plan is adopted; the goal itself,
 // once it is the target, is held (the law's extension (9) after T). Pure.
 #include <vector>
 

@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <iostream>
 #include <numeric>
 #include <string>
 #include <random>
@@ -34,6 +35,7 @@
 #include "app/config/scenario_io.hpp"
 #include "core/mapping/grid_planning_map.hpp"
 #include "core/planning/planner.hpp"
+#include "core/scenario/disc_maps.hpp"
 
 namespace ptnav {
 namespace {
@@ -44,32 +46,13 @@ struct Query {
   Eigen::Vector2d start, goal;
 };
 
-Scenario disc_map(std::uint64_t seed) {
-  Scenario s;
-  s.name = "discs-" + std::to_string(seed);
-  s.bounds.min = Eigen::Vector2d(0, 0);
-  s.bounds.max = Eigen::Vector2d(20, 20);
-  s.robot.start = Eigen::Vector3d(1, 1, 0);
-  s.goals.push_back(Goal{Eigen::Vector2d(19, 19), std::nullopt});
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> pos(0.0, 20.0), rad(0.3, 1.0);
-  while (s.obstacles.size() < 60) {
-    const Eigen::Vector2d c(pos(rng), pos(rng));
-    const double r = rad(rng);
-    // Keep start and goal themselves free (the §9 generator's rule).
-    if ((c - Eigen::Vector2d(1, 1)).norm() < r + 1.0 || (c - Eigen::Vector2d(19, 19)).norm() < r + 1.0) continue;
-    s.obstacles.emplace_back(CylinderObstacle{c, r, 1.5});
-  }
-  return s;
-}
-
 const std::vector<Query>& queries(bool random_set, int maps = 20) {
   static std::vector<Query> indoor, discs, discs100;
   std::vector<Query>& out = !random_set ? indoor : maps == 20 ? discs : discs100;
   if (!out.empty()) return out;
   const MappingParams mp;
   if (random_set) {
-    for (std::uint64_t seed = 1000; seed < 1000 + static_cast<std::uint64_t>(maps); ++seed) {
+    for (std::uint64_t seed = kFirstDiscMapSeed; seed < kFirstDiscMapSeed + static_cast<std::uint64_t>(maps); ++seed) {
       const Scenario s = disc_map(seed);
       out.push_back({s.name, GridPlanningMap::from_scenario(s, {}, mp), s.robot.start.head<2>(), s.goals[0].position});
     }
@@ -251,7 +234,7 @@ void BM_Replan(benchmark::State& state) {
         opt_cpu.push_back(1e3 * r.stats.optimisation_cpu_s);
         iterations.push_back(r.stats.optimiser_iterations);
         expansions.push_back(r.stats.expansions);
-        warm += r.stats.warm_started ? 1 : 0;
+        warm += r.stats.warm_start_used ? 1 : 0;
         optimised += r.stats.optimised ? 1 : 0;
         current = std::move(r.trajectory);
       }
