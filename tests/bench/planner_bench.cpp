@@ -234,7 +234,7 @@ void BM_Replan(benchmark::State& state) {
         opt_cpu.push_back(1e3 * r.stats.optimisation_cpu_s);
         iterations.push_back(r.stats.optimiser_iterations);
         expansions.push_back(r.stats.expansions);
-        warm += r.stats.warm_start_used ? 1 : 0;
+        warm += r.stats.warm_started ? 1 : 0;
         optimised += r.stats.optimised ? 1 : 0;
         current = std::move(r.trajectory);
       }
