@@ -223,33 +223,6 @@ endforeach()
 # ---- tests/fuzz: libFuzzer targets, replayed here over their corpus and regression inputs ----
 add_subdirectory(fuzz)
 
-# ---- Sanitizers (issue 15) ----
-# ASan+UBSan (`asan` preset): every gtest executable above and the fuzz replays, including physics,
-# navigator, Rerun, live server and the end-to-end runs, with the asan-built `ptnav` behind the CLI
-# tests (target `sanitized_tests`). `ctest --preset asan` runs all but the browser tests: their
-# chromium + SwiftShader rendering would dominate CI time and exercises no more of our code than
-# the CLI tests do (the release suite runs them).
-# ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
-# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
-# TODO(editor): add the editor/control channel test to PTNAV_TSAN_TESTS once app/editor lands.
-set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
-get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
-set(ptnav_fuzz_replays)
-foreach(t ${PTNAV_FUZZ_TARGETS})
-  list(APPEND ptnav_fuzz_replays ${t}_replay)
-endforeach()
-add_custom_target(sanitized_tests DEPENDS ptnav ${ptnav_gtests} ${ptnav_fuzz_replays})
-add_custom_target(tsan_tests DEPENDS ${PTNAV_TSAN_TESTS})
-foreach(t ${PTNAV_TSAN_TESTS})
-  get_test_property(${t} LABELS labels)
-  set_tests_properties(${t} PROPERTIES LABELS "${labels};tsan")
-endforeach()
-if(PTNAV_SANITIZE OR PTNAV_TSAN)
-  # Shortened under the sanitizers, where a simulated run costs 2-3x its release time: of the five
-  # end-to-end experiments only `indoor` (the others run the same code on other worlds; the
-  # release suite runs all five), and every fault path.
-  set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
-endif()
 # The live A1 backend (issue 12): codec, link supervisor, backend against the fake robot over UDP.
 add_ptnav_test(a1_protocol_test app/backends/a1/a1_protocol_test.cpp)
 add_ptnav_test(a1_link_supervisor_test app/backends/a1/a1_link_supervisor_test.cpp)
@@ -282,3 +255,33 @@ add_test(NAME supervise_browser
                  --out ${PROJECT_BINARY_DIR}/browser-test-output)
 set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# ---- Sanitizers (issue 15) ----
+# ASan+UBSan (`asan` preset): every gtest executable above and the fuzz replays, including physics,
+# navigator, Rerun, live server and the end-to-end runs, with the asan-built `ptnav` behind the CLI
+# tests (target `sanitized_tests`). `ctest --preset asan` runs all but the browser tests: their
+# chromium + SwiftShader rendering would dominate CI time and exercises no more of our code than
+# the CLI tests do (the release suite runs them).
+# This block stays at the end of the file: it collects the tests declared above (a test declared
+# after it would be missing from `sanitized_tests` and show as "Not Run" under the asan preset).
+# ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
+# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
+# TODO(editor): add the editor/control channel test to PTNAV_TSAN_TESTS once app/editor lands.
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
+get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
+set(ptnav_fuzz_replays)
+foreach(t ${PTNAV_FUZZ_TARGETS})
+  list(APPEND ptnav_fuzz_replays ${t}_replay)
+endforeach()
+add_custom_target(sanitized_tests DEPENDS ptnav ${ptnav_gtests} ${ptnav_fuzz_replays} make_high_state_seeds)
+add_custom_target(tsan_tests DEPENDS ${PTNAV_TSAN_TESTS})
+foreach(t ${PTNAV_TSAN_TESTS})
+  get_test_property(${t} LABELS labels)
+  set_tests_properties(${t} PROPERTIES LABELS "${labels};tsan")
+endforeach()
+if(PTNAV_SANITIZE OR PTNAV_TSAN)
+  # Shortened under the sanitizers, where a simulated run costs 2-3x its release time: of the five
+  # end-to-end experiments only `indoor` (the others run the same code on other worlds; the
+  # release suite runs all five), and every fault path.
+  set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
+endif()
