@@ -98,6 +98,8 @@ void NavStep::begin(const BackendState& s, const std::string& backend_name, cons
   in_flight_apply_t_ = 0.0;
   next_viewer_t_ = 0.0;
   next_sample_t_ = 0.0;
+  sample_index_ = 0;
+  trajectory_stride_ = 1;
   last_scan_seq_ = 0;
   scan_accum_.reset();
   last_p_ = s.position2();
@@ -225,7 +227,8 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
   res_.path_length += (p - last_p_).norm();
   last_p_ = p;
   if (t >= next_sample_t_) {
-    res_.trajectory.push_back(PoseSample{t, s.p_WB, s.yaw()});
+    if (sample_index_++ % trajectory_stride_ == 0)
+      append_bounded(&res_.trajectory, &trajectory_stride_, PoseSample{t, s.p_WB, s.yaw()});
     res_.min_clearance = std::min(res_.min_clearance, planner_->true_clearance(p));
     next_sample_t_ += 0.05;
   }

@@ -113,6 +113,8 @@ class NavStep final {
   double next_plan_t_{0.0};            // the next planning job is due at this sim time [s]
   double next_viewer_t_{0.0};          // the next viewer frame at this sim time [s]
   double next_sample_t_{0.0};          // the next trajectory sample at this sim time [s]
+  std::int64_t sample_index_{0};       // 0.05 s samples taken (the clearance is checked at each)
+  int trajectory_stride_{1};           // every this many of them goes into res_.trajectory
   Eigen::Vector2d last_p_{0, 0};       // position at the previous tick [m]
   std::int64_t last_collision_events_{0};
   std::int64_t last_scan_seq_{0};

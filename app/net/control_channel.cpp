@@ -1,9 +1,12 @@
 #include "app/net/control_channel.hpp"
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <civetweb.h>
 #include <fmt/format.h>
@@ -13,13 +16,88 @@
 
 namespace ptnav::app::net {
 
+namespace {
+
+// One WebSocket page: what is queued for it and the thread that writes it. Nothing else writes to
+// the connection, so a page that stops reading holds up only its own writer: every other caller
+// (the control thread's run events, the supervision watchdog's telemetry, other pages' answers)
+// only queues, never waits for a socket.
+struct Page {
+  explicit Page(mg_connection* c) : conn(c) {}
+  mg_connection* conn;
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<std::string> queue;  // guarded by m
+  std::size_t bytes{0};           // in `queue`
+  bool behind{false};             // a message did not fit: close the page (it reconnects, gets a fresh hello)
+  bool closing{false};            // civetweb closed the connection: the writer ends
+  std::thread writer;
+
+  // Queues `text`; false when the page is too far behind (the message is dropped).
+  bool push(std::string text) {
+    std::lock_guard lock(m);
+    if (behind || closing) return false;
+    // one message always fits into an empty queue (a hello with a big scenario)
+    if (!queue.empty() && (queue.size() >= kPageQueueMessages || bytes + text.size() > kPageQueueBytes)) {
+      behind = true;
+      queue.clear();
+      bytes = 0;
+      cv.notify_one();
+      return false;
+    }
+    bytes += text.size();
+    queue.push_back(std::move(text));
+    cv.notify_one();
+    return true;
+  }
+
+  void write_loop() {
+    for (;;) {
+      std::string text;
+      {
+        std::unique_lock lock(m);
+        cv.wait(lock, [&] { return closing || behind || !queue.empty(); });
+        if (closing) return;
+        if (behind) break;
+        text = std::move(queue.front());
+        queue.pop_front();
+        bytes -= text.size();
+      }
+      mg_lock_connection(conn);
+      const int n = mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size());
+      mg_unlock_connection(conn);
+      if (n <= 0) break;  // the connection is failing: civetweb closes it (ws_close)
+    }
+    {
+      std::lock_guard lock(m);
+      if (closing) return;
+      behind = true;  // nothing more is queued
+      queue.clear();
+      bytes = 0;
+    }
+    spdlog::warn("control channel: closing a page that stopped reading (more than {} messages or {} MiB unread); "
+                 "it may reconnect", kPageQueueMessages, kPageQueueBytes >> 20);
+    // 1008 (policy violation): the page did not read what it was sent; it reconnects
+    const char close_frame[] = "\x03\xf0too far behind";
+    mg_lock_connection(conn);
+    mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE, close_frame, sizeof(close_frame) - 1);
+    mg_unlock_connection(conn);
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return closing; });
+  }
+};
+
+}  // namespace
+
 struct ControlChannel::Impl {
   ControlHandlers handlers;
   std::map<std::string, OpHandler, std::less<>> extra_ops;  // add_op(); guarded by handler_m
   int port{0};
   std::mutex handler_m;               // one message at a time
-  mutable std::mutex pages_m;         // the page set and every WebSocket write
-  std::set<mg_connection*> pages;
+  mutable std::mutex pages_m;         // the page map and the counters
+  std::map<const mg_connection*, std::shared_ptr<Page>> pages;
+  std::int64_t pages_closed_behind{0};
+  std::int64_t dropped_messages{0};
   bool closed{false};
 
   // The request comes from this machine and, if a browser says so, from our own page.
@@ -91,10 +169,15 @@ struct ControlChannel::Impl {
     return std::pair{reply.http_status, reply.answer};
   }
 
-  void send(mg_connection* conn, const std::string& text) {
-    mg_lock_connection(conn);
-    mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size());
-    mg_unlock_connection(conn);
+  // Queues `text` for one page (pages_m held).
+  void queue_locked(Page* page, std::string text) {
+    if (!page->push(std::move(text))) ++dropped_messages;
+  }
+
+  // Queues `text` for the page on `conn` (its answer); nothing if it is gone.
+  void send(const mg_connection* conn, std::string text) {
+    std::lock_guard lock(pages_m);
+    if (const auto it = pages.find(conn); it != pages.end()) queue_locked(it->second.get(), std::move(text));
   }
 
   void broadcast(nlohmann::json event) {
@@ -102,7 +185,21 @@ struct ControlChannel::Impl {
     if (!event.contains("type")) event["type"] = "event";
     const std::string text = event.dump();
     std::lock_guard lock(pages_m);
-    for (mg_connection* c : pages) send(c, text);
+    for (auto& [conn, page] : pages) queue_locked(page.get(), text);
+  }
+
+  ChannelStats stats() const {
+    std::lock_guard lock(pages_m);
+    ChannelStats st;
+    st.pages = static_cast<int>(pages.size());
+    st.pages_closed_behind = pages_closed_behind;
+    st.dropped_messages = dropped_messages;
+    for (const auto& [conn, page] : pages) {
+      std::lock_guard plock(page->m);
+      st.queued_bytes += page->bytes;
+      st.queued_messages += page->queue.size();
+    }
+    return st;
   }
 };
 
@@ -206,9 +303,11 @@ void ws_ready(mg_connection* conn, void* cbdata) {
   }
   hello["v"] = kProtocolVersion;
   hello["type"] = "hello";
+  auto page = std::make_shared<Page>(conn);
+  page->push(hello.dump());
+  page->writer = std::thread([p = page.get()] { p->write_loop(); });
   std::lock_guard lock(impl->pages_m);
-  impl->pages.insert(conn);
-  impl->send(conn, hello.dump());
+  impl->pages.emplace(conn, std::move(page));
 }
 
 int ws_data(mg_connection* conn, int flags, char* data, size_t len, void* cbdata) {
@@ -218,15 +317,34 @@ int ws_data(mg_connection* conn, int flags, char* data, size_t len, void* cbdata
   if (opcode != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // pings are answered by civetweb; binary ignored
   const auto [status, answer] = impl->handle(std::string_view(data, len));
   (void)status;
-  std::lock_guard lock(impl->pages_m);
   impl->send(conn, answer.dump());
   return 1;
 }
 
 void ws_close(const mg_connection* conn, void* cbdata) {
   auto* impl = static_cast<Impl*>(cbdata);
-  std::lock_guard lock(impl->pages_m);
-  impl->pages.erase(const_cast<mg_connection*>(conn));
+  std::shared_ptr<Page> page;
+  {
+    std::lock_guard lock(impl->pages_m);
+    const auto it = impl->pages.find(conn);
+    if (it == impl->pages.end()) return;
+    page = std::move(it->second);
+    impl->pages.erase(it);
+  }
+  bool behind = false;
+  {
+    std::lock_guard lock(page->m);
+    behind = page->behind;
+    page->closing = true;
+    page->queue.clear();
+    page->bytes = 0;
+  }
+  page->cv.notify_one();
+  page->writer.join();  // the connection is not used after this callback returns
+  if (behind) {
+    std::lock_guard lock(impl->pages_m);
+    ++impl->pages_closed_behind;
+  }
 }
 
 }  // namespace
@@ -262,5 +380,7 @@ int ControlChannel::pages() const {
   std::lock_guard lock(impl_->pages_m);
   return static_cast<int>(impl_->pages.size());
 }
+
+ChannelStats ControlChannel::stats() const { return impl_->stats(); }
 
 }  // namespace ptnav::app::net

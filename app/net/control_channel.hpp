@@ -6,6 +6,13 @@
 //   WS   /api/ws        messages in, answers out, and every change pushed to every page
 // Requests from other hosts or from pages of another origin are refused (403); bodies above
 // kMaxMessageBytes get 413. The handler is called from civetweb's threads, one call at a time.
+// What goes to a WebSocket page (hello, answers, pushed events) is queued for that page and written
+// by its own thread, so no caller ever waits for a socket (the control thread's run events, the
+// supervision watchdog's telemetry): a page that stops reading holds up nobody. A page more than
+// kPageQueueMessages or kPageQueueBytes behind is closed (close code 1008; our pages reconnect and
+// get a fresh hello), so the memory held for pages stays below kPageQueueBytes (or one message, if
+// larger) per open page, and civetweb's 16 worker threads bound the open pages.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -25,6 +32,20 @@ class LiveServer;
 }
 
 namespace ptnav::app::net {
+
+// A WebSocket page's queue limits (see above): messages and bytes waiting to be written to it.
+// The supervision telemetry (10 Hz) fills 512 messages in about 50 s of not reading.
+inline constexpr std::size_t kPageQueueMessages = 512;
+inline constexpr std::size_t kPageQueueBytes = 2u << 20;
+
+// Counters of the channel's pages (stats()).
+struct ChannelStats {
+  int pages{0};                          // WebSocket pages connected now
+  std::size_t queued_messages{0};        // waiting to be written, over all pages
+  std::size_t queued_bytes{0};           // … their bytes
+  std::int64_t pages_closed_behind{0};   // pages closed for being too far behind
+  std::int64_t dropped_messages{0};      // messages not queued for such a page
+};
 
 // What the application answers to one message.
 struct ControlReply {
@@ -64,6 +85,8 @@ class ControlChannel final {
   void broadcast(nlohmann::json event);
   // WebSocket pages connected now.
   int pages() const;
+  // The pages' queues and what was dropped.
+  ChannelStats stats() const;
 
   struct Impl;  // civetweb callbacks' state (in the .cpp)
  private:

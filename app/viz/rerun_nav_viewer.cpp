@@ -245,11 +245,21 @@ void RerunNavViewer::frame(const NavFrame& f) {
   const BackendState& s = *f.state;
   rec_->log(ent::kRobot, rr::Transform3D(v3(s.p_WB.x(), s.p_WB.y(), s.p_WB.z()), quat(s.R_WB)));
   if (links_) log_link_poses(rec_, links_());
-  // path driven so far (every 0.5 s)
+  // path driven so far (a point every 0.5 s), in pieces of kPathPiecePoints points: each log
+  // re-sends only the current piece, so a long run records O(points) rather than O(points^2)
+  // (a 30 min run re-logged ~3600 ever longer strips) and holds a bounded buffer; every finished
+  // piece stays visible at later times, so the viewer shows the whole path at any time cursor.
   if (f.t - last_path_log_t_ >= 0.5) {
     path_.push_back(v3(s.p_WB.x(), s.p_WB.y(), s.p_WB.z() - 0.2));
     if (path_.size() >= 2)
-      rec_->log(ent::kRobotPath, rr::LineStrips3D({path_}).with_colors({col::kRobotPath}).with_radii({0.02f}));
+      rec_->log(ent::child(ent::kRobotPath, fmt::format("{}", path_piece_)),
+                rr::LineStrips3D({path_}).with_colors({col::kRobotPath}).with_radii({0.02f}));
+    if (path_.size() >= kPathPiecePoints) {  // the next piece starts where this one ends
+      const rr::Vec3f last = path_.back();
+      path_.clear();
+      path_.push_back(last);
+      ++path_piece_;
+    }
     last_path_log_t_ = f.t;
   }
   // local target with its T

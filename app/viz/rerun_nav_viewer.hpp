@@ -3,7 +3,7 @@
 //   world/obstacles, world/terrain, world/goals   the scenario (static)
 //   world/robot (+ /body, /heading, /links/*)     the trunk pose every frame, the legs when the
 //                                                 backend reports link poses
-//   world/robot_path                              the path driven so far
+//   world/robot_path/<k>                          the path driven so far, in pieces of 64 points (32 s)
 //   world/map/occupied                            occupied voxels of the sensed map
 //   world/map/terrain_cost/<tile>                 the elevation map's terrain cost h and traversable
 //                                                 mask (app/viz/terrain_layer.hpp), at most 1 Hz, changed tiles only
@@ -74,7 +74,9 @@ class RerunNavViewer final : public NavViewer {
   rerun::RecordingStream* rec_;
   bool items_drawn_{true};
   LinkPoseSource links_;
-  std::vector<rerun::Vec3f> path_;     // robot path so far
+  static constexpr std::size_t kPathPiecePoints = 64;  // points per piece of world/robot_path/<k>
+  std::vector<rerun::Vec3f> path_;     // the current piece of the robot path (<= kPathPiecePoints)
+  int path_piece_{0};                  // its index k
   double last_path_log_t_{-1e9};
   std::int64_t step_{0};
   double v_max_{0.5};                  // colour scale of the trajectory [m/s]

@@ -124,5 +124,37 @@ TEST(RunReport, TheValidatorRejectsWhatTheFormatForbids) {
       << "a keyword the validator does not know is an error, not skipped";
 }
 
+// A long run's trajectory stays bounded (issue 15, soak): 30 min of 0.05 s samples, taken as the
+// navigation step takes them, leave at most kMaxTrajectorySamples rows, evenly spaced from t = 0
+// to the end, and the report with them (plus the final pose) still validates.
+TEST(RunReport, ALongRunsTrajectoryIsBoundedAndEvenlySpaced) {
+  std::vector<PoseSample> traj;
+  int stride = 1;
+  const std::int64_t samples = 36000;  // 1800 s at 20 Hz
+  for (std::int64_t i = 0; i < samples; ++i) {
+    if (i % stride == 0) append_bounded(&traj, &stride, PoseSample{0.05 * static_cast<double>(i), {0.001 * static_cast<double>(i), 0, 0.3}, 0.0});
+    ASSERT_LT(traj.size(), kMaxTrajectorySamples);
+  }
+  EXPECT_EQ(stride, 4);  // halved at 600 s and at 1200 s
+  ASSERT_GT(traj.size(), kMaxTrajectorySamples / 2);
+  EXPECT_EQ(traj.front().t, 0.0);
+  for (std::size_t i = 1; i < traj.size(); ++i) ASSERT_NEAR(traj[i].t - traj[i - 1].t, 0.2, 1e-9) << "row " << i;
+  EXPECT_GT(traj.back().t, 1800.0 - 0.2 - 1e-9) << "the last rows are kept, not the first ones";
+  // below the bound nothing changes: 600 s minus one sample keep every 0.05 s sample
+  std::vector<PoseSample> short_run;
+  int s1 = 1;
+  for (std::size_t i = 0; i + 1 < kMaxTrajectorySamples; ++i) append_bounded(&short_run, &s1, PoseSample{0.05 * static_cast<double>(i), {}, 0.0});
+  EXPECT_EQ(short_run.size(), kMaxTrajectorySamples - 1);
+  EXPECT_EQ(s1, 1);
+
+  RunResult r = reached();
+  r.trajectory = traj;
+  r.trajectory.push_back(PoseSample{1800.0, {36, 0, 0.3}, 0.0});  // the pose at the end
+  const json j = run_report_json(info(), r, 0);
+  EXPECT_EQ(testing::schema_report(schema(), j), "");
+  r.trajectory.resize(kMaxTrajectorySamples + 2, r.trajectory.back());
+  EXPECT_FALSE(testing::schema_errors(schema(), run_report_json(info(), r, 0)).empty()) << "the schema states the bound";
+}
+
 }  // namespace
 }  // namespace ptnav::app

@@ -7,6 +7,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <malloc.h>
+
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -261,6 +264,149 @@ TEST_F(ControlChannelTest, AddedOperationsSitBesideTheEditors) {
   // an editor op or a second registration is misuse
   EXPECT_THROW(channel_->add_op("undo", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
   EXPECT_THROW(channel_->add_op("estop", [](const nlohmann::json&) { return ControlReply{}; }), std::invalid_argument);
+}
+
+// ---- soak (issue 15, item 3): a page that stops reading, and one that reconnects 100 times ----
+
+template <typename F>
+bool eventually(F f, double seconds = 10.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (f()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return f();
+}
+
+// A WebSocket page that completes the handshake and then never reads (a small receive buffer, so
+// that the server's socket fills soon). Returns the socket, or -1.
+int stalled_websocket(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int small = 4096;
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  const std::string req =
+      "GET /api/ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+  if (::send(fd, req.data(), req.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(req.size())) {
+    ::close(fd);
+    return -1;
+  }
+  std::string head;  // the 101 answer (and perhaps the start of the hello); then nothing more is read
+  char c = 0;
+  timeval tv{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+  while (head.find("\r\n\r\n") == std::string::npos && ::recv(fd, &c, 1, 0) == 1) head += c;
+  if (head.rfind("HTTP/1.1 101", 0) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+std::size_t heap_in_use() {
+  const struct mallinfo2 mi = ::mallinfo2();
+  return mi.uordblks + mi.hblkhd;
+}
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;  // the sanitizer owns malloc: mallinfo2 says nothing
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// A page that stops reading while the run pushes events (here: 20 MB in 8 kB events, the way the
+// control thread and the supervision watchdog push them): no push ever waits for it (before the
+// per-page queues, a push blocked on its full socket, up to civetweb's 30 s request timeout, with
+// the supervision lock held: the control loop stood still), the page that reads gets every event,
+// the memory queued stays within the stated limits, and the stalled page is closed.
+TEST_F(ControlChannelTest, APageThatStopsReadingHoldsUpNobody) {
+  testing::AllowLogWarnings allow;  // the stalled page's closing is logged
+  WsPage reader;
+  ASSERT_TRUE(reader.open(port_));
+  ASSERT_TRUE(reader.next("hello"));
+  const int stalled = stalled_websocket(port_);
+  ASSERT_GE(stalled, 0);
+  ASSERT_TRUE(eventually([&] { return channel_->pages() == 2; }));
+  const std::string pad(8000, 'x');
+  constexpr int kEvents = 2500;
+  double slowest = 0.0;
+  std::size_t most_queued = 0;
+  for (int i = 0; i < kEvents; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    channel_->broadcast({{"type", "soak"}, {"i", i}, {"pad", pad}});
+    slowest = std::max(slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    most_queued = std::max(most_queued, channel_->stats().queued_bytes);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // the reading page keeps up
+  }
+  EXPECT_LT(slowest, 1.0) << "a push waited for a page (typically < 1 ms)";
+  // two pages, each at most kPageQueueBytes (+ one message) queued
+  EXPECT_LE(most_queued, 2 * (kPageQueueBytes + pad.size() + 100));
+  const ChannelStats st = channel_->stats();
+  EXPECT_GT(st.dropped_messages, 0) << "20 MB cannot all wait for the stalled page";
+  int got = 0;
+  for (int i = 0; i < kEvents; ++i) {
+    const auto e = reader.next("soak", 10.0);
+    ASSERT_TRUE(e) << "the reading page lost event " << i;
+    ASSERT_EQ((*e)["i"], i) << "in order";
+    ++got;
+  }
+  EXPECT_EQ(got, kEvents);
+  ::close(stalled);  // the stalled page goes away: its connection and writer end
+  EXPECT_TRUE(eventually([&] { return channel_->pages() == 1; }));
+  EXPECT_EQ(channel_->stats().pages_closed_behind, 1);
+  EXPECT_EQ(channel_->stats().queued_bytes, 0u);
+}
+
+// Threads of this process now.
+std::size_t threads_now() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+
+// A page that reconnects 100 times while events are pushed at 100 Hz: each connection gets its
+// hello, every page and its writer thread end when it closes (no thread and no queue left behind),
+// no push waits, and the live heap stays flat.
+TEST_F(ControlChannelTest, APageReconnecting100TimesLeavesNothingBehind) {
+  std::atomic<bool> stop{false};
+  std::atomic<double> slowest{0.0};
+  std::thread pusher([&] {
+    int i = 0;
+    while (!stop) {
+      const auto t0 = std::chrono::steady_clock::now();
+      channel_->broadcast({{"type", "telemetry"}, {"i", i++}, {"pad", std::string(2000, 'y')}});
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (dt > slowest) slowest = dt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  const auto visit = [&] {
+    WsPage p;
+    ASSERT_TRUE(p.open(port_));
+    ASSERT_TRUE(p.next("hello"));
+    ASSERT_TRUE(p.next("telemetry"));
+  };
+  for (int i = 0; i < 10; ++i) visit();  // warm-up: the allocator settles
+  ASSERT_TRUE(eventually([&] { return channel_->pages() == 0; }));
+  const std::size_t heap0 = heap_in_use();
+  const std::size_t threads0 = threads_now();
+  for (int i = 0; i < 100; ++i) visit();
+  EXPECT_TRUE(eventually([&] { return channel_->pages() == 0; }));
+  EXPECT_TRUE(eventually([&] { return threads_now() <= threads0; })) << threads_now() << " threads, " << threads0 << " before";
+  const std::size_t heap1 = heap_in_use();
+  stop = true;
+  pusher.join();
+  EXPECT_EQ(channel_->stats().queued_bytes, 0u);
+  EXPECT_EQ(channel_->stats().pages_closed_behind, 0);
+  EXPECT_LT(slowest.load(), 1.0);
+  if (!kSanitized) EXPECT_LT(heap1, heap0 + (4u << 20)) << "live heap grew by " << (heap1 - heap0) / 1024 << " KiB";
 }
 
 }  // namespace
