@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/nav/nav_viewer.hpp"
+#include "app/nav/run_report.hpp"
 
 namespace ptnav::app {
 

@@ -49,17 +49,6 @@ struct Navigator::Impl {
   std::unique_ptr<Worker> worker;
 };
 
-void append_bounded(std::vector<PoseSample>* trajectory, int* stride, const PoseSample& sample) {
-  trajectory->push_back(sample);
-  if (trajectory->size() < kMaxTrajectorySamples) return;
-  // keep samples 0, 2, 4, ...: they were taken every 2 x stride (kMaxTrajectorySamples is even,
-  // so the next sample, at a multiple of the doubled stride, continues the spacing)
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < trajectory->size(); i += 2) (*trajectory)[kept++] = (*trajectory)[i];
-  trajectory->resize(kept);
-  *stride *= 2;
-}
-
 Navigator::Navigator(const Scenario& scenario, const NavigatorParams& params, RobotBackend* backend,
                      std::unique_ptr<HighLevelPlanner> planner, std::unique_ptr<LocalController> controller,
                      NavViewer* viewer) {

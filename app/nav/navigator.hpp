@@ -60,16 +60,6 @@ struct PoseSample {
   bool operator==(const PoseSample&) const = default;
 };
 
-// RunResult::trajectory keeps at most this many samples (plus the pose at the end), so that a
-// long run's result and report stay bounded (about 0.6 MB in memory, 0.8 MB of report JSON): a
-// sample every 0.05 s of sim time for the first 600 s; whenever the bound is reached, every other
-// sample is dropped and the interval doubles (0.1 s up to 1200 s, 0.2 s up to 2400 s, ...).
-inline constexpr std::size_t kMaxTrajectorySamples = 12000;
-static_assert(kMaxTrajectorySamples % 2 == 0, "the halving keeps the spacing only for an even bound");
-// Appends `sample` to `trajectory`, the samples every `*stride` x 0.05 s; at kMaxTrajectorySamples
-// drops every other sample and doubles `*stride`.
-void append_bounded(std::vector<PoseSample>* trajectory, int* stride, const PoseSample& sample);
-
 // One scenario edit that reached the run (app/nav/live_world.hpp).
 struct EditEvent {
   double t{0.0};                    // sim time at which it took effect (a control-tick boundary) [s]
@@ -109,8 +99,7 @@ struct RunResult {
   SampleStats loop_period_s;               // wall period between ticks (real-time mode) [s]
   SampleStats tick_compute_s;              // wall compute time of one tick [s]
   std::int64_t loop_misses{0};             // real-time ticks later than 1.5 periods
-  std::vector<PoseSample> trajectory;      // trunk pose every 0.05 s of sim time (coarser past 600 s:
-                                           // kMaxTrajectorySamples), and at the end
+  std::vector<PoseSample> trajectory;      // trunk pose every 0.05 s of sim time, and at the end
   std::int64_t disturbances{0};            // kicks and drags in the scenario
   bool recovered{true};                    // no fall and no collision during or after any disturbance
   bool stop_commanded{false};              // the run ended with the robot commanded to stop (every non-success end)

@@ -67,6 +67,17 @@ std::string describe_narrow_rule(const NarrowTerrainParams& n) {
   return buf;
 }
 
+void append_bounded(std::vector<PoseSample>* trajectory, int* stride, const PoseSample& sample) {
+  trajectory->push_back(sample);
+  if (trajectory->size() < kMaxTrajectorySamples) return;
+  // keep samples 0, 2, 4, ...: they were taken every 2 x stride (kMaxTrajectorySamples is even,
+  // so the next sample, at a multiple of the doubled stride, continues the spacing)
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < trajectory->size(); i += 2) (*trajectory)[kept++] = (*trajectory)[i];
+  trajectory->resize(kept);
+  *stride *= 2;
+}
+
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit_code) {
   json j;
   j["schema_version"] = kRunReportSchemaVersion;

@@ -2,6 +2,7 @@
 // The JSON report of `ptnav run --report FILE`. Its format is app/nav/run_report.schema.json (JSON
 // Schema, every field explained); a change of a key or its meaning bumps kRunReportSchemaVersion.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,17 @@ struct RunInfo {
 // targets and T (issue 17: a report states which law crossed the bridge).
 std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow);
 std::string describe_narrow_rule(const NarrowTerrainParams& narrow);
+
+// RunResult::trajectory keeps at most this many samples (plus the pose at the end), so that a
+// long run's result and report stay bounded (about 0.6 MB in memory, 0.8 MB of report JSON): a
+// sample every 0.05 s of sim time for the first 600 s; whenever the bound is reached, every other
+// sample is dropped and the interval doubles (0.1 s up to 1200 s, 0.2 s up to 2400 s, ...).
+// The schema states it (trajectory: maxItems).
+inline constexpr std::size_t kMaxTrajectorySamples = 12000;
+static_assert(kMaxTrajectorySamples % 2 == 0, "the halving keeps the spacing only for an even bound");
+// Appends `sample` to `trajectory`, whose samples are taken every `*stride` x 0.05 s; at
+// kMaxTrajectorySamples drops every other sample and doubles `*stride`.
+void append_bounded(std::vector<PoseSample>* trajectory, int* stride, const PoseSample& sample);
 
 // The report as JSON.
 nlohmann::json run_report_json(const RunInfo& info, const RunResult& result, int exit_code);
