@@ -1,8 +1,9 @@
 // Soak run (issue 15, item 3): 30 minutes of simulated time in one `run indoor --fast` (kinematic
 // backend with the exact map by default; `--backend sim` for Bullet with the sensed map) whose four
 // corner goals are visited in a loop, with the recording written to a file, as `ptnav run` does.
-// Every simulated minute it samples the resident memory (/proc/self/statm) and the wall time that
-// minute took; at the end it prints the table and the run's loop figures, and fails (exit 1) when
+// Every simulated minute it samples the resident memory (/proc/self/statm), the live heap, the wall
+// time that minute took and the mean and longest wall time between two viewer frames (each a fixed
+// stretch of sim time: the loop's timing); at the end it prints the table and the run's loop figures, and fails (exit 1) when
 // the resident memory after the first minute leaves a band of +-10 % around its value at minute 1,
 // or when the last five minutes took more than twice the wall time of minutes 2-6 (drift).
 // Not run by ctest (minutes of wall time); run by hand:
@@ -42,6 +43,8 @@ struct Sample {
   double rss_mb{0.0};
   double heap_mb{0.0};  // live heap (mallinfo2)
   double wall_s{0.0};  // wall time this simulated minute took
+  double frame_mean_ms{0.0};  // wall time between two viewer frames (a fixed stretch of sim time), mean
+  double frame_max_ms{0.0};   // … and the longest, this minute
 };
 
 // Samples at every simulated-minute boundary, from the control thread's frames.
@@ -50,11 +53,22 @@ class MinuteSampler final : public NavViewer {
   explicit MinuteSampler(std::vector<Sample>* out) : out_(out), last_(std::chrono::steady_clock::now()) {}
   void begin(const Scenario&) override {}
   void frame(const NavFrame& f) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (frames_ > 0) {
+      const double dt = std::chrono::duration<double, std::milli>(now - last_frame_).count();
+      sum_ms_ += dt;
+      max_ms_ = std::max(max_ms_, dt);
+      ++intervals_;
+    }
+    ++frames_;
+    last_frame_ = now;
     if (f.t < 60.0 * (next_ + 1)) return;
     ++next_;
-    const auto now = std::chrono::steady_clock::now();
-    out_->push_back({next_, rss_mb(), heap_mb(), std::chrono::duration<double>(now - last_).count()});
+    out_->push_back({next_, rss_mb(), heap_mb(), std::chrono::duration<double>(now - last_).count(),
+                     intervals_ ? sum_ms_ / static_cast<double>(intervals_) : 0.0, max_ms_});
     last_ = now;
+    sum_ms_ = max_ms_ = 0.0;
+    intervals_ = 0;
   }
   void plan(double, const HighLevelResult&) override {}
   void map(double, const HighLevelResult&) override {}
@@ -65,6 +79,9 @@ class MinuteSampler final : public NavViewer {
   std::vector<Sample>* out_;
   int next_{0};
   std::chrono::steady_clock::time_point last_;
+  std::chrono::steady_clock::time_point last_frame_;
+  std::int64_t frames_{0}, intervals_{0};
+  double sum_ms_{0.0}, max_ms_{0.0};
 };
 
 }  // namespace
@@ -109,8 +126,10 @@ int main(int argc, char** argv) {
   std::printf("soak: backend %s, %.0f s simulated in %.0f s wall (x%.1f), %zu replans, rrd %s (%.0f MB)\n",
               backend.c_str(), r.sim_time, r.wall_time, r.real_time_factor(), static_cast<std::size_t>(r.replans),
               rrd.c_str(), std::filesystem::exists(rrd) ? std::filesystem::file_size(rrd) / 1e6 : 0.0);
-  std::printf("RSS before the run: %.1f MB\nminute  RSS[MB]  heap[MB]  wall[s]\n", rss0);
-  for (const Sample& m : samples) std::printf("%6d  %7.1f  %8.1f  %7.2f\n", m.minute, m.rss_mb, m.heap_mb, m.wall_s);
+  std::printf("RSS before the run: %.1f MB\nminute  RSS[MB]  heap[MB]  wall[s]  frame mean[ms]  frame max[ms]\n", rss0);
+  for (const Sample& m : samples)
+    std::printf("%6d  %7.1f  %8.1f  %7.2f  %14.3f  %13.2f\n", m.minute, m.rss_mb, m.heap_mb, m.wall_s, m.frame_mean_ms,
+                m.frame_max_ms);
   std::printf("tick compute: mean %.1f us, max %.1f us over %lld ticks; loop period mean %.1f us\n",
               1e6 * r.tick_compute_s.mean(), r.tick_compute_s.count ? 1e6 * r.tick_compute_s.max : 0.0,
               static_cast<long long>(r.ticks), 1e6 * r.loop_period_s.mean());
