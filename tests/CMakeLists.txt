@@ -235,7 +235,7 @@ set_tests_properties(a1_independent_peer_test PROPERTIES LABELS integration TIME
 # The scenario editor (issue 11): the live document, the control protocol and channel.
 add_ptnav_test(scenario_document_test app/editor/scenario_document_test.cpp)
 add_ptnav_test(control_protocol_test app/net/control_protocol_test.cpp)
-add_ptnav_test(control_channel_test app/net/control_channel_test.cpp LIBS ptnav_app civetweb::civetweb)
+add_ptnav_test(control_channel_test app/net/control_channel_test.cpp LIBS ptnav_app_editor civetweb::civetweb)
 # The editor page in the real viewer: box tool, click on the ground, the box in /api/scenario and
 # drawn at the spot; Ctrl+Z / Ctrl+Shift+Z. About 40-60 s on the 2-core machine (serial: SwiftShader).
 add_test(NAME editor_browser
@@ -246,7 +246,8 @@ set_tests_properties(editor_browser PROPERTIES LABELS browser TIMEOUT 240 RUN_SE
 
 # Tele-supervision (issue 12, item 4): the operator's rules with an injected clock.
 add_ptnav_test(operator_supervisor_test app/supervision/operator_supervisor_test.cpp)
-add_ptnav_test(supervision_session_test app/supervision/supervision_session_test.cpp LABEL integration TIMEOUT 60)
+add_ptnav_test(supervision_session_test app/supervision/supervision_session_test.cpp LABEL integration TIMEOUT 60
+               LIBS ptnav_app_supervision)
 # The supervision panel in a real browser during `ptnav run --backend a1` against `ptnav fake-a1`
 # over UDP on loopback: e-stop press -> first zero HighCmd <= 20 ms, latched until reset, the
 # heartbeat stop 1 s after the last check-in, STALE link values. About 60 s (serial: SwiftShader).
@@ -265,9 +266,10 @@ set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN
 # This block stays at the end of the file: it collects the tests declared above (a test declared
 # after it would be missing from `sanitized_tests` and show as "Not Run" under the asan preset).
 # ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
-# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
-# TODO(editor): add the editor/control channel test to PTNAV_TSAN_TESTS once app/editor lands.
-set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
+# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server, the
+# control channel (each WebSocket page's writer thread) and the supervision session (its watchdog).
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test
+    supervision_session_test)
 get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
 set(ptnav_fuzz_replays)
 foreach(t ${PTNAV_FUZZ_TARGETS})
