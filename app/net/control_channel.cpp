@@ -31,12 +31,13 @@ struct Page {
   std::size_t bytes{0};           // in `queue`
   bool behind{false};             // a message did not fit: close the page (it reconnects, gets a fresh hello)
   bool closing{false};            // civetweb closed the connection: the writer ends
+  bool failed{false};             // a write failed: nothing more is queued
   std::thread writer;
 
   // Queues `text`; false when the page is too far behind (the message is dropped).
   bool push(std::string text) {
     std::lock_guard lock(m);
-    if (behind || closing) return false;
+    if (behind || closing || failed) return false;
     // one message always fits into an empty queue (a hello with a big scenario)
     if (!queue.empty() && (queue.size() >= kPageQueueMessages || bytes + text.size() > kPageQueueBytes)) {
       behind = true;
@@ -66,12 +67,18 @@ struct Page {
       mg_lock_connection(conn);
       const int n = mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size());
       mg_unlock_connection(conn);
-      if (n <= 0) break;  // the connection is failing: civetweb closes it (ws_close)
+      if (n <= 0) {  // the connection is failing (or timed out): civetweb closes it (ws_close)
+        std::unique_lock lock(m);
+        failed = true;
+        queue.clear();
+        bytes = 0;
+        cv.wait(lock, [&] { return closing; });
+        return;
+      }
     }
     {
       std::lock_guard lock(m);
       if (closing) return;
-      behind = true;  // nothing more is queued
       queue.clear();
       bytes = 0;
     }
