@@ -24,6 +24,7 @@
 #include "app/config/app_config.hpp"
 #include "app/config/scenario_io.hpp"
 #include "app/nav/nav_viewer.hpp"
+#include "app/nav/run_report.hpp"
 
 namespace ptnav::app {
 namespace {
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
   for (const Sample& m : samples)
     std::printf("%6d  %7.1f  %8.1f  %7.2f  %14.3f  %13.2f\n", m.minute, m.rss_mb, m.heap_mb, m.wall_s, m.frame_mean_ms,
                 m.frame_max_ms);
+  std::printf("report trajectory: %zu rows (bound %zu + the final pose)\n", r.trajectory.size(), kMaxTrajectorySamples);
   std::printf("tick compute: mean %.1f us, max %.1f us over %lld ticks; loop period mean %.1f us\n",
               1e6 * r.tick_compute_s.mean(), r.tick_compute_s.count ? 1e6 * r.tick_compute_s.max : 0.0,
               static_cast<long long>(r.ticks), 1e6 * r.loop_period_s.mean());
