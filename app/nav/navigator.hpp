@@ -99,7 +99,8 @@ struct RunResult {
   SampleStats loop_period_s;               // wall period between ticks (real-time mode) [s]
   SampleStats tick_compute_s;              // wall compute time of one tick [s]
   std::int64_t loop_misses{0};             // real-time ticks later than 1.5 periods
-  std::vector<PoseSample> trajectory;      // trunk pose every 0.05 s of sim time, and at the end
+  std::vector<PoseSample> trajectory;      // trunk pose every 0.05 s of sim time (coarser past 600 s:
+                                           // kMaxTrajectorySamples, run_report.hpp), and at the end
   std::int64_t disturbances{0};            // kicks and drags in the scenario
   bool recovered{true};                    // no fall and no collision during or after any disturbance
   bool stop_commanded{false};              // the run ended with the robot commanded to stop (every non-success end)
