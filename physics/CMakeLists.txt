@@ -10,6 +10,7 @@ target_sources(ptnav_physics PRIVATE
   trot_controller.cpp
   simulation.cpp
   walk_metrics.cpp
+  heightfield_ray.cpp
 )
 target_link_libraries(ptnav_physics PUBLIC ptnav_core
   PRIVATE ptnav_bullet assimp::assimp urdfdom::urdfdom_model console_bridge::console_bridge)

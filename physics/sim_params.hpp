@@ -68,6 +68,9 @@ struct LidarParams {
   double mount_x{0.0};          // sensor origin in the trunk frame [m]
   double mount_y{0.0};
   double mount_z{0.12};
+  // Rays meet the terrain's heightfield through our grid walk (physics/heightfield_ray.hpp: the
+  // same hits as Bullet's heightfield ray test, bit for bit, several times cheaper); false: Bullet's.
+  bool terrain_ray_walk{true};
   bool operator==(const LidarParams&) const = default;
 };
 

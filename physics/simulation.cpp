@@ -17,6 +17,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/heightfield_ray.hpp"
 #include "physics/input_error.hpp"
 #include "physics/mesh_io.hpp"
 #include "physics/trot_controller.hpp"
@@ -80,6 +81,9 @@ struct Simulation::Impl {
   std::unique_ptr<btCollisionWorld> ray_world;
   std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
   double ray_z_max{0.0};  // nothing of the world lies above this height [m]: rays are cut there
+  // The terrain heightfields' ray casters (physics/heightfield_ray.hpp): with lidar.terrain_ray_walk
+  // their twins are not in ray_world and rays meet them here first, with the same hits.
+  std::vector<std::unique_ptr<HeightfieldRay>> heightfield_rays;
   std::unique_ptr<btMultiBody> robot;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> joint_limits;
@@ -108,8 +112,9 @@ struct Simulation::Impl {
     if (robot) world->removeMultiBody(robot.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     for (auto& b : statics) world->removeRigidBody(b.get());
+    heightfield_rays.clear();
     if (ray_world) {
-      for (auto& o : ray_objects) ray_world->removeCollisionObject(o.get());
+      for (auto& o : ray_objects) ray_world->removeCollisionObject(o.get());  // (one not in it is skipped)
     }
     ray_objects.clear();
     ray_world.reset();
@@ -163,14 +168,16 @@ struct Simulation::Impl {
     return trimesh(v, t);
   }
 
-  // Adds a static body to the physics world and its ray twin (`ray_shape`, or the same shape).
-  void add_static(btCollisionShape* shape, const btTransform& X, int kind, int index, btCollisionShape* ray_shape = nullptr) {
+  // Adds a static body to the physics world and its ray twin (`ray_shape`, or the same shape); the
+  // twin joins ray_world unless `in_ray_world` is false (a heightfield cast by HeightfieldRay).
+  void add_static(btCollisionShape* shape, const btTransform& X, int kind, int index, btCollisionShape* ray_shape = nullptr,
+                  bool in_ray_world = true) {
     auto twin = std::make_unique<btCollisionObject>();
     twin->setCollisionShape(ray_shape ? ray_shape : shape);
     twin->setWorldTransform(X);
     twin->setUserIndex(kind);
     twin->setUserIndex2(index);
-    ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
+    if (in_ray_world) ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
     if (!shape->isInfinite()) {
       btVector3 lo, hi;
       twin->getCollisionShape()->getAabb(X, lo, hi);
@@ -285,7 +292,10 @@ struct Simulation::Impl {
       // them every LiDAR ray over the patch visits each cell under it (70 % of a grassland run's CPU).
       hf->buildAccelerator();
       const Eigen::Vector3d centre(0.5 * (rmin.x() + rmax.x()), 0.5 * (rmin.y() + rmax.y()), 0.5 * (lo + hi));
-      add_static(keep(std::move(hf)), btTransform(btQuaternion::getIdentity(), bt(centre)), kTerrain, -1);
+      const btHeightfieldTerrainShape& hf_shape = *hf;
+      const bool walk = params.lidar.terrain_ray_walk;
+      add_static(keep(std::move(hf)), btTransform(btQuaternion::getIdentity(), bt(centre)), kTerrain, -1, nullptr, !walk);
+      if (walk) heightfield_rays.push_back(std::make_unique<HeightfieldRay>(hf_shape, *ray_objects.back(), nx, ny));
       // The flat ground around the patch: four rectangles at z = 0 as one static triangle mesh
       // (exact for contacts and rays; huge convex boxes make Bullet's convex ray casts inexact).
       const double far = 1000.0;
@@ -633,8 +643,14 @@ struct Simulation::Impl {
     // (Only heightfields and meshes are left to cast against; GJK for any convex shape, since
     // Bullet's default sub-simplex cast stops within ~1 cm.)
     cb.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+    // The terrain first; its closest fraction then bounds the rest, which Bullet casts. The result is
+    // the smallest fraction over all bodies, as one rayTest over all of them gives.
+    btScalar terrain = 1.0f;
+    bool terrain_hit = false;
+    for (const auto& hf : heightfield_rays) terrain_hit |= hf->cast(from, to, cb.m_flags, &terrain);
+    cb.m_closestHitFraction = terrain;
     ray_world->rayTest(from, to, cb);
-    if (!cb.hasHit()) return std::numeric_limits<double>::infinity();
+    if (!cb.hasHit() && !terrain_hit) return std::numeric_limits<double>::infinity();
     return static_cast<double>(cb.m_closestHitFraction) * static_cast<double>((to - from).length());
   }
 

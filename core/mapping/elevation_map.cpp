@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 #include <Eigen/Dense>
 
@@ -144,29 +143,50 @@ void ElevationMap::fill_from_scenario(const Scenario& scenario, const std::vecto
 }
 
 CellBox ElevationMap::insert_point_cloud(const std::vector<Eigen::Vector3d>& points, std::vector<CellBox>* regions) {
-  // Pass 1: lowest point per hit cell; pass 2: highest point within body_height of it.
-  std::unordered_map<int, std::pair<double, double>> hits;  // cell index -> (min z, surface)
-  for (const Eigen::Vector3d& p : points) {
-    if (!p.allFinite()) continue;
-    const Eigen::Vector2i c = cell_of(p.head<2>());
-    if (!contains(c.x(), c.y())) continue;
-    auto [it, inserted] = hits.try_emplace(index(c.x(), c.y()), p.z(), -std::numeric_limits<double>::infinity());
-    if (!inserted) it->second.first = std::min(it->second.first, p.z());
+  // Pass 1: lowest point per hit cell; pass 2: highest point within body_height of it. (Per-cell
+  // scratch arrays and the list of hit cells, reset after use: no hashing per point.)
+  const std::size_t n = known_.size();
+  if (hit_low_.size() != n) {
+    hit_low_.assign(n, 0.0);
+    hit_top_.assign(n, 0.0);
+    hit_seen_.assign(n, 0);
   }
-  for (const Eigen::Vector3d& p : points) {
+  hit_cells_.clear();
+  point_cell_.resize(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const Eigen::Vector3d& p = points[q];
+    point_cell_[q] = -1;
     if (!p.allFinite()) continue;
     const Eigen::Vector2i c = cell_of(p.head<2>());
     if (!contains(c.x(), c.y())) continue;
-    auto& cell = hits[index(c.x(), c.y())];
-    if (p.z() <= cell.first + params_.body_height) cell.second = std::max(cell.second, p.z());
+    const int k = index(c.x(), c.y());
+    point_cell_[q] = k;
+    const auto u = static_cast<std::size_t>(k);
+    if (!hit_seen_[u]) {
+      hit_seen_[u] = 1;
+      hit_cells_.push_back(k);
+      hit_low_[u] = p.z();
+      hit_top_[u] = -std::numeric_limits<double>::infinity();
+    } else {
+      hit_low_[u] = std::min(hit_low_[u], p.z());
+    }
+  }
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    if (point_cell_[q] < 0) continue;
+    const auto u = static_cast<std::size_t>(point_cell_[q]);
+    const double z = points[q].z();
+    if (z <= hit_low_[u] + params_.body_height) hit_top_[u] = std::max(hit_top_[u], z);
   }
   // Fuse; a cell is dirty only when something the layers read (ground, surface, span, known) changed.
+  // (The order of the hit cells does not matter: every later stage works on cover_union's tiles.)
   bool any = false;
   std::vector<CellBox> fused;  // the cells whose heights, span or known flag changed
-  for (const auto& [k, v] : hits) {
+  for (const int k : hit_cells_) {
     const auto u = static_cast<std::size_t>(k);
-    const double z = known_[u] ? std::max(ground_[u], v.second) : v.second;
-    const double span = std::max(span_[u], v.second - v.first);
+    hit_seen_[u] = 0;
+    const double low = hit_low_[u], top = hit_top_[u];
+    const double z = known_[u] ? std::max(ground_[u], top) : top;
+    const double span = std::max(span_[u], top - low);
     if (known_[u] && surface_[u] == z && ground_[u] == z && span_[u] == span) continue;
     surface_[u] = z;
     ground_[u] = z;

@@ -118,6 +118,10 @@ class ElevationMap final {
   std::vector<std::uint8_t> mask_;
   std::vector<std::uint8_t> known_;
   std::vector<double> span_;
+  // insert_point_cloud's scratch (per cell, reset after each call; sized on first use).
+  std::vector<double> hit_low_, hit_top_;
+  std::vector<std::uint8_t> hit_seen_;
+  std::vector<int> hit_cells_, point_cell_;
 };
 
 }  // namespace ptnav

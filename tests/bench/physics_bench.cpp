@@ -47,12 +47,17 @@ void BM_TrotIndoorLidarOn(benchmark::State& state) { trot(state, true); }
 
 // One 16 x 360 LiDAR revolution at the robot's start in the indoor scenario (boxes and cylinders
 // on flat ground) and in grassland standing in its rough band (x in [-4.5, -1]: heightfields
-// around, furrow ramps, tree and rock meshes).
+// around, furrow ramps, tree and rock meshes) and on the furrows (x = 2). Grassland side by side:
+// arg 1 = the terrain's rays by our grid walk (physics/heightfield_ray.hpp, the default), arg 0 =
+// Bullet's heightfield ray test (lidar.terrain_ray_walk=false); the scans are identical
+// (heightfield_ray_test).
 void lidar_scan(benchmark::State& state, const char* name, const Eigen::Vector3d* start = nullptr) {
   const SimPaths p = paths(name);
   ptnav::Scenario scenario = ptnav::app::load_scenario(p.scenario_file);
   if (start) scenario.robot.start = *start;
-  Simulation sim(scenario, SimParams{}, 1, p);
+  SimParams params;
+  params.lidar.terrain_ray_walk = state.range(0) == 1;
+  Simulation sim(scenario, params, 1, p);
   std::size_t points = 0;
   for (auto _ : state) {
     const auto scan = sim.scan_now();
@@ -67,11 +72,16 @@ void BM_LidarScanGrassland(benchmark::State& state) {
   const Eigen::Vector3d in_rough_band(-3.0, 0.0, 0.0);
   lidar_scan(state, "grassland", &in_rough_band);
 }
+void BM_LidarScanGrasslandFurrows(benchmark::State& state) {
+  const Eigen::Vector3d on_furrows(2.0, -1.0, 0.0);
+  lidar_scan(state, "grassland", &on_furrows);
+}
 
 BENCHMARK(BM_TrotIndoorLidarOff)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->MinTime(3.0);
 BENCHMARK(BM_TrotIndoorLidarOn)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->MinTime(3.0);
-BENCHMARK(BM_LidarScanIndoor)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
-BENCHMARK(BM_LidarScanGrassland)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_LidarScanIndoor)->Arg(1)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_LidarScanGrassland)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_LidarScanGrasslandFurrows)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 }  // namespace
 
