@@ -59,14 +59,15 @@ struct NarrowTerrainParams {
   // (within reach_radius or at t0 + T), on a new plan, or on entering narrow terrain from a
   // look-ahead target, so the law (7) runs each target to its T as the paper has it.
   bool periodic_retarget{false};
-  // false (the default): the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only
-  // chooses which targets (steered towards the centre line, look_ahead on) and which T
-  // (params.speed) it gets, and the heading follows from the law driving the bearing delta to 0.
-  // true (an addition to the paper, the default before issue 17): the controller replaces the
+  // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
+  // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
+  // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
+  // on the bridge it fell from 8 of 12 start poses (NavSession.BridgeCrossesFromSeveralStarts).
+  // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
   // hold_look_ahead on (no steering).
-  bool heading_hold{false};
+  bool heading_hold{true};
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;

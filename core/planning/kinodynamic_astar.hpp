@@ -64,7 +64,9 @@ struct KinodynamicAstarParams {
   // larger of the straight-line and the geodesic distance to the goal around the obstacles
   // (GoalDistanceField), as hybrid A* takes the larger of a kinematic heuristic without obstacles
   // and a holonomic one with them; false: the straight line only (the paper's (12) heuristic).
-  bool geodesic_heuristic{true};
+  // Off by default: it cuts the disc-map tail but, weighted by lambda_heu, it makes bridge-detour
+  // climb the bridge instead of taking the cheaper way round (NavSession.BridgeDetourGoesAround).
+  bool geodesic_heuristic{false};
   bool operator==(const KinodynamicAstarParams&) const = default;
 };
 

@@ -112,8 +112,9 @@ struct TrajectoryOptimizerParams {
   // still costs d_c^3, as in open space. Without it a 2-cell plank lies deep inside d_c everywhere
   // (d ~ 0.1 m against d_c ~ 0.7 m): the time-integrated penalty pushes the time down into the
   // limits and its side gradients off the plank (bridge: 21 of 25 plans kept the A* path, issue 14).
-  // Pieces whose guess keeps more than half the inflation radius are unchanged.
-  bool corridor_clearance{true};
+  // Pieces whose guess keeps more than half the inflation radius are unchanged. Off by default until
+  // it is measured in closed loop on the bridges (it has unit tests only).
+  bool corridor_clearance{false};
   bool operator==(const TrajectoryOptimizerParams&) const = default;
 };
 

@@ -166,7 +166,14 @@ async function main() {
     check(headed !== null && Math.abs(headed.position[0] - goal.position[0]) < 1e-9,
           `the second click gives the goal its heading and keeps its place (${JSON.stringify(headed)})`);
     await page.keyboard.press('Escape');
-    check(await page.evaluate(() => window.ptnavEditor.tool) === 'select', 'Esc goes back to the select tool');
+    // the last click gave the 3D view (its own frame and process) the focus: the frame hands keys to
+    // the page by postMessage, so the tool changes a moment later
+    let tool = null;
+    for (let i = 0; i < 40 && tool !== 'select'; i++) {
+      tool = await page.evaluate(() => window.ptnavEditor.tool);
+      if (tool !== 'select') await sleep(50);
+    }
+    check(tool === 'select', `Esc goes back to the select tool (${tool})`);
     check(consoleErrors.length === 0, `no error in the console (${consoleErrors.slice(0, 3).join(' | ')})`);
   } catch (e) {
     failures.push(String(e && e.stack || e));

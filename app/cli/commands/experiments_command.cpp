@@ -207,10 +207,10 @@ const std::vector<Variant> kAblation = {
     {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}, true},
     {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}, true},
     {"no J_e", {"planner.optimizer.weight_energy=0"}, true},
-    {"J_o without corridor scaling", {"planner.optimizer.corridor_clearance=false"}, true},
-    {"geodesic A* heuristic off", {"planner.astar.geodesic_heuristic=false"}, true},
-    {"narrow targets not steered", {"narrow_terrain.steer_gain=0"}, false},
-    {"+ heading hold (an addition)", {"narrow_terrain.heading_hold=true"}, false},
+    {"+ J_o corridor scaling", {"planner.optimizer.corridor_clearance=true"}, true},
+    {"+ geodesic A* heuristic", {"planner.astar.geodesic_heuristic=true"}, true},
+    {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false"}, false},
+    {"law unmodified, targets not steered", {"narrow_terrain.heading_hold=false", "narrow_terrain.steer_gain=0"}, false},
     {"targets renewed on reach", {"local_target.renew_at_T=false"}, false},
 };
 
