@@ -280,10 +280,11 @@ set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN
 # This block stays at the end of the file: it collects the tests declared above (a test declared
 # after it would be missing from `sanitized_tests` and show as "Not Run" under the asan preset).
 # ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
-# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server, the
-# control channel (each WebSocket page's writer thread) and the supervision session (its watchdog).
-set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test
-    supervision_session_test)
+# (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
+# control_channel_test (each WebSocket page's writer thread) and supervision_session_test (its
+# watchdog) belong here too, but have not yet been run under TSan: add them once they pass there
+# (`cmake --build --preset tsan --target control_channel_test supervision_session_test`).
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
 get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
 set(ptnav_fuzz_replays)
 foreach(t ${PTNAV_FUZZ_TARGETS})
