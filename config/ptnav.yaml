@@ -17,4 +17,8 @@ planner:
 # The PT law front-loads each local target (r(t) = r0·exp(-c·Phi(t)): 87 % of the way after half
 # of T), so the robot runs up to ~0.4 r0 ahead of the trajectory's clock by design; the 0.3 m
 # deviation trigger of planning-anchors §10.17 would then replan on every target.
-local_target: {max_deviation: 0.6}
+# renew_at_T: true holds each open-terrain target to t0 + T (the paper's promise measured on every
+# target: r(T) mean 0.0085 / 0.0499 / 0.0092 m on indoor / disturbances / grassland, but ~40 % longer
+# time to goals and twice the replans, and the bridge start (-7, 0, 0.3) then falls at the far ramp);
+# this file ships the rule before it: a target is renewed once the robot is within reach of it.
+local_target: {max_deviation: 0.6, renew_at_T: false}

@@ -192,8 +192,9 @@ TEST(HeightfieldRay, GrasslandLidarScansAreIdenticalToBulletsRayTest) {
     ASSERT_EQ(sa.ranges.size(), sb.ranges.size());
     std::size_t differ = 0;
     for (std::size_t i = 0; i < sa.ranges.size(); ++i) {
+      if (sa.ranges[i] == sb.ranges[i]) continue;  // also both infinite (no return)
       ASSERT_NEAR(sa.ranges[i], sb.ranges[i], 1e-5) << "ray " << i << " from (" << start.x() << ", " << start.y() << ")";
-      if (sa.ranges[i] != sb.ranges[i]) ++differ;
+      ++differ;
     }
     EXPECT_LE(differ * 1000, sa.ranges.size()) << differ << " of " << sa.ranges.size() << " ranges not bit for bit";
     ASSERT_EQ(sa.points_W.size(), sb.points_W.size());

@@ -164,6 +164,7 @@ TEST(NarrowTarget, AimsAlongTheCentreLineAtWalkingSpeed) {
   EXPECT_FALSE(t.final);
   // The law unmodified without steering (planner.literal): the centre-line point look_ahead on, no hold.
   NarrowTerrainParams literal;
+  literal.heading_hold = false;
   literal.steer_gain = 0.0;
   NavTarget tl;
   ASSERT_TRUE(narrow_target(literal, bound, c, tr, 4.0, robot, &tl));
@@ -177,7 +178,8 @@ TEST(NarrowTarget, AimsAlongTheCentreLineAtWalkingSpeed) {
 // direction towards its centre line by atan(steer_gain * offset), at most steer_max; no heading
 // for the controller; T from the walking speed.
 TEST(NarrowTarget, SteersTowardsTheCentreLineFromTheRobot) {
-  const NarrowTerrainParams params;
+  NarrowTerrainParams params;
+  params.heading_hold = false;  // the option with the law unmodified (the default holds the heading)
   ASSERT_TRUE(narrow_steers(params));
   const PtTimeBound bound{1.0, 0.01, 1, 0.5};
   const CorridorMap map(0.08, 0.2);

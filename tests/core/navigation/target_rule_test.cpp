@@ -148,7 +148,8 @@ TEST(TargetRule, NarrowTerrainRenewsAtArrivalOnly) {
 // target moves with the robot: it is renewed every retarget period, from the robot's position,
 // and carries no heading for the controller.
 TEST(TargetRule, SteeredNarrowTargetIsRenewedEveryPeriodWithoutAHeading) {
-  const TargetRuleParams r = rule();
+  TargetRuleParams r = rule();
+  r.narrow.heading_hold = false;  // the option with the law unmodified (the default holds the heading)
   ASSERT_TRUE(narrow_steers(r.narrow));
   ASSERT_FALSE(r.narrow.heading_hold);
   const Trajectory tr = straight({0, 0}, {10, 0}, 0.5);

@@ -86,6 +86,7 @@ TEST(KinodynamicAstar, GeodesicHeuristicStaysOutOfADeadEnd) {
   const GridPlanningMap m = GridPlanningMap::from_scenario(s, {}, MappingParams{});
   const AstarQuery q{Eigen::Vector2d(10, 10), Eigen::Vector2d::Zero(), Eigen::Vector2d(18, 10)};
   KinodynamicAstarParams on, off;
+  on.geodesic_heuristic = true;  // an option, off by default
   off.geodesic_heuristic = false;
   const PlanningLimits lim;
   const AstarResult a = kinodynamic_astar(on, lim, m, q), b = kinodynamic_astar(off, lim, m, q);

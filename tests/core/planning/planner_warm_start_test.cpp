@@ -71,6 +71,9 @@ TEST(PlannerWarmStart, IsFeasibleAndCostsNoMoreThanAColdStartOnSeededReplans) {
   PlannerParams warm_params, cold_params;
   warm_params.warm_start = true;
   cold_params.warm_start = false;
+  // measured with the geodesic A* heuristic (an option, off by default): the same search for both
+  warm_params.astar.geodesic_heuristic = true;
+  cold_params.astar.geodesic_heuristic = true;
   int cases = 0, warm = 0, worse = 0;
   double sum_warm = 0, sum_cold = 0, worst_ratio = 0;
   long iters_warm = 0, iters_cold = 0;

@@ -338,6 +338,7 @@ TEST(OptimizeTrajectory, SucceedsOnATwoCellPlankAndStaysOnIt) {
   for (double y = -0.3; y <= 0.3; y += 0.1) free_cells += map.in_collision(Eigen::Vector2d(7.0, y)) ? 0 : 1;
   ASSERT_EQ(free_cells, 2) << "the plank is not a 2-cell corridor on this map";
   TrajectoryOptimizerParams p;
+  p.corridor_clearance = true;  // the option under test (off by default)
   p.collision_slack = 0.45;  // as the planner facade (kSampleSlackCells)
   const OptimizerInput in = rest_to_rest(guess, 1.0);
   const OptimizeResult r = optimize_trajectory(p, map, in);
