@@ -14,7 +14,7 @@ option(PTNAV_BUILD_BENCH "Build the Google Benchmark binaries under tests/bench"
 option(PTNAV_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 option(PTNAV_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 
-# One warning set for every target of ours (STYLE.md §1). Dependencies come in as SYSTEM.
+# One warning set for every target of ours (CONTRIBUTING.md H1). Dependencies come in as SYSTEM.
 function(ptnav_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wcast-align -Woverloaded-virtual)

@@ -1,6 +1,6 @@
 #pragma once
 // Tunables of the simulated A1: physics engine, trot controller, command limits, LiDAR and the
-// state-noise model. Plain values (STYLE.md §6); app/config/app_config.hpp lists them for YAML and --set.
+// state-noise model. Plain values (CONTRIBUTING.md H4); app/config/app_config.hpp lists them for YAML and --set.
 // Sources of defaults are cited per field (the A1 model's own sources: assets/a1/README.md).
 #include <string>
 

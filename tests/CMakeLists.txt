@@ -1,4 +1,4 @@
-# Each test file is one gtest executable, declared with one line (STYLE.md §9). The groups below
+# Each test file is one gtest executable, declared with one line (CONTRIBUTING.md H5). The groups below
 # mirror the source tree: tests/<folder>/x_test.cpp tests <folder>/x.hpp, in the order core/*,
 # physics, app/<folder> (app folders lowest first, as app/CMakeLists.txt), then the browser tests
 # and benchmarks. A new folder gets its own group; tests/golden/README.md says how goldens are made.
@@ -44,6 +44,9 @@ endfunction()
 # ---- the layout: includes follow the dependency direction of README.md's layout table ----
 add_test(NAME layering_test COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
 set_tests_properties(layering_test PROPERTIES LABELS unit)
+# ---- the repository stands alone: no file cites a document outside it (CONTRIBUTING.md H6) ----
+add_test(NAME standalone_docs_test COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_docs_check.cmake)
+set_tests_properties(standalone_docs_test PROPERTIES LABELS unit)
 
 # ---- core/scenario ----
 add_ptnav_test(scenario_test core/scenario/scenario_test.cpp LIBS ptnav_core)

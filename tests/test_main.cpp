@@ -1,5 +1,5 @@
 // Shared gtest main: any test that logs a warning or an error through spdlog fails, unless it
-// opens a ptnav::testing::AllowLogWarnings scope (STYLE.md §9, after MuJoCo's test fixture).
+// opens a ptnav::testing::AllowLogWarnings scope (CONTRIBUTING.md H5, after MuJoCo's test fixture).
 #include <atomic>
 #include <mutex>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The single application configuration: defaults (the structs' own), then a YAML file
 // (config/ptnav.yaml by default), then command-line overrides. Each module's sub-struct is handed
-// down by const& (STYLE.md §6). The list of fields comes from one place, describe_fields() below,
+// down by const& (CONTRIBUTING.md H4). The list of fields comes from one place, describe_fields() below,
 // which the reader, the writer and the editor all use.
 #include <string>
 

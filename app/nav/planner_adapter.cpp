@@ -312,7 +312,7 @@ void PtnavHighLevel::read_params(const AppConfig& config) {
   // The local-target rule bounds the PT law's initial command by the law's own limit (the
   // reactive planner's v_x limit), not by the planner's: the law peaks at (1 + m)·r0/T, twice
   // the trajectory's average speed for m = 1, so a trajectory planned at v_max / (1 + m) is one
-  // the law can follow on schedule (planning-anchors §5, §10.5; config/ptnav.yaml sets it).
+  // the law can follow on schedule (core/DESIGN.md D3, D6; config/ptnav.yaml sets it).
   law_limits_ = limits_;
   law_limits_.v_max = config.reactive.limits.vx_max;
   rule_ = TargetRuleParams{local_, law_limits_, k_r_, m_, narrow_, config.reactive};

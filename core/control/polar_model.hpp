@@ -8,9 +8,9 @@
 // robot to the target, wrapped to [-pi, pi). With these conventions the kinematics are
 //   r_dot     = -cos(delta) v_x - sin(delta) v_y
 //   delta_dot = (sin(delta) v_x - cos(delta) v_y) / r - omega                     (3, ptnav)
-// i.e. the paper's "+omega" in (3) holds for a clockwise-positive omega (planning-anchors §10.2).
+// i.e. the paper's "+omega" in (3) holds for a clockwise-positive omega (core/DESIGN.md D2).
 // Accordingly (6a) changes sign: omega* = -r cos(d)(v_r sin(d) + r v_delta cos(d)) / D, while (6b),
-// (6c) keep theirs; (6b) carries the factor r the printed paper lacks (planning-anchors §10.1).
+// (6c) keep theirs; (6b) carries the factor r the printed paper lacks (core/DESIGN.md D1).
 // tests/core/control/polar_model_test.cpp checks both against finite differences and (5).
 #include <Eigen/Core>
 

@@ -1,13 +1,13 @@
 #pragma once
 // The reactive planner's tick (Section III-B): from the robot pose and the local target to a body
 // twist, every 1/control_rate_hz seconds. Params by const&, the per-target state passed explicitly
-// (STYLE §3); no allocation, never throws.
+// (CONTRIBUTING.md H3); no allocation, never throws.
 //
 // One tick: (r, delta) from the pose (3) -> delta hysteresis near ±pi -> law: PT (7) discretised
 // with the integrated gain on [t0, t0 + T), the CLF (9) after T (or throughout for the CLF
 // baseline) -> allocation (6) -> one common scale factor for the limits -> finite check.
 //
-// Decisions (planning-anchors §10):
+// Decisions (core/DESIGN.md D1–D5):
 // - omega is CCW positive; (3) reads delta_dot = ... - omega (see polar_model.hpp).
 // - Discretisation: the exact solution of (4) under (7) over one step (pt_law_step), so the
 //   sampled loop neither overshoots nor diverges near T, with no gain cap.
@@ -83,7 +83,7 @@ ReactiveOutput step_reactive(const ReactiveParams& params, const Pose2& pose, do
                              ReactiveState* state) noexcept;
 
 // Smallest T for which the PT law's largest command, at tau = 0 where |v_r| and |v_delta| peak
-// (Proposition 2, planning-anchors §5), meets a speed bound: T >= (1+m) r0 / (v_max - k_r r0).
+// (Proposition 2, core/DESIGN.md D3), meets a speed bound: T >= (1+m) r0 / (v_max - k_r r0).
 // +inf when v_max <= k_r r0 (no T suffices); 0 for r0 = 0.
 double min_prescribed_time(const PtLawParams& pt, double r0, double v_max);
 
@@ -97,7 +97,7 @@ struct [[nodiscard]] PrescribedTimeChoice {
 
 // Smallest T >= t_min such that the PT law's command from `s0`, allocated through (6), fits all
 // three limits of params.limits along the law's nominal solution on (4) (sampled, then refined;
-// planning-anchors §10.5; the high-level planner's helper). On (3) the realised state drifts a
+// core/DESIGN.md D6; the high-level planner's helper). On (3) the realised state drifts a
 // little from (4), so a run may still saturate briefly; the controller then degrades as above.
 // Limits disabled: T = t_min. kInfeasible when the k_r, k_delta terms alone exceed a limit.
 // Costs ~0.2 ms (tests/bench/reactive_bench.cpp): call it once per local target, not per tick.

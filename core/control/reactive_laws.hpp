@@ -3,7 +3,7 @@
 // (7), its discrete form with the integrated gain, and the CLF law (9) (the extension for t >= T
 // and the baseline). Pure functions of (r, delta) and the time since the target was set.
 //
-// Notation (planning-anchors §5): c = k + (1+m)/T, mu(tau) = (T/(T - tau))^(1+m) and
+// Notation (core/DESIGN.md D3): c = k + (1+m)/T, mu(tau) = (T/(T - tau))^(1+m) and
 // Phi(tau) = int_0^tau mu = (T/m)((T/(T - tau))^m - 1). On (4), (7) gives r(tau) = r0 exp(-c_r Phi(tau))
 // (the same for delta with c_delta), so r(T) = 0 and |v_r| peaks at tau = 0 with (k_r + (1+m)/T) r0.
 #include "core/control/polar_model.hpp"
@@ -27,7 +27,7 @@ double pt_phi_increment(int m, double T, double tau, double h);
 // 1 - exp(-c (Phi(tau + h) - Phi(tau))), in [0, 1]; exactly 1 when tau + h reaches T.
 double pt_step_fraction(double c, int m, double T, double tau, double h);
 
-// The PT law discretised exactly over one control step (planning-anchors §5 fix (b), §10.4): the
+// The PT law discretised exactly over one control step (core/DESIGN.md D4): the
 // constant (v_r, v_delta) that moves the linearised plant (4) from its state at tau to the exact
 // solution of (4)+(7) at tau + h, i.e. v = -(x/h) * pt_step_fraction(...). It never passes the
 // target (the fraction is <= 1), needs no cap near T, is the average of (7) over the step on (4)

@@ -234,7 +234,7 @@ void ElevationMap::update_terrain(const CellBox& r1) {
   // Gaps of one cell (a cell lower by more than step_critical than both cells opposite it across
   // it, in any of the four directions) are bridged: their height for the step test is the lower
   // of those two. A foot steps over 0.1 m; ANYbotics' step filter likewise passes gaps narrower
-  // than max_gap_width (0.3 m, planning-anchors §6). It also absorbs a cell that straddles a
+  // than max_gap_width (0.3 m, core/DESIGN.md D8). It also absorbs a cell that straddles a
   // plank's or ramp's side edge and was hit only on its floor part.
   const double crit = params_.step_critical;
   auto bridged = [&](int i, int j) {

@@ -1,5 +1,5 @@
 #pragma once
-// The 2.5-D elevation map with terrain-cost layers (planning-anchors §6, ANYbotics style).
+// The 2.5-D elevation map with terrain-cost layers (core/DESIGN.md D8, ANYbotics style).
 //
 // Two height layers per cell (cell (i, j) covers [x0 + i·res, x0 + (i+1)·res) × [y0 + j·res, …)):
 //  - ground g: the surface the robot can stand on. Exact runs: terrain_height() of the scenario
@@ -25,14 +25,14 @@
 //             then shows a step of only res·√2·tanθ (0.024 m for the bridge's 9.5° ramp) instead of
 //             twice that, while a box edge still shows its full height. ANYbotics' step filter
 //             likewise takes max − min over a disc of one cell or so (first_window_radius 0.04 m at
-//             their resolution, planning-anchors §6), so slopes hardly count as steps there either;
+//             their resolution, core/DESIGN.md D8), so slopes hardly count as steps there either;
 //  - roughness = std of the plane-fit residuals over the window [m]; score 1 − rough/roughness_critical;
 //  scores clamped to [0, 1]; traversability t = mean of the three (0 = untraversable);
 //  traversable mask = slope < slope_critical and step < step_critical (roughness only costs,
 //  as ANYbotics' verify_roughness_footprint = false). Unknown cells: t = 1, traversable.
 //  - terrain cost h(x) = 1 − (mean of t over the footprint disc around x), in [0, 1]: the
 //    footprint average is ANYbotics' check_footprint_path value, so a narrow plank with steep
-//    edges costs even though its top is flat (planning-anchors §10.16).
+//    edges costs even though its top is flat (core/DESIGN.md D8).
 #include <cstdint>
 #include <vector>
 

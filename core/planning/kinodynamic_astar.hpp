@@ -1,6 +1,6 @@
 #pragma once
 // Terrain-aware kinodynamic A* (Section III-C-1 of the paper; Fast-Planner's path_searching as the
-// anchor, planning-anchors §1 and §10.9–10.13).
+// anchor, core/DESIGN.md D9–D13).
 //
 // Model: the planar double integrator (10), state (p, v), input a held over a primitive; the
 // successor is the exact solution (11): p' = p + vτ + ½aτ², v' = v + aτ.
@@ -9,18 +9,18 @@
 // A successor is kept when its end speed is <= v_max (the speed is convex along a primitive, so
 // this bounds it everywhere after a start at or below the limit), it stays in bounds, it leaves its
 // parent's cell, and it is collision-free at samples no farther apart than 0.9·resolution.
-// Actual cost (12), every term an integral over the primitive's duration (§10.9):
+// Actual cost (12), every term an integral over the primitive's duration (D9):
 //   e_c += (w_t + w_e‖a‖² + w_o·m_o(d_s) + w_te·h²)·t_i, with m_o and h averaged over the checks.
 // Heuristic: λ_heu·g_e*(x, goal) + w_tb·g_t, where g_e* = min_T (w_t·T + w_e·J(T)) is the
 // Pontryagin OBVP cost to the goal at rest (obvp.hpp, closed-form quartic; T >= ‖Δp‖/v_max), and
 // g_t = ‖p_n − p‖² + w_v²‖v_n − v‖² with x_n the previous optimised trajectory evaluated at the
-// node's arrival time (search start offset + g-time), clipped to its end (§10.11); 0 without one.
-// Early termination (§10.12): from every expanded node within max(shot_radius, 2‖v‖τ) of the goal,
+// node's arrival time (search start offset + g-time), clipped to its end (D11); 0 without one.
+// Early termination (D12): from every expanded node within max(shot_radius, 2‖v‖τ) of the goal,
 // try the OBVP cubic to the goal at rest with T*, 1.3T*, 1.7T*, 2.2T*; accept the first that
 // stays under v_max and a_max and is collision-free at <= 0.9·resolution spacing.
 // Hash key: the position cell at the map resolution (Fast-Planner's choice; not complete in v).
 // A start faster than v_max by at most start_speed_tolerance is searched as is (the first
-// primitive must brake into the limit, §8 issue #184); faster starts are refused.
+// primitive must brake into the limit, D13, Fast-Planner issue #184); faster starts are refused.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -54,7 +54,7 @@ struct KinodynamicAstarParams {
   // Paper-literal switches (issue 17; planner.literal sets them with lambda_heu = 1).
   // cost_per_duration false: (12) as printed, e_c += w_t·t_i + w_e‖u_i‖² + w_o·m_o + w_te·h² (only
   // time weighted by the primitive's duration; h² still averaged over the checks, the simplest
-  // reading of h(x_i) for a primitive). true: every term an integral over t_i (§10.9, above).
+  // reading of h(x_i) for a primitive). true: every term an integral over t_i (D9, above).
   bool cost_per_duration{true};
   // obstacle_count true: m_o is the number of occupied cells within d_s of the node (the
   // primitive's end), as the paper words it; false: the occupied fraction of the disc, averaged

@@ -10,7 +10,7 @@
 
 namespace ptnav {
 
-// Tunables of lbfgs_minimize(). Defaults: LBFGS-Lite lbfgs_parameter_t (planning-anchors.md §2).
+// Tunables of lbfgs_minimize(). Defaults: LBFGS-Lite lbfgs_parameter_t (core/DESIGN.md D15).
 struct LbfgsParams {
   int mem_size{8};               // number of (s, y) correction pairs kept
   double g_epsilon{1e-5};        // stop when ||g||_inf / max(1, ||x||_inf) < g_epsilon (0 = off)

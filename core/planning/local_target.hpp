@@ -1,11 +1,11 @@
 #pragma once
 // From the optimised trajectory to the PT law's local target and prescribed time T, and the
-// replanning policy (planning-anchors §10.5, §10.17). Pure functions of the state passed in.
+// replanning policy (core/DESIGN.md D6, D7). Pure functions of the state passed in.
 //
-// Local target rule (§10.5): the target is the trajectory point at t_now + t_h (t_h = look-ahead,
+// Local target rule (D6): the target is the trajectory point at t_now + t_h (t_h = look-ahead,
 // clipped to the trajectory's end, which is then the goal). Its planned arrival time is
 //   T = max(t_target − t_now, (1 + m)·r0 / (v_max − k_r·r0), T_min),  r0 = ‖target − robot‖,
-// because the law (7) commands its peak speed (k_r + (1 + m)/T)·r0 at t = 0 (§5), so this T is the
+// because the law (7) commands its peak speed (k_r + (1 + m)/T)·r0 at t = 0 (D3), so this T is the
 // smallest that keeps the initial command within v_max, and the trajectory's own timing is kept when
 // it is slower. Infeasible when k_r·r0 >= v_max. body_prescribed_time() then refines T for the
 // body-frame limits after the allocation (6) (core/control's choose_prescribed_time() with this T as
@@ -14,7 +14,7 @@
 // The target and clock stay fixed until its prescribed time t0 + T (renew_at_T; or also until the
 // robot is within reach_radius) or the planner replans; the caller then asks for the next one.
 //
-// Replanning policy (§10.17, the paper's "only when the plan turns infeasible or the robot is too
+// Replanning policy (D7, the paper's "only when the plan turns infeasible or the robot is too
 // close to an obstacle"): replan when there is no plan, when the goal changed, when the rest of the
 // trajectory within `check_horizon` now collides on the current map, when the robot itself is in the
 // inflated zone (closer to an obstacle than robot_radius + safety margin: the planner's own
@@ -31,12 +31,12 @@
 namespace ptnav {
 
 struct LocalTargetParams {
-  double look_ahead{2.0};      // t_h [s] (about 2 m at 1 m/s: inside the sensed map, §10.5 suggests >= 1.5 s)
+  double look_ahead{2.0};      // t_h [s] (about 2 m at 1 m/s: inside the sensed map, D6 suggests >= 1.5 s)
   double min_time{0.5};        // T_min: never prescribe less [s]
   double reach_radius{0.05};   // the target counts as reached within this distance [m] (r_stop-like)
   double check_horizon{6.0};   // replanning collision check covers this much of the future [s]
-  double check_dt{0.05};       // spacing of that check [s] (§10.17: every 50–100 ms of trajectory)
-  double max_deviation{0.3};   // tracking deviation that forces a replan [m] (§10.17)
+  double check_dt{0.05};       // spacing of that check [s] (D7: every 50–100 ms of trajectory)
+  double max_deviation{0.3};   // tracking deviation that forces a replan [m] (D7)
   double goal_tolerance{0.05}; // a goal moved by more than this is a new goal [m]
   // T also keeps the law's command, allocated through (6), within limit_margin times every body-frame
   // limit (v_x, v_y, omega) along its nominal solution (body_prescribed_time(); issue 17 item 4).

@@ -1,6 +1,6 @@
 #pragma once
 // The optimal boundary value problem of the planar double integrator (10) used as the A*
-// heuristic (Pontryagin minimum principle; planning-anchors §1, §10.10):
+// heuristic (Pontryagin minimum principle; core/DESIGN.md D10):
 //   min over a(t), T of  g_e = w_t·T + w_e·∫_0^T ‖a‖² dt,  p(0)=p0, v(0)=v0, p(T)=p1, v(T)=v1.
 // For fixed T the optimum is a cubic with cost
 //   J(T) = 12‖d‖²/T³ − 12 d·Δv/T² + 4‖Δv‖²/T,  d = p1 − p0 − v0·T, Δv = v1 − v0,

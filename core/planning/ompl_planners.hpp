@@ -1,5 +1,5 @@
 #pragma once
-// OMPL 1.5.2 baselines on the same PlanningMap and limits as the kinodynamic A* (planning-anchors §7):
+// OMPL 1.5.2 baselines on the same PlanningMap and limits as the kinodynamic A* (core/DESIGN.md D16):
 //  - RRT* and BIT*: geometric, R² with the path-length objective, motions checked at <= 0.9 map
 //    cells; the solution is simplified (reduceVertices + shortcutPath, both validity-preserving),
 //    then time-parameterised rest-to-rest per segment with a trapezoidal (or triangular) speed
@@ -51,9 +51,9 @@ struct OmplParams {
   double sst_selection_radius{0.5};  // SST δ_BN in (x, y, vx, vy) units (OMPL 0.2, rescaled for 20 m maps)
   double sst_pruning_radius{0.25};   // SST δ_s (OMPL 0.1, rescaled)
   double sst_goal_bias{0.05};        // OMPL default
-  double goal_radius{0.3};           // SST goal disc [m] (§7 used 0.5 m)
-  double propagation_step{0.05};     // SST propagation step [s] (§7)
-  int max_control_steps{10};         // SST control duration 1..max steps (§7)
+  double goal_radius{0.3};           // SST goal disc [m] (D16 used 0.5 m)
+  double propagation_step{0.05};     // SST propagation step [s] (D16)
+  int max_control_steps{10};         // SST control duration 1..max steps (D16)
   int seed{1};                       // OMPL seed generator seed per call (> 0: repeatable; 0: OMPL's time-based seeds)
   double solve_fraction{0.9};        // share of the facade's budget for the anytime solve (the rest: simplification)
   bool operator==(const OmplParams&) const = default;

@@ -4,7 +4,7 @@
 // acceleration and jerk (not each axis as eq. (10) writes it: a per-axis box would allow √2·v_max
 // diagonally, which the A1 cannot walk and which the PT law's speed bound does not assume).
 // Defaults: the A1's tracked forward speed 1.0 m/s (core/control/reactive_params.hpp) and the
-// 1 m/s² of the OMPL reference problem (planning-anchors §7); jerk 2 m/s³ (EGO-Planner uses
+// 1 m/s² of the OMPL reference problem (core/DESIGN.md D16); jerk 2 m/s³ (EGO-Planner uses
 // 4 m/s³ for a quadrotor at 3 m/s²; we keep jerk/acc at that ratio halved for a walking base).
 namespace ptnav {
 

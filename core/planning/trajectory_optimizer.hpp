@@ -2,7 +2,7 @@
 // Spatiotemporal trajectory optimisation, Section III-C-2 of the paper: a MINCO s = 3
 // trajectory (minco.hpp) whose inner waypoints q and piece durations T minimise
 //   lambda_t * sum T + lambda_o * J_o + lambda_d * J_d + lambda_h * J_h + lambda_e * J_e   (13)
-// with L-BFGS (lbfgs.hpp). The decisions the paper leaves open (planning-anchors.md §10.14–15):
+// with L-BFGS (lbfgs.hpp). The decisions the paper leaves open (core/DESIGN.md D14):
 // - J_e = sum_i int ||jerk||^2 (MINCO closed form) is added: (13) alone leaves q unregularised.
 // - Every penalty is a time integral sampled on each piece at N_t + 1 points with trapezoid
 //   weights (GCOPTER attachPenaltyFunctional), not only at the waypoints q_i as in the paper:
@@ -27,7 +27,7 @@
 //   penalty, and its stiffness made L-BFGS crawl (200 iterations without straightening a path);
 //   the cubic converges in about half the iterations and leaves ~1 % excess at lambda_d = 1e4.
 // - J_h: the line integral int h(p) ||p_dot|| dt (the paper's h~(q_i)||p_i^v|| T_k^i read with
-//   the sample point p_i(t_k), §10.14), using the map's terrain_cost and its gradient;
+//   the sample point p_i(t_k), D14), using the map's terrain_cost and its gradient;
 //   ||p_dot|| is smoothed as sqrt(||v||^2 + eps^2) so a start from rest has a finite gradient.
 // - Durations T = T(tau) through GCOPTER's C2 rational map (minco.hpp), so they stay positive.
 // - d_c = map.inflation_radius() + clearance_margin: J_o is zero beyond d_c and the optimum sits
@@ -38,10 +38,10 @@
 // deep_collision with collision_slack) or breaks a limit by more than limit_tolerance, the
 // offending weight is multiplied by weight_growth and the solve restarts (EGO: <= 3 restarts, x2),
 // by default from the last result (warm_restarts): it is already close, so a restart takes tens
-// of iterations instead of a full solve from the guess (measured on the §9 set: the maps that
+// of iterations instead of a full solve from the guess (measured on the D17 set: the maps that
 // needed all 3 restarts took 240–300 iterations in all instead of 4 x 200).
-// Speed (issue 5, measured on the §9 disc set and the 200 random maps of planner_test, thread CPU
-// time on the shared 2-core EPYC): one cost + gradient evaluation costs ~0.7 µs per piece (§9.3
+// Speed (issue 5, measured on the D17 disc set and the 200 random maps of planner_test, thread CPU
+// time on the shared 2-core EPYC): one cost + gradient evaluation costs ~0.7 µs per piece (D17.3
 // target: 5 µs); a full solve ~4–5 ms for ~30 pieces. The defaults below that differ from GCOPTER / EGO were
 // chosen on those sets: 1 m pieces and N_t = 8 (versus 0.75 m / 16) gave the same durations
 // (within 0.2 %) and collision results at half the samples, and the stall test (past 10,
@@ -70,7 +70,7 @@ struct TrajectoryOptimizerParams {
   double weight_time{20.0};        // lambda_t, per second of total time (GCOPTER WeightT)
   double weight_obstacle{1e4};     // lambda_o, on int penalty dt [1/(m^3 s)] (GCOPTER ChiVec scale)
   double weight_dynamics{1e4};     // lambda_d, on int (relative violation)^3 dt (GCOPTER ChiVec scale)
-  double weight_terrain{20.0};     // lambda_h, per metre travelled at h = 1 (calibrate on the bridges, §10.16)
+  double weight_terrain{20.0};     // lambda_h, per metre travelled at h = 1 (calibrate on the bridges, D8)
   double weight_energy{1.0};       // lambda_e, on int ||jerk||^2 dt (GCOPTER's implicit 1)
   double clearance_margin{0.2};    // d_c = map.inflation_radius() + this [m] (EGO dist0 0.5 = 0.3 inflation + 0.2)
   double max_vel{1.0};             // v_max per axis (or norm) [m/s] (A1 vx_max)
@@ -78,11 +78,11 @@ struct TrajectoryOptimizerParams {
   double max_jerk{2.0};            // j_max [m/s^3] (planning_limits.hpp; EGO uses 4 for a quadrotor)
   bool per_axis_limits{false};     // false = limits on the norm (as the A*); true = per-axis box
   double piece_length{1.0};        // arc length per MINCO piece of the guess [m] (make_optimizer_input;
-                                   // §10.15: 0.5–1 m, as GCOPTER / EGO)
+                                   // D14: 0.5–1 m, as GCOPTER / EGO)
   int samples_per_piece{8};        // N_t: trapezoid intervals per piece (GCOPTER IntegralIntervs 16; 8 measured
                                    // equal with 1 m pieces: <= 0.125 m apart at 1 m/s)
   int memory_size{16};             // L-BFGS pairs (EGO 16; GCOPTER 256)
-  int max_iterations{200};         // L-BFGS iterations per solve (EGO max_iter, §9.3)
+  int max_iterations{200};         // L-BFGS iterations per solve (EGO max_iter, D17.3)
   double rel_cost_tol{3e-4};       // L-BFGS stall test: stop when `past` iterations decrease the cost by less
                                    // than this, relatively (GCOPTER 1e-5 over 3; measured, see above)
   int past{10};                    // L-BFGS past (GCOPTER 3)
@@ -93,7 +93,7 @@ struct TrajectoryOptimizerParams {
   double collision_slack{0.0};     // post-check: a sample collides only when it and its 4 neighbours this many
                                    // cells away do (deep_collision); 0 = plain in_collision. The facade uses
                                    // kSampleSlackCells, as its own final check, so the two agree
-  double limit_tolerance{0.05};    // allowed relative limit excess in the post-check (§9.3: 5 %)
+  double limit_tolerance{0.05};    // allowed relative limit excess in the post-check (D17.3: 5 %)
   // Paper-literal switches (issue 17; planner.literal sets them together, app/config/app_config.hpp).
   // waypoint_penalties: J_o and J_d as (13) prints them, at the waypoints only (J_o at q_0 … q_{m-1},
   // the piece starts; J_d at q_1 … q_{m-1}), J_o = max{(d_c - d)^3, 0} (the pure cubic, also inside an
@@ -127,8 +127,8 @@ struct OptimizerInput {
 
 // Builds the input from a trajectory (e.g. the kinodynamic A* path): head and tail p, v, a from
 // its ends, and its primitives merged/split into max(1, round(length / piece_length)) pieces of
-// equal arc length (§10.15: about one piece per 0.5–1 m), keeping the total duration (the
-// search's time allocation is the initial T, §10.15).
+// equal arc length (D14: about one piece per 0.5–1 m), keeping the total duration (the
+// search's time allocation is the initial T, D14).
 // Throws std::invalid_argument for an empty trajectory or piece_length <= 0.
 OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length = 1.0);
 

@@ -1,6 +1,6 @@
 #pragma once
 // The scenario model: the one description of a world that the simulation, the mapping, the
-// planners, the viewer and the editor all read. Plain values; parsing lives in app/ (STYLE.md §2).
+// planners, the viewer and the editor all read. Plain values; parsing lives in app/ (CONTRIBUTING.md H2).
 //
 // Frames: W is the world frame, x forward, y left, z up; yaw is counter-clockwise positive about +z
 // (radians). All lengths in metres, times in seconds, forces in N, impulses in N·s.

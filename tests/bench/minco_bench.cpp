@@ -1,5 +1,5 @@
-// Benchmarks core/planning/minco.hpp and trajectory_optimizer.hpp (targets: planning-anchors.md
-// §9.2–9.3): MINCO energy + gradient propagation per piece (<= 1 us, linear in N) against a
+// Benchmarks core/planning/minco.hpp and trajectory_optimizer.hpp (targets: core/DESIGN.md
+// D17.2–3): MINCO energy + gradient propagation per piece (<= 1 us, linear in N) against a
 // dense LU baseline of the same system; one full cost (13) + gradient evaluation per piece
 // (<= 5 us); full optimisation wall time for N <= 20 (<= 5 ms) and N = 50 (<= 20 ms) on seeded
 // random 20 m x 20 m disc maps.
@@ -110,7 +110,7 @@ void BM_DenseLuBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_DenseLuBaseline)->Arg(5)->Arg(20)->Arg(100);
 
-// A seeded random 20 m x 20 m map with 60 discs (planning-anchors.md §9's benchmark spec:
+// A seeded random 20 m x 20 m map with 60 discs (core/DESIGN.md D17's benchmark spec:
 // 60 discs, inflation 0.3 m), kept clear around the start (1, 1) and goal (19, 19).
 testing::DiscMap random_map(unsigned seed) {
   std::mt19937 rng(seed);

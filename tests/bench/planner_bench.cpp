@@ -1,6 +1,6 @@
 // Planner benchmark (issue 5): ptnav (kinodynamic A* + MINCO optimisation) against OMPL RRT*,
 // BIT* and SST under the same time budget, on the indoor scenario (start -> first goal) and on
-// the fixed random set of planning-anchors §9 (20 x 20 m, 0.1 m, 60 discs r in [0.3, 1.0] m,
+// the fixed random set of core/DESIGN.md D17 (20 x 20 m, 0.1 m, 60 discs r in [0.3, 1.0] m,
 // start (1, 1), goal (19, 19), seeds 1000…1019). One benchmark per (planner, map set), one
 // iteration that plans every map; the counters are medians over the solved maps:
 //   search_ms, opt_ms, total_ms (wall, the whole plan() call incl. its input checks) with their
@@ -13,7 +13,7 @@
 // Tail latency (issue 14 item 4), all on this thread's CPU clock: cpu_{p50,p95,max} of the whole
 // plan() call over the maps, and search_cpu_* / opt_cpu_* of its two phases (PlanBudget::cpu_now);
 // tail = cpu_max / cpu_p50. BM_PlanTail does the same on 100 disc maps (seeds 1000…1099), and
-// BM_Replan replans along each §9 map as a robot would (every 1 s, from the trajectory's state
+// BM_Replan replans along each D17 map as a robot would (every 1 s, from the trajectory's state
 // 0.1 s ahead with a seeded tracking offset, `previous` = the trajectory being followed), cold
 // (warm_start off) and warm; quality: success, arrival time, clearance. PTNAV_BENCH_BASELINE=1: the
 // planner without this issue's tail measures, for before/after in one binary.
@@ -182,7 +182,7 @@ void BM_Plan(benchmark::State& state, PlannerKind kind, bool random_set, int map
   state.counters["tail"] = quantile(cpu_ms, 0.5) > 0 ? quantile(cpu_ms, 1.0) / quantile(cpu_ms, 0.5) : 0.0;
 }
 
-// Replanning along each §9 map as the navigator does: plan once from the start, then every
+// Replanning along each D17 map as the navigator does: plan once from the start, then every
 // `period` s of the trajectory being followed plan again from its state `latency` s ahead (the
 // position offset by a seeded tracking error of up to 0.15 m, the velocity by up to 0.05 m/s),
 // with `previous` = that trajectory, until less than 2 s of it is left (or 40 replans). Counters
@@ -260,7 +260,7 @@ void BM_Replan(benchmark::State& state) {
 }
 
 // Same maps, ptnav only: per-map duration ratio against each baseline is in the table above;
-// this one reports λ_heu's effect (§10.10: expansions and cost for λ_heu in {1, 2, 5}).
+// this one reports λ_heu's effect (core/DESIGN.md D10: expansions and cost for λ_heu in {1, 2, 5}).
 void BM_AstarLambda(benchmark::State& state) {
   PlannerParams params = bench_params();
   params.astar.lambda_heu = static_cast<double>(state.range(0));

@@ -70,7 +70,7 @@ async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
     args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
            '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
-  // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time (§12).
+  // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time.
   await context.addInitScript(() => { console.debug = () => {}; });
   const page = context.pages()[0] || (await context.newPage());
   // Everything the page prints (consoleLog) and its errors (consoleErrors), from the start.

@@ -107,7 +107,7 @@ TEST(IntegrateTwist, MatchesFineRk4OfTheWorldFrameKinematics) {
   }
 }
 
-// The paper's (6) as printed: (6b) lacks the factor r on the v_delta term (planning-anchors §10.1).
+// The paper's (6) as printed: (6b) lacks the factor r on the v_delta term (core/DESIGN.md D1).
 // (6a) is taken in ptnav's CCW sign, so only (6b) differs from allocate_twist.
 BodyTwist allocate_as_printed(double alpha, const PolarState& s, const PolarRates& in) {
   const double c = std::cos(s.delta), sn = std::sin(s.delta), r = s.r;

@@ -203,7 +203,7 @@ TEST(ReactiveController, NeverNaNForEdgeInputs) {
 
 TEST(PrescribedTime, SpeedBoundFormula) {
   const PtLawParams pt;  // k_r = 0.01, m = 1
-  // planning-anchors §5: v_max = 1 m/s needs T >= 2.0, 4.1, 6.2 s for r0 = 1, 2, 3 m.
+  // core/DESIGN.md D3: v_max = 1 m/s needs T >= 2.0, 4.1, 6.2 s for r0 = 1, 2, 3 m.
   EXPECT_NEAR(min_prescribed_time(pt, 1.0, 1.0), 2.0 / 0.99, 1e-12);
   EXPECT_NEAR(min_prescribed_time(pt, 2.0, 1.0), 4.0 / 0.98, 1e-12);
   EXPECT_NEAR(min_prescribed_time(pt, 3.0, 0.5), 6.0 / 0.47, 1e-12);

@@ -26,7 +26,7 @@ TEST(PtLaw, MatchesEq7) {
   // c = 0.01 + 2/4 = 0.51, mu(2) = (4/2)^2 = 4.
   EXPECT_NEAR(v.v_r, -0.51 * 4 * 2.0, 1e-12);
   EXPECT_NEAR(v.v_delta, -0.51 * 4 * 0.5, 1e-12);
-  // At t = 0 the peak: (k_r + (1+m)/T) r0 = 1.02 m/s for r0 = 2 (planning-anchors §5).
+  // At t = 0 the peak: (k_r + (1+m)/T) r0 = 1.02 m/s for r0 = 2 (core/DESIGN.md D3).
   EXPECT_NEAR(pt_law(p, 4.0, {2.0, 0.0}, 0.0).v_r, -1.02, 1e-12);
 }
 

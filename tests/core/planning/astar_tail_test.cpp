@@ -103,7 +103,7 @@ TEST(KinodynamicAstar, GeodesicHeuristicStaysOutOfADeadEnd) {
 namespace ptnav {
 namespace {
 
-// Not a check: prints the tail figures of the §9 disc maps (planner_bench's set: 20 x 20 m, 60
+// Not a check: prints the tail figures of the core/DESIGN.md D17 disc maps (planner_bench's set: 20 x 20 m, 60
 // discs r 0.3-1.0 m, start (1, 1), goal (19, 19), seeds 1000-1019) on this thread's CPU clock,
 // before (no geodesic heuristic, no warm start) and after, one cold plan per map plus replans
 // every 1 s along it. planner_bench (BM_Plan, BM_Replan) is the benchmark; this runs without the app.

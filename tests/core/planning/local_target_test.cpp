@@ -44,7 +44,7 @@ TEST(LocalTarget, TargetOnTheTrajectoryAndAFeasiblePrescribedTime) {
   EXPECT_FALSE(a.is_goal);
   const double r0 = (a.position - traj.position(3.0)).norm();
   EXPECT_NEAR(a.T, (1 + m) * r0 / (lim.v_max - k_r * r0), 1e-12);  // 2·1.6/0.984 = 3.25 s > 2 s
-  EXPECT_LE((k_r + (1.0 + m) / a.T) * r0, lim.v_max + 1e-12);     // the law's peak command (§5)
+  EXPECT_LE((k_r + (1.0 + m) / a.T) * r0, lim.v_max + 1e-12);     // the law's peak command (core/DESIGN.md D3)
   // A slow trajectory keeps its own timing.
   const Trajectory slow = straight({1, 5}, {19, 5}, 0.1);
   const LocalTarget b = choose_local_target(p, lim, k_r, m, slow, 0.0, slow.position(0.0));

@@ -161,7 +161,7 @@ TEST(Planner, OmplBaselinesSucceedOnARandomMapWithinTheLimits) {
   const PlannerParams pp;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   for (const PlannerKind kind : {PlannerKind::kRrtStar, PlannerKind::kBitStar, PlannerKind::kSst}) {
-    // Real clock, 0.3 s (SST 2 s: its first solution takes ~0.25 s median, 1.5 s max, §7): OMPL's per-iteration cost grows with its tree, so a fake clock advanced
+    // Real clock, 0.3 s (SST 2 s: its first solution takes ~0.25 s median, 1.5 s max, core/DESIGN.md D16): OMPL's per-iteration cost grows with its tree, so a fake clock advanced
     // per read would not bound its work. (Success, not speed, is asserted here.)
     const auto t0 = std::chrono::steady_clock::now();
     const PlanBudget budget{kind == PlannerKind::kSst ? 2.0 : 0.3, [t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }};

@@ -34,7 +34,7 @@ inline double min_footprint_distance(const Scenario& s, const Eigen::Vector2d& p
 // Options of the generator.
 struct RandomMapSpec {
   int boxes{20};              // boxes, 0.4–1.6 m sides, any yaw, 1 m tall
-  int cylinders{20};          // cylinders, radius 0.3–1.0 m (planning-anchors §9), 1.5 m tall
+  int cylinders{20};          // cylinders, radius 0.3–1.0 m (core/DESIGN.md D17), 1.5 m tall
   double keep_out{1.5};       // no obstacle within this distance of start and goal [m]
 };
 
