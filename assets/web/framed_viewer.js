@@ -28,6 +28,8 @@ export class FramedViewer {
     this.frame = null;
     this.ready = false;
     this.queue = [];
+    this.renderer = "";     // WebGL's renderer string in the frame (after start)
+    this.software = false;  // no GPU: the frame's WebGL is a software rasteriser
   }
   on(name, callback) {
     if (!this.handlers.has(name)) this.handlers.set(name, []);
@@ -56,6 +58,8 @@ export class FramedViewer {
         }
         else if (m.ptnav === "viewer-started") {
           this.ready = true;
+          this.renderer = m.renderer || "";
+          this.software = !!m.software;
           while (this.queue.length) frame.contentWindow.postMessage(this.queue.shift(), this.origin);
           resolve();
         } else if (m.ptnav === "viewer-failed") reject(new Error(m.error));

@@ -7,7 +7,15 @@
 // For tests and scripts: window.ptnavSupervise (state, send(), estop(), stopHeartbeat()).
 const $ = (id) => document.getElementById(id);
 const STALE_MS = 200;  // a value older than this is STALE
-const ARMED_VIEW_FPS = 10;  // the 3D view's frame-rate cap while the robot is armed (framed_viewer.js)
+// The 3D view's frame-rate cap while the robot may walk (framed_viewer.js): 10 fps with a GPU;
+// 2 fps when the view is rendered in software (no GPU: one frame costs ~100 ms of CPU, so 10 fps
+// took more than one of a 2-core machine's cores and delayed the e-stop's input events by 10-30 ms).
+const ARMED_VIEW_FPS = 10;
+const ARMED_VIEW_FPS_SOFTWARE = 2;
+// ?armed_view_fps=N on the page's address overrides both (e.g. 1 on a slow laptop; 0: no cap).
+const armedFpsParam = new URLSearchParams(location.search).get("armed_view_fps");
+const armedViewFps = () => (armedFpsParam !== null && Number.isFinite(Number(armedFpsParam)) ? Math.max(0, Number(armedFpsParam))
+                            : window.ptnavViewer?.software ? ARMED_VIEW_FPS_SOFTWARE : ARMED_VIEW_FPS);
 const page = `tab-${Math.random().toString(16).slice(2, 8)}`;
 
 const sv = {
@@ -146,7 +154,9 @@ function showStatus(s) {
   sv.status = s;
   flag("supervise", "hidden", false);
   // while the robot may walk, the 3D view draws at most ARMED_VIEW_FPS frames a second
-  window.ptnavViewer?.set_max_fps?.(s.gate === "walk" ? ARMED_VIEW_FPS : 0);
+  const cap = s.gate === "walk" ? armedViewFps() : 0;
+  window.ptnavViewer?.set_max_fps?.(cap);
+  put("sv-view", cap ? `3D view at ≤ ${cap} fps while the robot may walk${window.ptnavViewer?.software ? " (software rendering, no GPU)" : ""}` : "");
   // our lease was taken over by another page
   if (sv.lease && s.lease && s.lease.page !== page) { sv.lease = ""; stopHeartbeat(); note(`page '${s.lease.page}' took over`, true); }
   render();

@@ -8,7 +8,7 @@
 //                                                        set_max_fps(n) (0: no cap)
 //   frame → page  {ptnav: "viewer-event", name, event}   one WebViewer event, JSON-cloned
 //                 {ptnav: "viewer-key", type, key, code, …}     a key pressed in the view
-//                 {ptnav: "viewer-started"} / {ptnav: "viewer-failed", error}
+//                 {ptnav: "viewer-started", renderer, software} / {ptnav: "viewer-failed", error}
 // Query: ?parent=ORIGIN (the control page's origin; required), ?backend=webgl|webgpu.
 import { WebViewer } from "./node_modules/@rerun-io/web-viewer/index.js";
 
@@ -36,6 +36,14 @@ window.requestAnimationFrame = (callback) => {
   else draw();
   return id;
 };
+// Frames drawn (tests: the cap holds), counted once per browser frame in which the view ran.
+window.ptnavFramesDrawn = 0;
+let counted = -1;
+const rafCapped = window.requestAnimationFrame;
+window.requestAnimationFrame = (callback) => rafCapped((t) => {
+  if (t !== counted) { counted = t; window.ptnavFramesDrawn++; }
+  callback(t);
+});
 window.cancelAnimationFrame = (id) => {
   const p = pending.get(id);
   if (!p) return;
@@ -44,6 +52,22 @@ window.cancelAnimationFrame = (id) => {
   else caf(p.raf);
 };
 function setMaxFps(fps) { minFrameMs = fps > 0 ? 1000 / fps : 0; }
+
+// What draws the view: WebGL's unmasked renderer string, and whether it is a software rasteriser
+// (no GPU: SwiftShader, llvmpipe). Software rendering of the view takes a core or more of a
+// 2-core machine, so the control page caps the view harder while the robot may walk.
+function glRenderer() {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl");
+    if (!gl) return { renderer: "none", software: true };
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return { renderer, software: /swiftshader|llvmpipe|softpipe|software/i.test(renderer) };
+  } catch (_) {
+    return { renderer: "unknown", software: false };
+  }
+}
 
 const params = new URLSearchParams(window.location.search);
 const parentOrigin = params.get("parent") || "";
@@ -101,7 +125,7 @@ if (window.parent === window || !trusted(parentOrigin)) {
     });
     started = true;
     while (queue.length) call(queue.shift());
-    tell({ ptnav: "viewer-started" });
+    tell({ ptnav: "viewer-started", ...glRenderer() });
   } catch (e) {
     tell({ ptnav: "viewer-failed", error: String(e) });
   }

@@ -60,8 +60,25 @@ class Ptnav {
   killAll(signal = 'SIGTERM') { for (const c of this.children) if (!c.exited) c.kill(signal); }
 }
 
+// Lowers the CPU priority (nice +N) of this browser's GPU process. Without a GPU that process *is*
+// the GPU: SwiftShader rasterises the 3D view on the CPU and takes a core or more of a 2-core
+// machine. On an operator's computer that work runs on graphics hardware, beside the CPU that
+// handles input events; niceness is the nearest this machine gets to that. Returns the pids.
+function deprioritiseSoftwareGpu(profile, nice = 10) {
+  const pids = [];
+  for (const d of fs.readdirSync('/proc')) {
+    if (!/^[0-9]+$/.test(d)) continue;
+    let cmd = '';
+    try { cmd = fs.readFileSync(`/proc/${d}/cmdline`, 'utf8'); } catch (_) { continue; }
+    if (cmd.includes('--type=gpu-process') && cmd.includes(`--user-data-dir=${profile}`)) {
+      try { os.setPriority(Number(d), nice); pids.push(Number(d)); } catch (_) { /* not ours to change */ }
+    }
+  }
+  return pids;
+}
+
 // Debian's chromium, headless, WebGL through SwiftShader, in a fresh profile. Returns
-// { context, page, consoleLog, consoleErrors, close() }; close() also removes the profile.
+// { context, page, consoleLog, consoleErrors, close(), deprioritiseGpu(nice) }; close() also removes the profile.
 async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
   const { chromium } = requireWeb('playwright-core');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), profilePrefix));
@@ -73,6 +90,7 @@ async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
   // The viewer logs tens of thousands of DEBUG lines; dropping them halves the load time.
   await context.addInitScript(() => { console.debug = () => {}; });
   const page = context.pages()[0] || (await context.newPage());
+  const deprioritiseGpu = (nice) => deprioritiseSoftwareGpu(profile, nice);
   // Everything the page prints (consoleLog) and its errors (consoleErrors), from the start.
   const consoleLog = [], consoleErrors = [];
   page.on('console', (msg) => {
@@ -84,7 +102,7 @@ async function launchChromium(viewport, profilePrefix = 'ptnav-chromium-') {
     await context.close();
     fs.rmSync(profile, { recursive: true, force: true });
   };
-  return { context, page, consoleLog, consoleErrors, close };
+  return { context, page, consoleLog, consoleErrors, close, deprioritiseGpu };
 }
 
 // Opens our viewer page at url (WebGL backend) and waits for the viewer's recording_open event

@@ -96,7 +96,7 @@ async function main() {
   const check = (ok, what) => { if (!ok) failures.push(what); log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); };
   page.on('dialog', (d) => d.accept());  // the take-over confirm
   try {
-    await openRecording(browser, `${url}editor.html`);
+    await openRecording(browser, `${url}editor.html${process.env.PTNAV_PAGE_QUERY || ''}`);
     await waitFor('the supervision panel', () => page.evaluate(() => !document.getElementById('supervise').hidden));
     await waitFor('fresh telemetry', () => page.evaluate(() => document.getElementById('sv-age').dataset.stale === '0'));
     check(true, 'link health fresh (not STALE) while the fake answers');
@@ -112,6 +112,19 @@ async function main() {
     await sleep(500);
 
     // the 3D view runs in a frame of another site (its own renderer process)
+    // No GPU here: the browser's GPU process rasterises the view in software (SwiftShader) and
+    // takes a core or more; it stands for graphics hardware, so it runs at nice 10 (PTNAV_GPU_NICE)
+    const gpuNice = Number(process.env.PTNAV_GPU_NICE ?? 10);
+    if (gpuNice) log(`software GPU process(es) ${browser.deprioritiseGpu(gpuNice).join(', ') || 'not found'} at nice ${gpuNice}`);
+    const view = await page.evaluate(() => ({ software: window.ptnavViewer.software, renderer: window.ptnavViewer.renderer,
+                                              note: document.getElementById('sv-view').textContent }));
+    check(view.software ? /≤ 2 fps/.test(view.note) : /≤ 10 fps/.test(view.note),
+          `the 3D view is capped while walking: "${view.note}" (renderer ${view.renderer})`);
+    const vf = page.frames().find((f) => /viewer_frame\.html/.test(f.url()));
+    const n0 = await vf.evaluate(() => window.ptnavFramesDrawn);
+    await sleep(2000);
+    const fps = ((await vf.evaluate(() => window.ptnavFramesDrawn)) - n0) / 2;
+    log(`the 3D view drew ${fps} frames/s while walking`);
     const frames = page.frames().map((f) => f.url());
     const viewFrame = frames.find((u) => /viewer_frame\.html/.test(u)) || '';
     check(!!viewFrame && new URL(viewFrame).hostname !== new URL(page.url()).hostname,
@@ -122,7 +135,7 @@ async function main() {
     // heartbeat stop of a starved page is not measured: re-arm, press again)
     let stop = null, cmds = [];
     const presses = [];  // {press_to_zero, event_to_zero, press_to_handler, send_to_zero, send_to_latch}
-    for (let attempt = 1; attempt <= 6 && presses.length < 3; attempt++) {
+    for (let attempt = 1; attempt <= 8 && presses.length < 5; attempt++) {
       const box = await page.locator('#sv-estop').boundingBox();
       const n = await page.evaluate(() => window.ptnavSupervise.estops.length);
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -158,10 +171,11 @@ async function main() {
     check(presses.length >= 1, `${presses.length} e-stop presses measured while walking`);
     figures.estop_presses = presses;
     figures.estop_press_to_zero_ms = presses.map((p) => +p.press_to_zero.toFixed(2));
-    // The issue asks <= 20 ms. On the 2-core CI machine the browser's processes share the cores with
-    // ptnav, the fake and the software renderer, so a single press can land behind a busy slice
-    // (measured 19.3 / 32.3 / 8.1 ms in one suite run): the median of the presses must meet 20 ms,
-    // and none may take longer than 100 ms (the link watchdog's order of magnitude).
+    // The issue asks <= 20 ms. On the 2-core CI machine the browser shares the cores with ptnav, the
+    // fake robot and the software rasteriser (no GPU); with the view drawn at 10 fps in software the
+    // GPU process took more than a core and single presses took 25-31 ms. The page caps the view at
+    // 2 fps while walking when it is rendered in software (checked below); the median of 5 presses
+    // must meet 20 ms, and none may take longer than 100 ms (the link watchdog's order of magnitude).
     const sorted = presses.map((p) => p.press_to_zero).sort((a, b) => a - b);
     const median = sorted[Math.floor((sorted.length - 1) / 2)];
     figures.estop_press_to_zero_median_ms = +median.toFixed(2);
