@@ -108,6 +108,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
   PlannerSetup ps;
   ps.sensed = map_source == MapSource::kSensed;
   ps.fault_after_s = req.planner_fault_after_s;
+  ps.time_budget = !req.fast;  // --fast: deterministic (the work budgets only)
   ps.viewer = !req.headless || req.sinks.serve || !req.sinks.rrd_path.empty() || static_cast<bool>(req.observer) ||
               req.extra_sink;
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);

@@ -250,7 +250,7 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.section("ompl", &p->ompl);
   v.section("optimizer", &p->optimizer);
   v.field("optimise", &p->optimise, "run the spatiotemporal optimisation after the search");
-  v.field("budget_s", &p->budget_s, "default time budget per plan [s]");
+  v.field("budget_s", &p->budget_s, "time budget per plan [s] (real-time runs; --fast enforces only the node and iteration budgets, so it is deterministic)");
   v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
   v.field("warm_start", &p->warm_start, "on a replan, start the optimiser from the rest of the previous trajectory when it follows the new search path");
   v.field("warm_start_distance", &p->warm_start_distance, "largest distance between the previous trajectory and the new search path for a warm start [m]");

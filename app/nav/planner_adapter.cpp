@@ -159,6 +159,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     budget.seconds = params_.budget_s;
     budget.now = [t_plan] { return since(t_plan); };
     budget.cpu_now = thread_cpu_s;
+    budget.enforce_time = setup_.time_budget;
     const double cpu0 = thread_cpu_s();
     PlanResult a = plan(view, q, PlannerKind::kPtnav, params_, budget);
     r.plan_cpu_s = thread_cpu_s() - cpu0;

@@ -18,6 +18,9 @@ struct PlannerSetup {
   bool sensed{true};             // maps from the LiDAR (else the exact scenario map)
   double fault_after_s{-1.0};    // fault injection: every cycle from this sim time on fails (< 0: never)
   double octomap_range{6.0};     // rays inserted into the OctoMap up to this range [m] (viewer/record)
+  // The plan's time budget (planner.budget_s) is enforced; false (--fast): only the work budgets
+  // bound a plan, so the result does not depend on how fast or loaded the machine is.
+  bool time_budget{true};
   bool viewer{false};            // a viewer is attached: also produce the kinodynamic path and map visuals
 };
 

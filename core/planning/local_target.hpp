@@ -48,7 +48,9 @@ struct LocalTargetParams {
   // its whole window and r(T) is observed for every target; false = also as soon as the robot is
   // within reach_radius (before T: the next target comes early and r(T) is seen only for the
   // targets missed at T). Narrow terrain keeps its own rule (core/navigation/narrow_terrain.hpp).
-  bool renew_at_T{true};
+  // Off by default (as config/ptnav.yaml ships it): with it the A1 meets r(T) < 5 cm but takes
+  // ~40 % longer to its goals, and one bridge start fell at the far ramp.
+  bool renew_at_T{false};
   bool operator==(const LocalTargetParams&) const = default;
 };
 

@@ -299,7 +299,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
 
   const double t0 = budget.now ? budget.now() : 0.0;
   auto elapsed = [&] { return budget.now ? budget.now() - t0 : 0.0; };
-  const std::function<bool()> expired = [&] { return budget.now && elapsed() > budget.seconds; };
+  const std::function<bool()> expired = [&] { return budget.now && budget.enforce_time && elapsed() > budget.seconds; };
   const double cpu0 = budget.cpu_now ? budget.cpu_now() : 0.0;
   const std::function<double()> cpu = [&] { return budget.cpu_now ? budget.cpu_now() - cpu0 : 0.0; };
 
@@ -336,10 +336,10 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, PlannerKind 
     // budget). Without a clock, OMPL still needs a bound: a fixed count of termination checks.
     int polls = 0;
     const double solve_s = std::clamp(params.ompl.solve_fraction, 0.0, 1.0) * budget.seconds;
-    const std::function<bool()> stop = budget.now ? std::function<bool()>([&] { return elapsed() > solve_s; })
+    const std::function<bool()> stop = budget.now && budget.enforce_time ? std::function<bool()>([&] { return elapsed() > solve_s; })
                                                   : std::function<bool()>([&polls] { return ++polls > 200000; });
     const OmplResult r = plan_with_ompl(which, params.ompl, params.limits, map, request.start, request.start_velocity,
-                                        request.goal, stop, budget.now ? expired : std::function<bool()>{});
+                                        request.goal, stop, budget.now && budget.enforce_time ? expired : std::function<bool()>{});
     out.stats.search_time_s = elapsed();
     out.stats.search_cpu_s = cpu();
     out.stats.expansions = r.vertices;

@@ -84,6 +84,10 @@ struct PlanRequest {
 struct PlanBudget {
   double seconds{1.0};               // wall-time budget for the whole plan [s]
   std::function<double()> now;       // monotonic clock [s] supplied by the caller; empty = no timing
+  // false: `now` times the plan for PlanStats only and `seconds` is not enforced, so only the work
+  // budgets (A* max_expansions, the optimiser's max_iterations) bound the plan and its result does
+  // not depend on the machine's speed or load (--fast runs: deterministic for a seed)
+  bool enforce_time{true};
   std::function<double()> cpu_now;   // optional second clock for PlanStats' *_cpu_s only (e.g. the calling
                                      // thread's CPU time, unaffected by other processes); empty = not measured
 };

@@ -693,7 +693,7 @@ void add_experiments_command(CLI::App* app, CliContext* ctx) {
           for (const auto& kv : ctx->overrides) args.insert(args.end(), {"--set", kv});
           for (const auto& kv : j.sets) args.insert(args.end(), {"--set", kv});
           if (j.plan_only) {
-            args.insert(args.end(), {"plan", j.scenario, "--json", j.report});
+            args.insert(args.end(), {"plan", j.scenario, "--deterministic", "--json", j.report});
           } else {
             args.insert(args.end(), {"run", j.scenario, "--headless", "--fast", "--controller", j.controller, "--backend",
                                      j.backend, "--map", j.backend == "kinematic" ? "exact" : o.map, "--seed",

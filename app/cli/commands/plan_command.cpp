@@ -32,6 +32,7 @@ struct PlanOptions {
   std::string scenario;
   std::string planner{"ptnav"};
   double budget_s{-1.0};
+  bool deterministic{false};
   std::string json_file;
   std::vector<double> start, goal;
   int goal_index{0};
@@ -155,6 +156,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   PlanBudget budget;
   budget.seconds = o.budget_s > 0.0 ? o.budget_s : config.planner.budget_s;
   budget.now = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
+  budget.enforce_time = !o.deterministic;
   const auto t0 = Clock::now();
   const PlanResult result = plan(map, request, kind, config.planner, budget);
   const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -170,6 +172,7 @@ int run_plan(CliContext* ctx, const PlanOptions& o) {
   j["start_velocity_m_s"] = {request.start_velocity.x(), request.start_velocity.y()};
   j["goal_m"] = {request.goal.x(), request.goal.y()};
   j["budget_s"] = budget.seconds;
+  j["time_budget_enforced"] = budget.enforce_time;
   const PlanningLimits& limits = config.planner.limits;
   j["limits"] = {{"v_max_m_s", limits.v_max}, {"a_max_m_s2", limits.a_max}, {"j_max_m_s3", limits.j_max}};
   j["limit_tolerance"] = config.planner.optimizer.limit_tolerance;
@@ -253,6 +256,9 @@ void add_plan_command(CLI::App* app, CliContext* ctx) {
   cmd->add_option("SCENARIO", o.scenario, "scenario file or built-in name")->required();
   cmd->add_option("--planner", o.planner, "ptnav | rrtstar | bitstar | sst")->check(CLI::IsMember({"ptnav", "rrtstar", "bitstar", "sst"}));
   cmd->add_option("--budget", o.budget_s, "time budget [s] (default planner.budget_s)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--deterministic", o.deterministic,
+                "do not enforce the time budget, only the node and iteration budgets: the result does not depend on "
+                "the machine's speed or load (as in `run --fast`)");
   cmd->add_option("--json", o.json_file, "write the result as JSON to FILE ('-' for stdout)");
   cmd->add_option("--start", o.start, "override the start: X Y [m] or X Y VX VY [m, m/s]")
       ->expected(2, 4)

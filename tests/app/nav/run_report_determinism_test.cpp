@@ -12,7 +12,8 @@
 namespace ptnav::app {
 namespace {
 
-nlohmann::json report_of(const std::string& scenario, const std::string& backend, const std::string& map) {
+nlohmann::json report_of(const std::string& scenario, const std::string& backend, const std::string& map,
+                         double budget_s = -1.0) {
   RunRequest r;
   r.scenario = scenario;
   r.fast = true;
@@ -21,7 +22,9 @@ nlohmann::json report_of(const std::string& scenario, const std::string& backend
   r.map = map;
   r.seed = 7;
   r.timeout_s = 120.0;
-  return run_navigation(r, load_app_config(default_config_path())).report;
+  AppConfig config = load_app_config(default_config_path());
+  if (budget_s > 0.0) config.planner.budget_s = budget_s;
+  return run_navigation(r, config).report;
 }
 
 void expect_identical_apart_from_wall_clock(const std::string& scenario, const std::string& backend,
@@ -49,6 +52,19 @@ TEST(RunReport, BridgeDetourSimulatedRunsAreIdenticalApartFromWallClock) {
 // over seven runs of one start); it now takes effect when the control thread adopts the cycle.
 TEST(RunReport, BridgeSimulatedRunsAreIdenticalApartFromWallClock) {
   expect_identical_apart_from_wall_clock("bridge", "sim", "sensed");
+}
+
+// --fast does not enforce the planner's time budget (planner.budget_s), only its work budgets, so
+// a slow or loaded machine cannot change a run: a budget no plan can meet gives the same report
+// as the default one. (With the budget enforced, every plan ran out of time and the run ended in
+// a planner fault.)
+TEST(RunReport, FastRunsDoNotDependOnThePlannersTimeBudget) {
+  testing::AllowLogWarnings allow;
+  const nlohmann::json a = report_of("bridge-detour", "kinematic", "exact");
+  const nlohmann::json b = report_of("bridge-detour", "kinematic", "exact", 1e-9);
+  EXPECT_EQ(a["outcome"], "all goals reached");
+  const nlohmann::json da = without_wall_clock(a), db = without_wall_clock(b);
+  EXPECT_EQ(da, db) << nlohmann::json::diff(da, db).dump(1);
 }
 
 }  // namespace

@@ -46,11 +46,12 @@ TEST(TargetRule, LookAheadTargetKeptUntilReachedAndRenewedOnANewPlan) {
   EXPECT_DOUBLE_EQ(d.t0, a.t0 + a.T);
 }
 
-// The default: an open-terrain target is held through its whole prescribed window, even once the
-// robot is on it, so that r(T) is observed for every target; only T or a new plan renews it.
+// local_target.renew_at_T: an open-terrain target is held through its whole prescribed window,
+// even once the robot is on it, so that r(T) is observed for every target; only T or a new plan
+// renews it.
 TEST(TargetRule, OpenTerrainTargetIsHeldUntilItsPrescribedTime) {
-  const TargetRuleParams r = rule();
-  ASSERT_TRUE(r.local.renew_at_T);
+  TargetRuleParams r = rule();
+  r.local.renew_at_T = true;
   Trajectory tr = straight({0, 0}, {10, 0}, 0.5);
   const NavTarget a = next_nav_target(r, nullptr, tr, 2.0, Eigen::Vector3d(1, 0, 0), NavTarget{}, true);
   ASSERT_TRUE(a.valid);

@@ -50,6 +50,27 @@ TEST(PlanCommand, WritesTheReportForTheBridge) {
   EXPECT_TRUE(j["within_limits"]["speed"].get<bool>());
 }
 
+// --deterministic: the time budget is not enforced (only the node and iteration budgets), so a
+// budget no plan can meet gives the same trajectory as the default; without it, it fails.
+TEST(PlanCommand, DeterministicIgnoresTheTimeBudget) {
+  const auto plan = [](const std::string& flags, const std::string& out) {
+    const CommandResult r = run_command(bin() + " plan bridge-detour " + flags + " --json " + out);
+    std::ifstream in(out);
+    return std::make_pair(r.status, nlohmann::json::parse(in));
+  };
+  const auto [s1, a] = plan("", "/tmp/ptnav_plan_test_det_a.json");
+  const auto [s2, b] = plan("--deterministic --budget 1e-9", "/tmp/ptnav_plan_test_det_b.json");
+  ASSERT_EQ(s1, 0);
+  ASSERT_EQ(s2, 0);
+  EXPECT_FALSE(b["time_budget_enforced"].get<bool>());
+  EXPECT_EQ(schema_report(load_schema(kPlanSchema), b), "");
+  EXPECT_EQ(a["trajectory"], b["trajectory"]);
+  const auto [s3, c] = plan("--budget 1e-9", "/tmp/ptnav_plan_test_det_c.json");
+  EXPECT_NE(s3, 0);
+  EXPECT_FALSE(c["success"].get<bool>());
+  EXPECT_EQ(c["status"], "budget_exhausted");
+}
+
 TEST(PlanCommand, BadInputsExitNonZeroSayingWhy) {
   struct Case {
     std::string args;
