@@ -174,7 +174,7 @@ function cell(id, text, stale) {
   if (!el) return;
   const shown = stale ? `${text} STALE` : text;
   if (el.textContent !== shown) el.textContent = shown;
-  if ((el.dataset.stale === "1") !== stale) {
+  if (el.dataset.stale !== (stale ? "1" : "0")) {  // (also the first time: then it is unset)
     el.classList.toggle("stale", stale);
     el.dataset.stale = stale ? "1" : "0";
   }
