@@ -285,9 +285,12 @@ set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN
 # ThreadSanitizer (`tsan` preset): the tests of the code that shares state between threads
 # (label `tsan`): the planner handoff (latest_worker), the navigator loop, the live server.
 # control_channel_test (each WebSocket page's writer thread) and supervision_session_test (its
-# watchdog) belong here too, but have not yet been run under TSan: add them once they pass there
-# (`cmake --build --preset tsan --target control_channel_test supervision_session_test`).
-set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test)
+# watchdog) too. Under TSan control_channel_test leaves out APageThatStopsReadingHoldsUpNobody:
+# it pushes 20 MB while one page reads and one does not, and asserts that the reading page keeps
+# up (no push waits 1 s, no event lost); at TSan's speed under load the reading page itself falls
+# behind (seen once with a build running beside it). Run alone under TSan it passed with no race
+# reported (2026-12-21); the release and asan runs keep it.
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test supervision_session_test)
 get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
 set(ptnav_fuzz_replays)
 foreach(t ${PTNAV_FUZZ_TARGETS})
@@ -304,4 +307,7 @@ if(PTNAV_SANITIZE OR PTNAV_TSAN)
   # end-to-end experiments only `indoor` (the others run the same code on other worlds; the
   # release suite runs all five), and every fault path.
   set_tests_properties(nav_session_test PROPERTIES ENVIRONMENT "GTEST_FILTER=NavSession.Indoor:NavSessionFaults.*")
+endif()
+if(PTNAV_TSAN)
+  set_tests_properties(control_channel_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-ControlChannelTest.APageThatStopsReadingHoldsUpNobody")
 endif()
