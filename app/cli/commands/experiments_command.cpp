@@ -211,7 +211,7 @@ const std::vector<Variant> kAblation = {
     {"+ geodesic A* heuristic", {"planner.astar.geodesic_heuristic=true"}, true},
     {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false"}, false},
     {"law unmodified, targets not steered", {"narrow_terrain.heading_hold=false", "narrow_terrain.steer_gain=0"}, false},
-    {"targets renewed on reach", {"local_target.renew_at_T=false"}, false},
+    {"+ targets held to T", {"local_target.renew_at_T=true"}, false},
 };
 
 std::string slug(const std::string& name) {
