@@ -8,8 +8,9 @@
 const $ = (id) => document.getElementById(id);
 const STALE_MS = 200;  // a value older than this is STALE
 // The 3D view's frame-rate cap while the robot may walk (framed_viewer.js): 10 fps with a GPU;
-// 2 fps when the view is rendered in software (no GPU: one frame costs ~100 ms of CPU, so 10 fps
-// took more than one of a 2-core machine's cores and delayed the e-stop's input events by 10-30 ms).
+// 2 fps when the view is rendered in software (no GPU: the browser's GPU process then used 90-145 %
+// of a 2-core machine while the robot walked and drew only 1-1.5 frames a second, so the cap is a
+// bound for slow machines more than a saving here; the e-stop's input events waited 10-28 ms).
 const ARMED_VIEW_FPS = 10;
 const ARMED_VIEW_FPS_SOFTWARE = 2;
 // ?armed_view_fps=N on the page's address overrides both (e.g. 1 on a slow laptop; 0: no cap).

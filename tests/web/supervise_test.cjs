@@ -172,9 +172,9 @@ async function main() {
     figures.estop_presses = presses;
     figures.estop_press_to_zero_ms = presses.map((p) => +p.press_to_zero.toFixed(2));
     // The issue asks <= 20 ms. On the 2-core CI machine the browser shares the cores with ptnav, the
-    // fake robot and the software rasteriser (no GPU); with the view drawn at 10 fps in software the
-    // GPU process took more than a core and single presses took 25-31 ms. The page caps the view at
-    // 2 fps while walking when it is rendered in software (checked below); the median of 5 presses
+    // fake robot and the software rasteriser (no GPU), whose GPU process took 90-145 % of the cores
+    // while walking; single presses took 25-31 ms in CI. The page caps the software-rendered view
+    // at 2 fps while walking (checked below) and the GPU process runs at nice 10; the median of 5 presses
     // must meet 20 ms, and none may take longer than 100 ms (the link watchdog's order of magnitude).
     const sorted = presses.map((p) => p.press_to_zero).sort((a, b) => a - b);
     const median = sorted[Math.floor((sorted.length - 1) / 2)];
