@@ -216,6 +216,10 @@ std::string validate(const AppConfig& c) {
   if (!(w.steer_max > 0.0 && w.steer_max < 1.5)) return "narrow_terrain.steer_max: must be in (0, 1.5) rad";
   if (!(w.speed > 0.0)) return "narrow_terrain.speed: must be positive";
   if (!(w.retarget_period_s > 0.0)) return "narrow_terrain.retarget_period_s: must be positive";
+  if (!(w.line_up >= 0.0 && w.line_up <= 5.0)) return "narrow_terrain.line_up: must be in [0, 5] m";
+  if (!(w.line_up_tolerance > 0.0)) return "narrow_terrain.line_up_tolerance: must be positive";
+  if (!(w.line_up_range >= 0.0 && w.line_up_range <= 10.0)) return "narrow_terrain.line_up_range: must be in [0, 10] m";
+  if (!(w.line_up_speed > 0.0)) return "narrow_terrain.line_up_speed: must be positive";
   if (!(w.shadow_radius >= 0.0)) return "narrow_terrain.shadow_radius: must be >= 0";
   const NavigatorParams& n = c.nav;
   if (!(n.planning_rate_hz > 0.0)) return "nav.planning_rate_hz: must be positive";
@@ -334,6 +338,7 @@ void apply_paper_literal(AppConfig* c) {
   c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain,
   c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp),
   c->narrow_terrain.steer_gain = 0.0;             // on the centre line itself (no steering), renewed at arrival
+  c->narrow_terrain.line_up = 0.0;                // no staging target before narrow terrain (an addition)
 }
 
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }

@@ -88,7 +88,16 @@ std::string describe_narrow_rule(const NarrowTerrainParams& n) {
                   "the law (6)/(7) unmodified (heading from the law itself: the target lies on the centre line ahead)",
                   n.look_ahead, n.width, n.speed, n.periodic_retarget ? "periodically" : "at arrival, at T or on a new plan");
   }
-  return buf;
+  std::string rule = buf;
+  if (!n.heading_hold && n.line_up > 0.0) {
+    std::snprintf(buf, sizeof buf,
+                  "; before narrow terrain within %.1f m ahead, more than %.2f m off its centre line: a staging target "
+                  "%.1f m before the entry on that line, then the entry, each renewed at arrival, T for %.2f m/s (an "
+                  "addition to the target choice)",
+                  n.line_up_range, n.line_up_tolerance, n.line_up, n.line_up_speed);
+    rule += buf;
+  }
+  return rule;
 }
 
 void append_bounded(std::vector<PoseSample>* trajectory, int* stride, const PoseSample& sample) {

@@ -61,6 +61,46 @@ bool surface_centre(const NarrowTerrainParams& params, const ElevationMap& e, co
   return true;
 }
 
+namespace {
+
+// The entries of the narrow stretches of a corridor record (NarrowTerrainParams::line_up): for
+// the first sample of each stretch, the centre line fitted to its first metre, the entry on it and
+// the staging point line_up before it, kept when the segment between them is free on `map` (else
+// at the largest free distance down to a third of line_up).
+void mark_entries(const NarrowTerrainParams& params, const PlanningMap& map, std::vector<CorridorSample>* record) {
+  std::vector<CorridorSample>& c = *record;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c[i].narrow || (i > 0 && c[i - 1].narrow)) continue;
+    // The line through the stretch from 0.4 m to 2 m in: where the plan comes in diagonally, its
+    // first narrow samples lie between an inflated obstacle and the stretch's side, off its line.
+    auto fit = [&](double from, double to, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
+      std::vector<Eigen::Vector2d> pts;
+      double along = 0.0;
+      for (std::size_t j = i; j < c.size() && along < to; ++j) {
+        if (j > i) along += (c[j].centre - c[j - 1].centre).norm();
+        if (c[j].narrow && along >= from) pts.push_back(c[j].centre);
+      }
+      return principal_axis(pts, 0.05, mean, dir);
+    };
+    Eigen::Vector2d mean, dir;
+    if (!fit(0.4, 2.0, &mean, &dir) && !fit(0.0, 1.0, &mean, &dir)) continue;
+    if (dir.dot(c[std::min(i + 10, c.size() - 1)].centre - c[i].centre) < 0.0) dir = -dir;
+    const Eigen::Vector2d entry = mean + dir * dir.dot(c[i].centre - mean);
+    for (double L = params.line_up; L >= params.line_up / 3.0 - 1e-9; L -= 0.2) {
+      bool free = true;
+      for (double u = 0.1; u <= L + 1e-9 && free; u += 0.05) free = !map.in_collision(entry - u * dir);
+      if (!free) continue;
+      c[i].entry = true;
+      c[i].entry_point = entry;
+      c[i].entry_axis = dir;
+      c[i].stage = entry - L * dir;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params, const PlanningMap& map,
                                               const ElevationMap& elevation, const Trajectory& tr, double t,
                                               const Eigen::Vector2d& robot) {
@@ -77,6 +117,8 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
     }
   }
   // Every sample; the free interval across it only within the window around the robot.
+  const bool line_up = params.line_up > 0.0 && !params.heading_hold;
+  const double ahead = line_up ? kCorridorAheadLineUp : kCorridorAhead;
   for (double u = 0.0;; u += kCorridorDt) {
     const double tc = std::min(u, end);
     CorridorSample c;
@@ -85,7 +127,7 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
     c.centre = q;
     Eigen::Vector2d v = tr.velocity(tc);
     if (v.norm() < 1e-3) v = tr.position(std::min(end, tc + 0.2)) - tr.position(std::max(0.0, tc - 0.2));
-    const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + kCorridorAhead;
+    const bool in_window = tc >= t_robot - kCorridorBehind && tc <= t_robot + ahead;
     c.blocked = in_window && map.in_collision(q);
     if (in_window && v.norm() > 1e-6 && !c.blocked) {
       const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
@@ -109,6 +151,7 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
     out.push_back(c);
     if (tc >= end) break;
   }
+  if (line_up) mark_entries(params, map, &out);
   return out;
 }
 
@@ -140,6 +183,37 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
     along += (c[k + 1].centre - c[k].centre).norm();
   }
   any = any || c[k].narrow;
+  // Line-up (the law unmodified): narrow terrain that starts within line_up_range ahead while the
+  // robot is off the extension of its centre line: the staging point first, then the entry.
+  if (!params.heading_hold && params.line_up > 0.0 && !c[k0].narrow) {
+    double ahead = 0.0;
+    for (std::size_t j = k0 + 1; j < c.size() && ahead < params.line_up_range; ++j) {
+      ahead += (c[j].centre - c[j - 1].centre).norm();
+      if (c[j].blocked) break;
+      if (!c[j].narrow) continue;
+      if (!c[j].entry) break;
+      const Eigen::Vector2d axis = c[j].entry_axis, normal(-axis.y(), axis.x());
+      const double s = axis.dot(p - c[j].entry_point), y = normal.dot(p - c[j].entry_point);
+      if (s > -0.3) break;  // at the entry already (or past it): the rule below
+      // Off the line: the staging point; on it: the entry. Each renewed at arrival (the caller's
+      // reach test), at T or on a new plan.
+      const Eigen::Vector2d target = std::abs(y) > params.line_up_tolerance ? c[j].stage : c[j].entry_point;
+      const double r0 = (target - p).norm();
+      if (r0 < 1e-3) break;
+      const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m, bound.min_time);
+      if (T_rule < 0.0) return false;
+      out->valid = true;
+      out->target_W = target;
+      out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.line_up_speed);
+      out->t0 = t;
+      out->final = false;
+      out->narrow = true;
+      out->line_up = true;
+      out->has_heading = false;
+      out->heading = std::atan2(axis.y(), axis.x());
+      return true;
+    }
+  }
   // Approach: narrow terrain within kNarrowApproach past the target. The robot lines up with the
   // corridor's centre line and heading before it gets there (entering a ramp diagonally near its
   // low end, where its sides are no steps yet, leaves it off-centre and turning on the slope).
@@ -214,6 +288,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
   out->t0 = t;
   out->final = final;
   out->narrow = true;
+  out->line_up = false;
   Eigen::Vector2d dir = axis;
   if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
   if (dir.norm() > 1e-6) {

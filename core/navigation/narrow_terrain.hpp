@@ -68,6 +68,17 @@ struct NarrowTerrainParams {
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
   // hold_look_ahead on (no steering).
   bool heading_hold{true};
+  // Line-up before narrow terrain, the law unmodified (an addition to the paper's choice of target):
+  // when the plan enters narrow terrain within line_up_range ahead and the robot stands more than
+  // line_up_tolerance off the extension of its centre line, the law first gets a staging target on
+  // that extension line_up before the entry (checked free on the planning map), then the entry
+  // itself, each renewed at arrival. The PT law drives the bearing delta to 0 together with r, so
+  // the robot arrives at the entry with its heading along the approach from the staging point,
+  // i.e. along the corridor: the approach direction fixes the heading. 0: off.
+  double line_up{1.2};             // [m]
+  double line_up_tolerance{0.12};  // [m]
+  double line_up_range{3.0};       // narrow terrain this far ahead of the robot along the plan [m]
+  double line_up_speed{0.5};       // the law's initial speed towards a line-up target (open floor) [m/s]
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
   bool operator==(const NarrowTerrainParams&) const = default;
@@ -83,6 +94,13 @@ struct CorridorSample {
   Eigen::Vector2d centre{0, 0};    // centre of the free interval across the trajectory (the point itself if not narrow) [m]
   bool narrow{false};              // the free interval is narrower than NarrowTerrainParams::width
   bool blocked{false};             // the trajectory point itself is in collision on the map
+  // On the first sample of a narrow stretch (see NarrowTerrainParams::line_up): the entry point on
+  // the stretch's fitted centre line, that line's direction, and the staging point line_up before
+  // the entry (the straight segment staging -> entry free on the planning map).
+  bool entry{false};
+  Eigen::Vector2d entry_point{0, 0};
+  Eigen::Vector2d entry_axis{1, 0};
+  Eigen::Vector2d stage{0, 0};
   bool operator==(const CorridorSample&) const = default;
 };
 
@@ -90,6 +108,7 @@ struct CorridorSample {
 inline constexpr double kCorridorDt = 0.05;      // corridor samples this far apart in trajectory time [s]
 inline constexpr double kCorridorBehind = 1.0;   // intervals searched from this long before the sample nearest the robot [s]
 inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (the target looks no further) [s]
+inline constexpr double kCorridorAheadLineUp = 8.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
 inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
 inline constexpr double kNarrowFitMargin = 0.5;  // centre-line fit: this far behind the robot and past the target [m]
 

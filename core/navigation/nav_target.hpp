@@ -14,6 +14,7 @@ struct NavTarget {
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
   bool narrow{false};              // chosen by the narrow-terrain rule (core/navigation/narrow_terrain.hpp)
+  bool line_up{false};             // a line-up target before narrow terrain (NarrowTerrainParams::line_up): renewed at arrival
   // Narrow terrain with narrow_terrain.heading_hold (an addition, off by default since issue 17):
   // hold this heading (the corridor's direction) while the law's translation drives r; the law's
   // own omega is replaced (core/control/heading_hold.hpp). Without the hold, `heading` is still the

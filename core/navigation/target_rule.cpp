@@ -27,9 +27,13 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
   const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
   if (is_narrow) {
-    const bool periodic = (params.narrow.periodic_retarget || narrow_steers(params.narrow)) &&
+    // A line-up target is kept to arrival (the law's promise fixes the heading there); a change
+    // between line-up and corridor targets renews at once.
+    const bool periodic = !cur.line_up && (params.narrow.periodic_retarget || narrow_steers(params.narrow)) &&
                           t >= cur.t0 + params.narrow.retarget_period_s;
-    const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic;
+    const bool switched = cur.line_up != narrow.line_up ||
+                          (narrow.line_up && (narrow.target_W - cur.target_W).norm() > 0.25);
+    const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic || switched;
     if (!stale) return cur;
     fit_body_limits(params, pose, &narrow);
     return narrow;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 namespace ptnav {
@@ -231,6 +232,79 @@ TEST(NarrowTarget, StopsShortOfAPointTheMapNowBlocks) {
   NavTarget t;
   ASSERT_TRUE(narrow_target(params, PtTimeBound{}, c, tr, 4.0, Eigen::Vector2d(3, 0), &t));
   EXPECT_LE(t.target_W.x(), 3.16);
+}
+
+// Open floor for x < 6, then a corridor |y| <= 0.2 up to x = 12; optionally a box blocked.
+class EntryMap final : public PlanningMap {
+ public:
+  explicit EntryMap(Eigen::AlignedBox2d blocked = Eigen::AlignedBox2d()) : blocked_(blocked) {}
+  Eigen::Vector2d min_corner() const override { return {0, -5}; }
+  Eigen::Vector2d max_corner() const override { return {20, 5}; }
+  double resolution() const override { return 0.1; }
+  double inflation_radius() const override { return 0.3; }
+  bool in_collision(const Eigen::Vector2d& p) const override {
+    if (!blocked_.isEmpty() && blocked_.contains(p)) return true;
+    return p.x() < 0 || p.x() > 20 || (p.x() >= 6.0 && p.x() <= 12.0 && std::abs(p.y()) > 0.2);
+  }
+  double clearance(const Eigen::Vector2d&) const override { return 1.0; }
+  bool nearest_obstacle(const Eigen::Vector2d&, double, ObstaclePair*) const override { return false; }
+  double terrain_cost(const Eigen::Vector2d&, Eigen::Vector2d* g) const override {
+    if (g) g->setZero();
+    return 0.0;
+  }
+  double obstacle_density(const Eigen::Vector2d&, double) const override { return 0.0; }
+
+ private:
+  Eigen::AlignedBox2d blocked_;
+};
+
+// The line-up before narrow terrain (the law unmodified): off the extension of the corridor's
+// centre line the law gets the staging point line_up before the entry; on it, the entry itself;
+// at the entry, the corridor rule; with the heading hold, no line-up.
+TEST(NarrowTarget, LinesUpOnTheCentreLineBeforeNarrowTerrain) {
+  NarrowTerrainParams params;
+  params.heading_hold = false;
+  const PtTimeBound bound{1.0, 0.01, 1, 0.5};
+  const ElevationMap unknown(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  // Diagonally from (2, 1.5) to the corridor's entry (6, 0), then along it.
+  Trajectory tr = straight({2, 1.5}, {6, 0}, 0.5);
+  const double t1 = tr.duration();
+  tr.pieces.push_back(constant_acceleration_piece({6, 0}, {0.5, 0}, Eigen::Vector2d::Zero(), 12.0));
+  auto target_at = [&](const PlanningMap& map, const NarrowTerrainParams& p, const Eigen::Vector2d& robot, NavTarget* t) {
+    const double clock = robot.x() < 6.0 ? t1 * (robot.x() - 2.0) / 4.0 : t1 + (robot.x() - 6.0) / 0.5;
+    const std::vector<CorridorSample> c = annotate_corridor(p, map, unknown, tr, clock, robot);
+    return narrow_target(p, bound, c, tr, clock, robot, t);
+  };
+  const EntryMap open;
+  NavTarget t;
+  // 0.5 m off the line, 1.5 m before the entry: the staging point (4.8, 0), T from line_up_speed.
+  ASSERT_TRUE(target_at(open, params, {4.5, 0.5}, &t));
+  EXPECT_TRUE(t.line_up);
+  EXPECT_NEAR(t.target_W.x(), 6.0 - params.line_up, 0.06);
+  EXPECT_NEAR(t.target_W.y(), 0.0, 0.02);
+  EXPECT_NEAR(t.T, 2.0 * (t.target_W - Eigen::Vector2d(4.5, 0.5)).norm() / params.line_up_speed, 1e-9);
+  EXPECT_FALSE(t.has_heading);
+  // On the line (within line_up_tolerance): the entry.
+  ASSERT_TRUE(target_at(open, params, {4.9, 0.05}, &t));
+  EXPECT_TRUE(t.line_up);
+  EXPECT_NEAR(t.target_W.x(), 6.0, 0.06);
+  EXPECT_NEAR(t.target_W.y(), 0.0, 0.02);
+  // At the entry: the corridor's own rule.
+  ASSERT_TRUE(target_at(open, params, {5.9, 0.05}, &t));
+  EXPECT_FALSE(t.line_up);
+  // A staging segment blocked near its start (beside the plan): a shorter one.
+  ASSERT_TRUE(target_at(EntryMap(Eigen::AlignedBox2d(Eigen::Vector2d(4.7, -0.1), Eigen::Vector2d(4.9, 0.1))), params,
+                        {4.0, 0.8}, &t));
+  EXPECT_TRUE(t.line_up);
+  EXPECT_GT(t.target_W.x(), 4.95);
+  EXPECT_NEAR(t.target_W.y(), 0.0, 0.02);
+  // Off (line_up 0, or the heading hold): no line-up target.
+  NarrowTerrainParams off = params;
+  off.line_up = 0.0;
+  EXPECT_FALSE(target_at(open, off, {4.5, 0.5}, &t) && t.line_up);
+  NarrowTerrainParams hold = params;
+  hold.heading_hold = true;
+  EXPECT_FALSE(target_at(open, hold, {4.5, 0.5}, &t) && t.line_up);
 }
 
 }  // namespace
