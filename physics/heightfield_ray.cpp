@@ -82,7 +82,8 @@ HeightfieldRay::HeightfieldRay(const btHeightfieldTerrainShape& shape, const btC
 }
 
 bool HeightfieldRay::cast(const btVector3& from_W, const btVector3& to_W, unsigned flags, btScalar* fraction) const {
-  cells_tested_ = 0;
+  cells_tested_.store(0, std::memory_order_relaxed);
+  long tested = 0;  // counted here, published on the way out (one shared counter would bounce between threads)
   // The ray in the heightfield's frame, computed as btCollisionWorld::rayTestSingle does.
   const btTransform to_local = object_.getWorldTransform().inverse();
   const btVector3 a = to_local * from_W;
@@ -131,7 +132,7 @@ bool HeightfieldRay::cast(const btVector3& from_W, const btVector3& to_W, unsign
       const int i = major_x ? iu : iw, j = major_x ? iw : iu;
       const std::size_t k = static_cast<std::size_t>(j) * cells_x + i;
       if (zlo > cmax_[k] || zhi < cmin_[k]) continue;  // the ray passes above (or below) all four corners
-      ++cells_tested_;
+      ++tested;
       // Bullet's two triangles of cell (i, j), vertices in its order (btHeightfieldTerrainShape's
       // ray traversal, edges not flipped).
       const btVector3* row0 = &v_[static_cast<std::size_t>(j) * nx_];
@@ -146,6 +147,7 @@ bool HeightfieldRay::cast(const btVector3& from_W, const btVector3& to_W, unsign
       cb.processTriangle(tri, i, j);
     }
   }
+  cells_tested_.store(tested, std::memory_order_relaxed);
   if (cb.m_hitFraction < start) {
     *fraction = cb.m_hitFraction;
     return true;

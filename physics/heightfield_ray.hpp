@@ -18,6 +18,7 @@
 // a ray that runs low over the terrain, two triangle tests each: 75 % of a grassland run's CPU.)
 // Valid for an upright heightfield (up axis z, no rotation in its body's transform, no diamond or
 // zigzag subdivision, edges not flipped), the only kind the simulation builds.
+#include <atomic>
 #include <vector>
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
@@ -38,7 +39,8 @@ class HeightfieldRay {
   bool cast(const btVector3& from_W, const btVector3& to_W, unsigned flags, btScalar* fraction) const;
 
   // Cells whose triangles were tested by the last cast() (for tests and benchmarks).
-  long cells_tested() const { return cells_tested_; }
+  // Cast from several threads at once, it counts one of them.
+  long cells_tested() const { return cells_tested_.load(std::memory_order_relaxed); }
 
  private:
   const btHeightfieldTerrainShape& shape_;
@@ -48,7 +50,7 @@ class HeightfieldRay {
   double zmin_, zmax_;        // local z range of all vertices
   std::vector<btVector3> v_;  // getVertex(i, j) at i + j * nx
   std::vector<float> cmin_, cmax_;  // per cell: local z range of its four corners
-  mutable long cells_tested_{0};
+  mutable std::atomic<long> cells_tested_{0};
 };
 
 }  // namespace ptnav::physics

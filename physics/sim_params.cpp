@@ -27,6 +27,7 @@ std::string validate_sim_params(const SimParams& p) {
   if (p.lidar.beams < 1) return "lidar.beams: must be >= 1";
   if (p.lidar.samples_per_rev < 1) return "lidar.samples_per_rev: must be >= 1";
   if (!(p.lidar.rate_hz > 0.0)) return "lidar.rate_hz: must be positive";
+  if (p.lidar.threads < 1 || p.lidar.threads > 2) return "lidar.threads: must be 1 or 2";
   if (!(p.lidar.range_min >= 0.0 && p.lidar.range_max > p.lidar.range_min)) return "lidar.range_max: must exceed range_min >= 0";
   if (!(p.lidar.fov_up_deg >= p.lidar.fov_down_deg)) return "lidar.fov_up_deg: must be >= fov_down_deg";
   if (!(p.noise.position_stddev >= 0.0) || !(p.noise.yaw_stddev >= 0.0) || !(p.noise.velocity_stddev >= 0.0) ||

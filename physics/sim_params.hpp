@@ -71,6 +71,9 @@ struct LidarParams {
   // Rays meet the terrain's heightfield through our grid walk (physics/heightfield_ray.hpp: the
   // same hits as Bullet's heightfield ray test, bit for bit, several times cheaper); false: Bullet's.
   bool terrain_ray_walk{true};
+  // Threads a scan's rays are cast on (1 or 2): the second casts half of them against its own copy
+  // of the LiDAR's world. Every ray is independent, so the scan is the same bit for bit either way.
+  int threads{2};
   bool operator==(const LidarParams&) const = default;
 };
 

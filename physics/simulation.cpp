@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
@@ -80,6 +81,13 @@ struct Simulation::Impl {
   std::unique_ptr<btDbvtBroadphase> ray_broadphase;
   std::unique_ptr<btCollisionWorld> ray_world;
   std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
+  // A second LiDAR world for the scan's second thread (LidarParams::threads): a twin of every
+  // object of ray_world (the same shapes), kept in step with it by add/move/remove. Bullet's
+  // broadphase ray test keeps a traversal stack in the broadphase, so one world serves one thread.
+  std::unique_ptr<btCollisionDispatcher> ray_dispatcher2;
+  std::unique_ptr<btDbvtBroadphase> ray_broadphase2;
+  std::unique_ptr<btCollisionWorld> ray_world2;
+  std::map<const btCollisionObject*, std::unique_ptr<btCollisionObject>> ray_twin2;  // ray_world object -> its twin
   double ray_z_max{0.0};  // nothing of the world lies above this height [m]: rays are cut there
   // The terrain heightfields' ray casters (physics/heightfield_ray.hpp): with lidar.terrain_ray_walk
   // their twins are not in ray_world and rays meet them here first, with the same hits.
@@ -113,6 +121,11 @@ struct Simulation::Impl {
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     for (auto& b : statics) world->removeRigidBody(b.get());
     heightfield_rays.clear();
+    if (ray_world2) {
+      for (auto& [o, t] : ray_twin2) ray_world2->removeCollisionObject(t.get());
+    }
+    ray_twin2.clear();
+    ray_world2.reset();
     if (ray_world) {
       for (auto& o : ray_objects) ray_world->removeCollisionObject(o.get());  // (one not in it is skipped)
     }
@@ -177,7 +190,18 @@ struct Simulation::Impl {
     twin->setWorldTransform(X);
     twin->setUserIndex(kind);
     twin->setUserIndex2(index);
-    if (in_ray_world) ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
+    if (in_ray_world) {
+      ray_world->addCollisionObject(twin.get(), kGroupWorld, kGroupRay);
+      if (ray_world2) {
+        auto t2 = std::make_unique<btCollisionObject>();
+        t2->setCollisionShape(twin->getCollisionShape());
+        t2->setWorldTransform(X);
+        t2->setUserIndex(kind);
+        t2->setUserIndex2(index);
+        ray_world2->addCollisionObject(t2.get(), kGroupWorld, kGroupRay);
+        ray_twin2[twin.get()] = std::move(t2);
+      }
+    }
     if (!shape->isInfinite()) {
       btVector3 lo, hi;
       twin->getCollisionShape()->getAabb(X, lo, hi);
@@ -636,7 +660,7 @@ struct Simulation::Impl {
     }
   }
 
-  double ray(const btVector3& from, const btVector3& to) const {
+  double ray(const btCollisionWorld& rw, const btVector3& from, const btVector3& to) const {
     btCollisionWorld::ClosestRayResultCallback cb(from, to);
     cb.m_collisionFilterGroup = kGroupRay;
     cb.m_collisionFilterMask = kGroupWorld;
@@ -649,7 +673,7 @@ struct Simulation::Impl {
     bool terrain_hit = false;
     for (const auto& hf : heightfield_rays) terrain_hit |= hf->cast(from, to, cb.m_flags, &terrain);
     cb.m_closestHitFraction = terrain;
-    ray_world->rayTest(from, to, cb);
+    rw.rayTest(from, to, cb);
     if (!cb.hasHit() && !terrain_hit) return std::numeric_limits<double>::infinity();
     return static_cast<double>(cb.m_closestHitFraction) * static_cast<double>((to - from).length());
   }
@@ -664,25 +688,40 @@ struct Simulation::Impl {
     s.beams = lp.beams;
     s.samples_per_rev = lp.samples_per_rev;
     s.ranges.resize(ray_dirs.size());
-    s.points_W.reserve(ray_dirs.size());
     const Eigen::Matrix3f Rf = R.cast<float>();
     const Eigen::Vector3f o = s.origin_W.cast<float>();
-    for (std::size_t i = 0; i < ray_dirs.size(); ++i) {
-      const Eigen::Vector3f d = Rf * ray_dirs[i];
-      const Eigen::Vector3f a = o + d * static_cast<float>(lp.range_min);
-      // A rising ray meets nothing above ray_z_max: cut it there (the result is the same, the cast cheaper).
-      double reach = lp.range_max;
-      if (d.z() > 1e-6f) reach = std::clamp((ray_z_max + 0.01 - o.z()) / d.z(), lp.range_min, lp.range_max);
-      const Eigen::Vector3f b = o + d * static_cast<float>(reach);
-      const double r = ray(btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()));
-      if (std::isfinite(r)) {
-        const double range = r + lp.range_min;
-        s.ranges[i] = static_cast<float>(range);
-        s.points_W.push_back((o + d * static_cast<float>(range)).cast<double>());  // float sum, stored exactly
-      } else {
-        s.ranges[i] = std::numeric_limits<float>::infinity();
+    // Rays [begin, end) against `rw`: ranges, and the hit point of each ray that hit.
+    std::vector<Eigen::Vector3d> hit(ray_dirs.size());
+    auto cast = [&](const btCollisionWorld& rw, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3f d = Rf * ray_dirs[i];
+        const Eigen::Vector3f a = o + d * static_cast<float>(lp.range_min);
+        // A rising ray meets nothing above ray_z_max: cut it there (the result is the same, the cast cheaper).
+        double reach = lp.range_max;
+        if (d.z() > 1e-6f) reach = std::clamp((ray_z_max + 0.01 - o.z()) / d.z(), lp.range_min, lp.range_max);
+        const Eigen::Vector3f b = o + d * static_cast<float>(reach);
+        const double r = ray(rw, btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()));
+        if (std::isfinite(r)) {
+          const double range = r + lp.range_min;
+          s.ranges[i] = static_cast<float>(range);
+          hit[i] = (o + d * static_cast<float>(range)).cast<double>();  // float sum, stored exactly
+        } else {
+          s.ranges[i] = std::numeric_limits<float>::infinity();
+        }
       }
+    };
+    const std::size_t n = ray_dirs.size();
+    if (ray_world2 && n >= 64) {
+      const std::size_t half = n / 2;
+      std::thread second([&] { cast(*ray_world2, 0, half); });
+      cast(*ray_world, half, n);
+      second.join();
+    } else {
+      cast(*ray_world, 0, n);
     }
+    s.points_W.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(s.ranges[i])) s.points_W.push_back(hit[i]);
     return s;
   }
 };
@@ -712,6 +751,11 @@ Simulation::Simulation(const Scenario& scenario, const SimParams& params, std::u
   s.ray_dispatcher = std::make_unique<btCollisionDispatcher>(s.collision_config.get());
   s.ray_broadphase = std::make_unique<btDbvtBroadphase>();
   s.ray_world = std::make_unique<btCollisionWorld>(s.ray_dispatcher.get(), s.ray_broadphase.get(), s.collision_config.get());
+  if (params.lidar.enabled && params.lidar.threads >= 2) {
+    s.ray_dispatcher2 = std::make_unique<btCollisionDispatcher>(s.collision_config.get());
+    s.ray_broadphase2 = std::make_unique<btDbvtBroadphase>();
+    s.ray_world2 = std::make_unique<btCollisionWorld>(s.ray_dispatcher2.get(), s.ray_broadphase2.get(), s.collision_config.get());
+  }
   s.build_world();
   s.build_robot(scenario.robot.start);
   s.controller = std::make_unique<TrotController>(params.gait, params.limits, s.legs, s.body, params.physics.gravity);
@@ -776,6 +820,10 @@ void Simulation::move_obstacle(int handle, const Obstacle& obstacle) {
   m.world->updateSingleAabb(body);
   twin->setWorldTransform(X);
   m.ray_world->updateSingleAabb(twin);
+  if (const auto it = m.ray_twin2.find(twin); it != m.ray_twin2.end()) {
+    it->second->setWorldTransform(X);
+    m.ray_world2->updateSingleAabb(it->second.get());
+  }
   btVector3 lo, hi;
   twin->getCollisionShape()->getAabb(X, lo, hi);
   m.ray_z_max = std::max(m.ray_z_max, static_cast<double>(hi.z()));
@@ -786,6 +834,10 @@ void Simulation::remove_obstacle(int handle) {
   const auto [body, twin] = m.obstacle_body(handle, "remove_obstacle");
   m.world->removeRigidBody(body);
   m.ray_world->removeCollisionObject(twin);
+  if (const auto it = m.ray_twin2.find(twin); it != m.ray_twin2.end()) {
+    m.ray_world2->removeCollisionObject(it->second.get());
+    m.ray_twin2.erase(it);
+  }
   std::erase_if(m.statics, [b = body](const std::unique_ptr<btRigidBody>& p) { return p.get() == b; });
   std::erase_if(m.ray_objects, [o = twin](const std::unique_ptr<btCollisionObject>& p) { return p.get() == o; });
   m.obstacle_bodies.erase(handle);
@@ -806,7 +858,7 @@ std::optional<LidarScan> Simulation::lidar_scan() {
 LidarScan Simulation::scan_now() const { return impl_->scan(); }
 
 double Simulation::cast_ray(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
-  return impl_->ray(bt(from_W), bt(to_W));
+  return impl_->ray(*impl_->ray_world, bt(from_W), bt(to_W));
 }
 
 const RobotModel& Simulation::model() const { return impl_->model; }

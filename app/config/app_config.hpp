@@ -182,6 +182,7 @@ template <class V> void describe_fields(V& v, physics::LidarParams* p) {
   v.field("mount_y", &p->mount_y, "[m]");
   v.field("mount_z", &p->mount_z, "[m]");
   v.field("terrain_ray_walk", &p->terrain_ray_walk, "terrain rays by our grid walk (Bullet's hits, faster); false: Bullet's");
+  v.field("threads", &p->threads, "threads a scan's rays are cast on, 1 or 2 (the same scan either way)");
 }
 template <class V> void describe_fields(V& v, physics::NoiseParams* p) {
   v.field("enabled", &p->enabled, "add noise to the reported base estimate");

@@ -91,6 +91,46 @@ TEST(SimulationEdits, ABodyAddedOnTheRobotTouchesItAndItsRemovalEndsTheContacts)
   EXPECT_EQ(sim.state().collisions, after_removal);
 }
 
+// The scan cast on two threads (the default; each against its own copy of the LiDAR's world) is
+// the scan cast on one, bit for bit, on terrain and around obstacles, before and after edits (the
+// copy follows every add, move and remove).
+TEST(SimulationEdits, AScanOnTwoThreadsIsTheScanOnOneThroughEveryEdit) {
+  Scenario sc = room_with_pillar();
+  sc.obstacles.push_back(BoxObstacle{{-2.0, 1.0, 0.3}, {0.6, 0.6, 0.6}, 0.4});
+  sc.terrain.push_back(Ramp{{1.0, -3.0}, {3.0, -3.0}, 1.0, 0.3});
+  sc.terrain.push_back(Rough{{-4.0, -6.0}, {4.0, -4.0}, 0.05, 0.5, 3});
+  SimParams one, two;
+  one.lidar.threads = 1;
+  two.lidar.threads = 2;
+  Simulation a(sc, one, 5, paths()), b(sc, two, 5, paths());
+  auto same = [&](const char* when) {
+    const LidarScan sa = a.scan_now(), sb = b.scan_now();
+    ASSERT_EQ(sa.ranges.size(), sb.ranges.size()) << when;
+    int hits = 0;
+    for (std::size_t i = 0; i < sa.ranges.size(); ++i) {
+      ASSERT_EQ(std::isinf(sa.ranges[i]), std::isinf(sb.ranges[i])) << when << " ray " << i;
+      if (std::isfinite(sa.ranges[i])) {
+        ASSERT_EQ(sa.ranges[i], sb.ranges[i]) << when << " ray " << i;
+        ++hits;
+      }
+    }
+    EXPECT_EQ(sa.points_W, sb.points_W) << when;
+    EXPECT_GT(hits, 1000) << when;  // the floor, the ramp, the rough patch and the bodies
+  };
+  a.step(0.3);
+  b.step(0.3);
+  same("at the start");
+  const int ha = a.add_obstacle(BoxObstacle{{1.5, 0.5, 0.5}, {0.4, 1.0, 1.0}, 0.0});
+  const int hb = b.add_obstacle(BoxObstacle{{1.5, 0.5, 0.5}, {0.4, 1.0, 1.0}, 0.0});
+  same("after an add");
+  a.move_obstacle(ha, BoxObstacle{{0.8, -1.0, 0.5}, {0.4, 1.0, 1.0}, 0.7});
+  b.move_obstacle(hb, BoxObstacle{{0.8, -1.0, 0.5}, {0.4, 1.0, 1.0}, 0.7});
+  same("after a move");
+  a.remove_obstacle(0);
+  b.remove_obstacle(0);
+  same("after a remove");
+}
+
 TEST(SimulationEdits, BadHandlesAndObstaclesAreRefused) {
   Simulation sim(room_with_pillar(), no_lidar(), 1, paths());
   EXPECT_THROW(sim.move_obstacle(7, BoxObstacle{}), std::invalid_argument);
