@@ -62,7 +62,8 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge it fell from 8 of 12 start poses (NavSession.BridgeCrossesFromSeveralStarts).
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-21) 6 of 13 start poses cross with the
+  // line-up below, 2 of 13 without, against 13 of 13 with the hold.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point

@@ -21,7 +21,7 @@ namespace ptnav::app {
 namespace {
 
 RunOutput run(const std::string& scenario, const std::string& map = "sensed", const std::string& controller = "ptc",
-              double timeout_s = 300.0, double fault_after = -1.0) {
+              double timeout_s = 300.0, double fault_after = -1.0, const std::vector<std::string>& sets = {}) {
   RunRequest r;
   r.scenario = scenario;
   r.fast = true;
@@ -31,6 +31,7 @@ RunOutput run(const std::string& scenario, const std::string& map = "sensed", co
   r.timeout_s = timeout_s;
   r.planner_fault_after_s = fault_after;
   AppConfig config = load_app_config(default_config_path());
+  for (const std::string& kv : sets) apply_override(&config, kv);
   RunOutput out = run_navigation(r, config);
   std::printf("[ run ] %s (%s map, %s): %s, sim %.1f s, wall %.1f s, replans %lld, collisions %lld, falls %lld, "
               "arrival |e| mean %.3f s max %.3f s\n",
@@ -117,6 +118,20 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
     expect_success(out);
     EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
   }
+}
+
+// Issue 17: the paper's law (6)/(7) itself on the bridge (no heading hold): the narrow-terrain rule
+// only chooses targets (the line-up, then steered ones) and T; the report says so. From the
+// scenario's own start it crosses (from 6 of 13 starts of tests/bench/bridge_starts.sh).
+TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
+  const RunOutput out = run("bridge", "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
+  expect_success(out);
+  EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
+  const std::string law = out.report.at("law").get<std::string>();
+  EXPECT_NE(law.find("unmodified everywhere"), std::string::npos) << law;
+  const std::string rule = out.report.at("narrow_terrain_rule").get<std::string>();
+  EXPECT_NE(rule.find("staging target"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("the law (6)/(7) unmodified"), std::string::npos) << rule;
 }
 
 TEST(NavSession, BridgeDetourGoesAround) {

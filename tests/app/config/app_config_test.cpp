@@ -206,11 +206,13 @@ TEST(AppConfig, PaperLiteralSetsEverySwitch) {
   EXPECT_FALSE(c.narrow_terrain.heading_hold);
   EXPECT_DOUBLE_EQ(c.narrow_terrain.look_ahead, 1.0);
   EXPECT_DOUBLE_EQ(c.narrow_terrain.steer_gain, 0.0);
+  EXPECT_DOUBLE_EQ(c.narrow_terrain.line_up, 0.0);  // no staging target (an addition)
   EXPECT_FALSE(c.planner.optimizer.corridor_clearance);
   const std::vector<std::string> keys = config_keys();
   for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
                         "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold",
-                        "narrow_terrain.steer_gain", "planner.optimizer.corridor_clearance"})
+                        "narrow_terrain.steer_gain", "narrow_terrain.line_up", "planner.optimizer.corridor_clearance",
+                        "sim.lidar.threads"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
 }
 
