@@ -290,7 +290,8 @@ set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN
 # up (no push waits 1 s, no event lost); at TSan's speed under load the reading page itself falls
 # behind (seen once with a build running beside it). Run alone under TSan it passed with no race
 # reported (2026-12-21); the release and asan runs keep it.
-set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test supervision_session_test)
+set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test supervision_session_test
+                     simulation_edit_test)  # the LiDAR scan on two threads, through edits
 get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
 set(ptnav_fuzz_replays)
 foreach(t ${PTNAV_FUZZ_TARGETS})
