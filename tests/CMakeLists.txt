@@ -223,6 +223,10 @@ set(PTNAV_ASAN_TESTS
   replan_policy_test
   heading_hold_test
   run_report_test
+  # found by `bash app/setup.sh asan-all` (2026-12-22): an edit overflowed civetweb's 100 KB
+  # worker stack under ASan (app/net/control_channel.cpp, on_full_stack); kept here as its regression
+  control_channel_test
+  simulation_edit_test  # the LiDAR scan on two threads
 )
 add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
 foreach(t ${PTNAV_ASAN_TESTS})

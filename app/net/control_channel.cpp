@@ -4,6 +4,8 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <exception>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -225,8 +227,7 @@ namespace {
 
 using Impl = ControlChannel::Impl;
 
-void reply_json(mg_connection* conn, int status, const nlohmann::json& body) {
-  const std::string text = body.dump();
+void reply_text(mg_connection* conn, int status, const std::string& text) {
   const char* reason = status == 200 ? "OK" : status == 400 ? "Bad Request" : status == 403 ? "Forbidden"
                        : status == 404 ? "Not Found" : status == 405 ? "Method Not Allowed" : status == 409 ? "Conflict"
                        : status == 413 ? "Payload Too Large" : status == 415 ? "Unsupported Media Type" : "Error";
@@ -237,8 +238,36 @@ void reply_json(mg_connection* conn, int status, const nlohmann::json& body) {
   mg_write(conn, text.data(), text.size());
 }
 
+void reply_json(mg_connection* conn, int status, const nlohmann::json& body) { reply_text(conn, status, body.dump()); }
+
 nlohmann::json error_body(const std::string& error) {
   return {{"v", kProtocolVersion}, {"type", "answer"}, {"ok", false}, {"error", error}};
+}
+
+// civetweb runs the handlers on its worker threads, whose stack size is fixed when the library is
+// built (Debian's: 100 KB). What the handlers do — a whole scenario to and from YAML and JSON —
+// goes deeper than that under AddressSanitizer (an edit overflowed it: `bash app/setup.sh
+// asan-all`, control_channel_test, 2026-12-22), and a larger scenario could in a release build. So
+// that work runs on a thread with the default stack (8 MB) while the worker waits; a thread start
+// costs tens of microseconds, against messages at human rates and an e-stop budget of milliseconds.
+template <class F>
+auto on_full_stack(F&& f) -> decltype(f()) {
+  std::optional<decltype(f())> out;
+  std::exception_ptr error;
+  std::thread([&] {
+    try {
+      out.emplace(f());
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }).join();
+  if (error) std::rethrow_exception(error);
+  return std::move(*out);
+}
+
+nlohmann::json snapshot_of(Impl* impl) {
+  std::lock_guard lock(impl->handler_m);
+  return impl->handlers.snapshot ? impl->handlers.snapshot() : nlohmann::json::object();
 }
 
 int scenario_handler(mg_connection* conn, void* cbdata) {
@@ -250,14 +279,13 @@ int scenario_handler(mg_connection* conn, void* cbdata) {
   if (std::strcmp(info->request_method, "GET") != 0) {
     return reply_json(conn, 405, error_body("method: use GET /api/scenario")), 405;
   }
-  nlohmann::json body = nlohmann::json::object();
-  {
-    std::lock_guard lock(impl->handler_m);
-    if (impl->handlers.snapshot) body = impl->handlers.snapshot();
-  }
-  body["v"] = kProtocolVersion;
-  body["type"] = "scenario";
-  reply_json(conn, 200, body);
+  const std::string text = on_full_stack([&] {
+    nlohmann::json body = snapshot_of(impl);
+    body["v"] = kProtocolVersion;
+    body["type"] = "scenario";
+    return body.dump();
+  });
+  reply_text(conn, 200, text);
   return 200;
 }
 
@@ -297,8 +325,11 @@ int edit_handler(mg_connection* conn, void* cbdata) {
   if (body.size() > kMaxMessageBytes) {
     return reply_json(conn, 413, error_body(fmt::format("body: more than the limit of {} bytes", kMaxMessageBytes))), 413;
   }
-  const auto [status, answer] = impl->handle(body);
-  reply_json(conn, status, answer);
+  const auto [status, answer] = on_full_stack([&] {
+    auto [code, json] = impl->handle(body);
+    return std::pair<int, std::string>(code, json.dump());
+  });
+  reply_text(conn, status, answer);
   return status;
 }
 
@@ -314,15 +345,14 @@ int ws_connect(const mg_connection* conn, void* cbdata) {
 
 void ws_ready(mg_connection* conn, void* cbdata) {
   auto* impl = static_cast<Impl*>(cbdata);
-  nlohmann::json hello = nlohmann::json::object();
-  {
-    std::lock_guard lock(impl->handler_m);
-    if (impl->handlers.snapshot) hello = impl->handlers.snapshot();
-  }
-  hello["v"] = kProtocolVersion;
-  hello["type"] = "hello";
+  const std::string hello = on_full_stack([&] {
+    nlohmann::json h = snapshot_of(impl);
+    h["v"] = kProtocolVersion;
+    h["type"] = "hello";
+    return h.dump();
+  });
   auto page = std::make_shared<Page>(conn);
-  page->push(hello.dump());
+  page->push(hello);
   page->writer = std::thread([p = page.get()] { p->write_loop(); });
   std::lock_guard lock(impl->pages_m);
   impl->pages.emplace(conn, std::move(page));
@@ -333,9 +363,8 @@ int ws_data(mg_connection* conn, int flags, char* data, size_t len, void* cbdata
   const int opcode = flags & 0x0f;
   if (opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
   if (opcode != MG_WEBSOCKET_OPCODE_TEXT) return 1;  // pings are answered by civetweb; binary ignored
-  const auto [status, answer] = impl->handle(std::string_view(data, len));
-  (void)status;
-  impl->send(conn, answer.dump());
+  const std::string answer = on_full_stack([&] { return impl->handle(std::string_view(data, len)).second.dump(); });
+  impl->send(conn, answer);
   return 1;
 }
 
