@@ -228,10 +228,7 @@ set(PTNAV_ASAN_TESTS
   control_channel_test
   simulation_edit_test  # the LiDAR scan on two threads
 )
-add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
-foreach(t ${PTNAV_ASAN_TESTS})
-  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
-endforeach()
+# (target asan_unit_tests and the labels: below, once every test above and below is defined)
 
 # ---- tests/fuzz: libFuzzer targets, replayed here over their corpus and regression inputs ----
 add_subdirectory(fuzz)
@@ -294,6 +291,11 @@ set_tests_properties(supervise_browser PROPERTIES LABELS browser TIMEOUT 240 RUN
 # up (no push waits 1 s, no event lost); at TSan's speed under load the reading page itself falls
 # behind (seen once with a build running beside it). Run alone under TSan it passed with no race
 # reported (2026-12-21); the release and asan runs keep it.
+# The ASan set (its list above) and its label.
+add_custom_target(asan_unit_tests DEPENDS ${PTNAV_ASAN_TESTS})
+foreach(t ${PTNAV_ASAN_TESTS})
+  set_tests_properties(${t} PROPERTIES LABELS "unit;asan")
+endforeach()
 set(PTNAV_TSAN_TESTS latest_worker_test navigator_test rrd_live_server_test control_channel_test supervision_session_test
                      simulation_edit_test)  # the LiDAR scan on two threads, through edits
 get_property(ptnav_gtests GLOBAL PROPERTY PTNAV_GTESTS)
