@@ -245,11 +245,12 @@ nlohmann::json error_body(const std::string& error) {
 }
 
 // civetweb runs the handlers on its worker threads, whose stack size is fixed when the library is
-// built (Debian's: 100 KB). What the handlers do — a whole scenario to and from YAML and JSON —
+// built (Debian's: 102 400 bytes, read with pthread_getattr_np in a handler). What the handlers do — a whole scenario to and from YAML and JSON —
 // goes deeper than that under AddressSanitizer (an edit overflowed it: `bash app/setup.sh
 // asan-all`, control_channel_test, 2026-12-22), and a larger scenario could in a release build. So
 // that work runs on a thread with the default stack (8 MB) while the worker waits; a thread start
-// costs tens of microseconds, against messages at human rates and an e-stop budget of milliseconds.
+// costs ~40 µs (start + join measured on this machine), against messages at human rates and an e-stop
+// budget of milliseconds.
 template <class F>
 auto on_full_stack(F&& f) -> decltype(f()) {
   std::optional<decltype(f())> out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
@@ -155,6 +156,27 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
   return out;
 }
 
+namespace {
+
+// A narrow-terrain target at `target` for a robot at p, set at t: T is the rule's bound (no less
+// than min_time), and no shorter than the T at which the law starts at `speed` (its initial speed
+// is (k_r + (1 + m)/T)·r0). Nothing when the bound is infeasible.
+std::optional<NavTarget> timed_target(const PtTimeBound& bound, const Eigen::Vector2d& p, const Eigen::Vector2d& target,
+                                      double min_time, double speed, double t) {
+  const double r0 = (target - p).norm();
+  const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m, min_time);
+  if (T_rule < 0.0) return std::nullopt;
+  NavTarget n;
+  n.valid = true;
+  n.target_W = target;
+  n.T = std::max(T_rule, (1.0 + bound.m) * r0 / speed);
+  n.t0 = t;
+  n.narrow = true;
+  return n;
+}
+
+}  // namespace
+
 bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, const std::vector<CorridorSample>& c,
                    const Trajectory& tr, double t, const Eigen::Vector2d& p, NavTarget* out) {
   if (!params.enabled || c.empty()) return false;
@@ -198,19 +220,12 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       // Off the line: the staging point; on it: the entry. Each renewed at arrival (the caller's
       // reach test), at T or on a new plan.
       const Eigen::Vector2d target = std::abs(y) > params.line_up_tolerance ? c[j].stage : c[j].entry_point;
-      const double r0 = (target - p).norm();
-      if (r0 < 1e-3) break;
-      const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m, bound.min_time);
-      if (T_rule < 0.0) return false;
-      out->valid = true;
-      out->target_W = target;
-      out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.line_up_speed);
-      out->t0 = t;
-      out->final = false;
-      out->narrow = true;
-      out->line_up = true;
-      out->has_heading = false;
-      out->heading = std::atan2(axis.y(), axis.x());
+      if ((target - p).norm() < 1e-3) break;
+      std::optional<NavTarget> n = timed_target(bound, p, target, bound.min_time, params.line_up_speed, t);
+      if (!n) return false;
+      n->line_up = true;
+      n->heading = std::atan2(axis.y(), axis.x());
+      *out = *n;
       return true;
     }
   }
@@ -276,25 +291,17 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
     const double base = std::atan2(axis.y(), axis.x());
     target = p + dist * Eigen::Vector2d(std::cos(base + turn), std::sin(base + turn));
   }
-  // T: the rule's bound, and no faster than the law's initial speed params.speed.
-  const double r0 = (target - p).norm();
-  const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m,
-                                                 std::max(bound.min_time, c[k].t - c[k0].t));
-  if (T_rule < 0.0) return false;
-  out->valid = true;
-  out->target_W = target;
-  // The law's initial speed is (k_r + (1 + m)/T)·r0: this T makes it params.speed.
-  out->T = std::max(T_rule, (1.0 + bound.m) * r0 / params.speed);
-  out->t0 = t;
-  out->final = final;
-  out->narrow = true;
-  out->line_up = false;
+  std::optional<NavTarget> n =
+      timed_target(bound, p, target, std::max(bound.min_time, c[k].t - c[k0].t), params.speed, t);
+  if (!n) return false;
+  n->final = final;
   Eigen::Vector2d dir = axis;
   if (dir.norm() < 0.05) dir = tr.velocity(c[k].t);
   if (dir.norm() > 1e-6) {
-    out->has_heading = params.heading_hold;
-    out->heading = std::atan2(dir.y(), dir.x());
+    n->has_heading = params.heading_hold;
+    n->heading = std::atan2(dir.y(), dir.x());
   }
+  *out = *n;
   return true;
 }
 

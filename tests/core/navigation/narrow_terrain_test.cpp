@@ -19,24 +19,30 @@ Trajectory straight(const Eigen::Vector2d& from, const Eigen::Vector2d& to, doub
   return t;
 }
 
-// Free only inside the corridor |y − centre_y| <= half_width, for 0 <= x <= 20.
-class CorridorMap final : public PlanningMap {
+// A 20 m × 10 m map at 0.1 m without costs; the subclasses say what is in collision.
+class TestMap : public PlanningMap {
  public:
-  CorridorMap(double centre_y, double half_width) : centre_y_(centre_y), half_width_(half_width) {}
   Eigen::Vector2d min_corner() const override { return {0, -5}; }
   Eigen::Vector2d max_corner() const override { return {20, 5}; }
   double resolution() const override { return 0.1; }
   double inflation_radius() const override { return 0.3; }
-  bool in_collision(const Eigen::Vector2d& p) const override {
-    return p.x() < 0 || p.x() > 20 || std::abs(p.y() - centre_y_) > half_width_;
-  }
-  double clearance(const Eigen::Vector2d& p) const override { return half_width_ - std::abs(p.y() - centre_y_); }
+  double clearance(const Eigen::Vector2d&) const override { return 1.0; }
   bool nearest_obstacle(const Eigen::Vector2d&, double, ObstaclePair*) const override { return false; }
   double terrain_cost(const Eigen::Vector2d&, Eigen::Vector2d* g) const override {
     if (g) g->setZero();
     return 0.0;
   }
   double obstacle_density(const Eigen::Vector2d&, double) const override { return 0.0; }
+};
+
+// Free only inside the corridor |y − centre_y| <= half_width, for 0 <= x <= 20.
+class CorridorMap final : public TestMap {
+ public:
+  CorridorMap(double centre_y, double half_width) : centre_y_(centre_y), half_width_(half_width) {}
+  bool in_collision(const Eigen::Vector2d& p) const override {
+    return p.x() < 0 || p.x() > 20 || std::abs(p.y() - centre_y_) > half_width_;
+  }
+  double clearance(const Eigen::Vector2d& p) const override { return half_width_ - std::abs(p.y() - centre_y_); }
 
  private:
   double centre_y_, half_width_;
@@ -235,24 +241,13 @@ TEST(NarrowTarget, StopsShortOfAPointTheMapNowBlocks) {
 }
 
 // Open floor for x < 6, then a corridor |y| <= 0.2 up to x = 12; optionally a box blocked.
-class EntryMap final : public PlanningMap {
+class EntryMap final : public TestMap {
  public:
   explicit EntryMap(Eigen::AlignedBox2d blocked = Eigen::AlignedBox2d()) : blocked_(blocked) {}
-  Eigen::Vector2d min_corner() const override { return {0, -5}; }
-  Eigen::Vector2d max_corner() const override { return {20, 5}; }
-  double resolution() const override { return 0.1; }
-  double inflation_radius() const override { return 0.3; }
   bool in_collision(const Eigen::Vector2d& p) const override {
     if (!blocked_.isEmpty() && blocked_.contains(p)) return true;
     return p.x() < 0 || p.x() > 20 || (p.x() >= 6.0 && p.x() <= 12.0 && std::abs(p.y()) > 0.2);
   }
-  double clearance(const Eigen::Vector2d&) const override { return 1.0; }
-  bool nearest_obstacle(const Eigen::Vector2d&, double, ObstaclePair*) const override { return false; }
-  double terrain_cost(const Eigen::Vector2d&, Eigen::Vector2d* g) const override {
-    if (g) g->setZero();
-    return 0.0;
-  }
-  double obstacle_density(const Eigen::Vector2d&, double) const override { return 0.0; }
 
  private:
   Eigen::AlignedBox2d blocked_;
