@@ -94,7 +94,7 @@ add_ptnav_test(robot_model_test physics/robot_model_test.cpp LIBS ptnav_physics)
 # simulation_test loads scenario files and resolves meshes through app/config.
 add_ptnav_test(simulation_test physics/simulation_test.cpp LABEL integration TIMEOUT 600)
 # Obstacles added, moved and removed during a run (issue 11, item 6).
-add_ptnav_test(simulation_edit_test physics/simulation_edit_test.cpp)
+add_ptnav_test(simulation_edit_test physics/simulation_edit_test.cpp LIBS ptnav_app_config)
 # The LiDAR's terrain rays: our grid walk against Bullet's heightfield ray test (issue 14, item 3).
 add_ptnav_test(heightfield_ray_test physics/heightfield_ray_test.cpp LIBS ptnav_app ptnav_bullet)
 
