@@ -230,6 +230,9 @@ std::string validate(const AppConfig& c) {
   if (!(n.viewer_rate_hz > 0.0)) return "nav.viewer_rate_hz: must be positive";
   if (!(n.field_grid_half_width > 0.0)) return "nav.field_grid_half_width: must be positive";
   if (n.field_grid_n < 2) return "nav.field_grid_n: must be >= 2";
+  if (!(n.stuck_time_s >= 0.0 && n.stuck_time_s <= 3600.0)) return "nav.stuck_time_s: must be in [0, 3600] s";
+  if (!(n.stuck_distance > 0.0 && n.stuck_distance <= 10.0)) return "nav.stuck_distance: must be in (0, 10] m";
+  if (n.stuck_collisions < 1) return "nav.stuck_collisions: must be >= 1";
   const KinematicBackendParams& k = c.kinematic;
   if (!(k.lag_s >= 0.0)) return "kinematic.lag_s: must be >= 0";
   if (!(k.mass > 0.0)) return "kinematic.mass: must be positive";

@@ -78,6 +78,10 @@ template <class V> void describe_fields(V& v, NavigatorParams* p) {
   v.field("field_grid_half_width", &p->field_grid_half_width, "PT field arrows: grid half width [m]");
   v.field("field_grid_n", &p->field_grid_n, "PT field arrows per side");
   v.field("stop_on_collision", &p->stop_on_collision, "end the run at the first collision");
+  v.field("stuck_time_s", &p->stuck_time_s,
+          "colliding while within stuck_distance for this long ends the run as stuck (0: off) [s]");
+  v.field("stuck_distance", &p->stuck_distance, "the stuck watchdog's distance [m]");
+  v.field("stuck_collisions", &p->stuck_collisions, "contact events the stuck watchdog needs within stuck_time_s");
 }
 template <class V> void describe_fields(V& v, KinematicBackendParams* p) {
   v.field("lag_s", &p->lag_s, "velocity tracking time constant [s]");

@@ -34,6 +34,22 @@ void NavStep::log_event(double t, const std::string& level, const std::string& t
   if (viewer_) viewer_->event(t, level, text);
 }
 
+bool NavStep::stuck(double t, const Eigen::Vector2d& p) {
+  if (params_.stuck_time_s <= 0.0) return false;
+  if ((p - stuck_anchor_p_).norm() > params_.stuck_distance) {
+    stuck_anchor_p_ = p;
+    stuck_anchor_t_ = t;
+    stuck_collision_mark_ = res_.collisions;
+    return false;
+  }
+  const std::int64_t contacts = res_.collisions - stuck_collision_mark_;
+  if (t - stuck_anchor_t_ < params_.stuck_time_s || contacts < params_.stuck_collisions) return false;
+  fault(RunOutcome::kRobotFault, t,
+        fmt::format("stuck against an obstacle at ({:.2f}, {:.2f}): {} collisions and less than {:.2f} m moved in {:.1f} s",
+                    p.x(), p.y(), contacts, params_.stuck_distance, t - stuck_anchor_t_));
+  return true;
+}
+
 void NavStep::fault(RunOutcome outcome, double t, const std::string& reason) {
   res_.outcome = outcome;
   res_.reason = reason;
@@ -107,6 +123,9 @@ void NavStep::begin(const BackendState& s, const std::string& backend_name, cons
   goal_start_t_ = s.time;
   next_plan_t_ = s.time;
   last_collision_events_ = s.collision_events;
+  stuck_anchor_p_ = s.position2();
+  stuck_anchor_t_ = s.time;
+  stuck_collision_mark_ = 0;
   if (viewer_) viewer_->begin(scenario_);
   log_event(s.time, "info",
             fmt::format("run '{}' with {} goals: planner {}, controller {}, backend {}, {} mode", scenario_.name,
@@ -247,6 +266,7 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
       return end_run();
     }
   }
+  if (stuck(t, p)) return end_run();
   collect_scan(s);
 
   // 2. faults of the robot, then the user's stop

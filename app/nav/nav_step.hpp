@@ -85,6 +85,8 @@ class NavStep final {
  private:
   void log_event(double t, const std::string& level, const std::string& text);
   void fault(RunOutcome outcome, double t, const std::string& reason);
+  // The stuck watchdog at tick time t, robot at p: true (the run ended, reason recorded) when it fires.
+  bool stuck(double t, const Eigen::Vector2d& p);
   void adopt(const HighLevelResult& r, double t);
   HighLevelJob make_job(const BackendState& s, double t);
   void collect_scan(const BackendState& s);
@@ -117,6 +119,11 @@ class NavStep final {
   int trajectory_stride_{1};           // every this many of them goes into res_.trajectory
   Eigen::Vector2d last_p_{0, 0};       // position at the previous tick [m]
   std::int64_t last_collision_events_{0};
+  // The stuck watchdog (NavigatorParams::stuck_time_s): where and when the robot last moved more
+  // than stuck_distance, and the contact events since.
+  Eigen::Vector2d stuck_anchor_p_{0, 0};
+  double stuck_anchor_t_{0.0};
+  std::int64_t stuck_collision_mark_{0};  // res_.collisions when the anchor was set
   std::int64_t last_scan_seq_{0};
   std::shared_ptr<LidarScan> scan_accum_;  // sweeps since the last job
 };

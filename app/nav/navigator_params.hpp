@@ -17,6 +17,13 @@ struct NavigatorParams {
   double field_grid_half_width{2.0};  // PT vector field arrows: grid half width around the robot [m]
   int field_grid_n{9};                // … arrows per side
   bool stop_on_collision{false};      // end the run at the first collision
+  // Stuck watchdog: a robot that keeps colliding (at least stuck_collisions contact events) while
+  // it stays within stuck_distance of where it was stuck_time_s ago is pressed against an obstacle
+  // it cannot pass (a walking body pushing into rubble the map does not block): the run ends as a
+  // robot fault, the robot commanded to stop, instead of pushing on until the timeout. 0: off.
+  double stuck_time_s{20.0};          // [s]
+  double stuck_distance{0.3};         // [m]
+  int stuck_collisions{3};            // contact events within that time
   bool operator==(const NavigatorParams&) const = default;
 };
 

@@ -53,6 +53,8 @@ TEST(AppConfig, BadInputNamesFileLineAndKey) {
   expect_error("reactive:\n  limits: {enabled: yes}\n", 2, "reactive.limits.enabled", "expected true or false");
   expect_error("reactive:\n  alpha: .nan\n", 2, "reactive.alpha", "must be finite");
   expect_error("reactive:\n  pt:\n    prescribed_time_s: -1\n", 3, "reactive.pt.prescribed_time_s", "must be positive");
+  expect_error("nav:\n  stuck_time_s: -5\n", 2, "nav.stuck_time_s", "must be in [0, 3600] s");
+  expect_error("nav:\n  stuck_collisions: 0\n", 2, "nav.stuck_collisions", "must be >= 1");
   expect_error("reactive: 3\n", 1, "reactive", "expected a mapping");
 }
 

@@ -216,6 +216,55 @@ void expect_robot_fault(bool fall) {
   }
 }
 
+// The stuck watchdog: a robot held in place (pressed against something) that keeps colliding for
+// `seconds` of sim time, one contact event per second, while the step commands it on.
+RunResult held_against_an_obstacle(NavigatorParams params, double seconds, double creep_m_s = 0.0) {
+  testing::AllowLogWarnings allow;
+  Harness h(field_with({Goal{{5, 0}, std::nullopt}}), params);
+  EXPECT_GT(speed(h.until_moving().command), 1e-3);
+  const Eigen::Vector2d held = h.state.position2();
+  const double t0 = h.state.time;
+  double next_contact = t0 + 0.5;
+  std::int64_t contacts = 0;
+  while (h.state.time < t0 + seconds) {
+    if (h.tick().done) break;
+    // The body does not get through: it stays where it was (or creeps along at creep_m_s).
+    h.state.p_WB.head<2>() = held + Eigen::Vector2d(creep_m_s * (h.state.time - t0), 0.0);
+    if (h.state.time >= next_contact) {
+      ++contacts;
+      next_contact += 1.0;
+    }
+    h.state.collision_events = contacts;  // the backend's running count
+  }
+  return h.step.result();
+}
+
+TEST(NavStep, ARobotPressedAgainstAnObstacleEndsAsStuck) {
+  NavigatorParams p;
+  p.stuck_time_s = 10.0;
+  const RunResult r = held_against_an_obstacle(p, 30.0);
+  EXPECT_EQ(r.outcome, RunOutcome::kRobotFault);
+  EXPECT_NE(r.reason.find("stuck against an obstacle"), std::string::npos) << r.reason;
+  EXPECT_TRUE(has_event(r, "robot commanded to stop")) << r.reason;
+  // It fires once the window has passed, not at the first contacts, nor at the timeout.
+  EXPECT_GE(r.sim_time, 10.0);
+  EXPECT_LT(r.sim_time, 12.0);
+  EXPECT_GE(r.collisions, p.stuck_collisions);
+}
+
+TEST(NavStep, ContactWhileMakingProgressOrTheWatchdogOffIsNotStuck) {
+  NavigatorParams p;
+  p.stuck_time_s = 10.0;
+  // Brushing along an obstacle at 0.05 m/s: 0.3 m every 6 s, the window never closes.
+  EXPECT_NE(held_against_an_obstacle(p, 30.0, 0.05).outcome, RunOutcome::kRobotFault);
+  // Standing still but touching less often than stuck_collisions in the window.
+  p.stuck_collisions = 40;
+  EXPECT_NE(held_against_an_obstacle(p, 30.0).outcome, RunOutcome::kRobotFault);
+  p.stuck_collisions = 3;
+  p.stuck_time_s = 0.0;  // off
+  EXPECT_NE(held_against_an_obstacle(p, 30.0).outcome, RunOutcome::kRobotFault);
+}
+
 TEST(NavStep, FallEndsTheRunAsARobotFault) { expect_robot_fault(true); }
 TEST(NavStep, BackendFaultEndsTheRunAsARobotFault) { expect_robot_fault(false); }
 
