@@ -26,6 +26,7 @@ target_sources(ptnav_core PRIVATE
   navigation/run_metrics.cpp
   navigation/clearance.cpp
   navigation/narrow_terrain.cpp
+  navigation/line_up_aim.cpp
   navigation/target_rule.cpp
   navigation/start_state.cpp
   navigation/replan_policy.cpp

@@ -84,6 +84,7 @@ add_ptnav_test(run_metrics_test core/navigation/run_metrics_test.cpp LIBS ptnav_
 add_ptnav_test(clearance_test core/navigation/clearance_test.cpp LIBS ptnav_core)
 add_ptnav_test(narrow_terrain_test core/navigation/narrow_terrain_test.cpp LIBS ptnav_core)
 add_ptnav_test(target_rule_test core/navigation/target_rule_test.cpp LIBS ptnav_core)
+add_ptnav_test(line_up_aim_test core/navigation/line_up_aim_test.cpp LIBS ptnav_core)
 add_ptnav_test(start_state_test core/navigation/start_state_test.cpp LIBS ptnav_core)
 add_ptnav_test(replan_policy_test core/navigation/replan_policy_test.cpp LIBS ptnav_core)
 
@@ -219,6 +220,7 @@ set(PTNAV_ASAN_TESTS
   clearance_test
   narrow_terrain_test
   target_rule_test
+  line_up_aim_test
   start_state_test
   replan_policy_test
   heading_hold_test

@@ -293,8 +293,8 @@ template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("heading_hold", &p->heading_hold,
           "true (the default, an addition): hold the corridor heading (replaces the law's omega, scales its translation); false: the law (6)/(7) unmodified");
   v.field("line_up", &p->line_up,
-          "law unmodified: staging target this far before narrow terrain on its centre line's extension (0: off) [m]");
-  v.field("line_up_tolerance", &p->line_up_tolerance, "line-up: the robot goes to the staging target when farther off the line [m]");
+          "law unmodified: staging point this far before narrow terrain on its centre line's extension (0: off; 2.33 sqrt(alpha)) [m]");
+  v.field("line_up_tolerance", &p->line_up_tolerance, "line-up: the robot gets a line-up target when farther off the line [m]");
   v.field("line_up_range", &p->line_up_range, "line-up: narrow terrain this far ahead along the plan [m]");
   v.field("line_up_speed", &p->line_up_speed, "line-up: PT law initial speed towards staging and entry targets [m/s]");
   v.field("shadow_radius", &p->shadow_radius, "sensed map: unseen cells beside raised ones within this range are drops [m]");

@@ -91,9 +91,10 @@ std::string describe_narrow_rule(const NarrowTerrainParams& n) {
   std::string rule = buf;
   if (!n.heading_hold && n.line_up > 0.0) {
     std::snprintf(buf, sizeof buf,
-                  "; before narrow terrain within %.1f m ahead, more than %.2f m off its centre line: a staging target "
-                  "%.1f m before the entry on that line, then the entry, each renewed at arrival, T for %.2f m/s (an "
-                  "addition to the target choice)",
+                  "; before narrow terrain within %.1f m ahead, more than %.2f m off its centre line: a line-up target "
+                  "on that line between the staging point %.2f m before the entry and the entry (the one from which "
+                  "the law, predicted on the ideal body, reaches the entry heading along the corridor), then the "
+                  "entry, each held to arrival, T for %.2f m/s (an addition to the target choice)",
                   n.line_up_range, n.line_up_tolerance, n.line_up, n.line_up_speed);
     rule += buf;
   }

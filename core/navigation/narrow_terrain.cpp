@@ -74,22 +74,29 @@ void mark_entries(const NarrowTerrainParams& params, const PlanningMap& map, std
     if (!c[i].narrow || (i > 0 && c[i - 1].narrow)) continue;
     // The line through the stretch from 0.4 m to 2 m in: where the plan comes in diagonally, its
     // first narrow samples lie between an inflated obstacle and the stretch's side, off its line.
-    auto fit = [&](double from, double to, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
+    // The axis from the samples whose centre is the middle of the walkable surface where there are
+    // enough (a ramp's or plank's top: its sides are steps), else from every narrow sample: the
+    // free interval's centre is biased by the inflation and by unseen cells, and a plan that comes
+    // in diagonally tilts a line fitted to it.
+    auto fit = [&](double from, double to, bool surface_only, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
       std::vector<Eigen::Vector2d> pts;
       double along = 0.0;
       for (std::size_t j = i; j < c.size() && along < to; ++j) {
         if (j > i) along += (c[j].centre - c[j - 1].centre).norm();
-        if (c[j].narrow && along >= from) pts.push_back(c[j].centre);
+        if (c[j].narrow && along >= from && (c[j].surface || !surface_only)) pts.push_back(c[j].centre);
       }
       return principal_axis(pts, 0.05, mean, dir);
     };
     Eigen::Vector2d mean, dir;
-    if (!fit(0.4, 2.0, &mean, &dir) && !fit(0.0, 1.0, &mean, &dir)) continue;
+    if (!fit(0.4, 4.0, false, &mean, &dir) && !fit(0.0, 1.0, false, &mean, &dir)) continue;
     if (dir.dot(c[std::min(i + 10, c.size() - 1)].centre - c[i].centre) < 0.0) dir = -dir;
     const Eigen::Vector2d entry = mean + dir * dir.dot(c[i].centre - mean);
     for (double L = params.line_up; L >= params.line_up / 3.0 - 1e-9; L -= 0.2) {
-      bool free = true;
-      for (double u = 0.1; u <= L + 1e-9 && free; u += 0.05) free = !map.in_collision(entry - u * dir);
+      bool free = true;  // every 5 cm from 0.1 m out, and the staging point itself
+      for (double u = 0.1; free; u += 0.05) {
+        free = !map.in_collision(entry - std::min(u, L) * dir);
+        if (u >= L) break;
+      }
       if (!free) continue;
       c[i].entry = true;
       c[i].entry_point = entry;
@@ -132,13 +139,22 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
     c.blocked = in_window && map.in_collision(q);
     if (in_window && v.norm() > 1e-6 && !c.blocked) {
       const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
-      auto free_to = [&](double sign) {
+      // How far the free interval reaches along ±n, and whether a blocked cell bounds it there.
+      auto free_to = [&](double sign, bool* bounded) {
         double d = 0.0;
         while (d + ds <= params.search_half_width && !map.in_collision(q + sign * (d + ds) * n)) d += ds;
+        *bounded = d + ds <= params.search_half_width;
         return d;
       };
-      const double a = free_to(1.0), b = free_to(-1.0);
-      c.narrow = a + b < params.width;
+      bool bound_a = false, bound_b = false;
+      const double a = free_to(1.0, &bound_a), b = free_to(-1.0, &bound_b);
+      // With the line-up, narrow only between two bounds: a path that passes close to one obstacle
+      // with open floor on its other side (beside the cylinder at the bridge's ramp foot) is in no
+      // corridor, and an entry and staging point fitted there lead the robot astray (the bridge,
+      // law unmodified: 9 of 13 starts cross with this, 5 of 13 without, 2026-12-22). The
+      // heading hold keeps the one-sided reading it was measured with (13 of 13; 12 of 13 with
+      // the two-sided one, which starts its alignment later beside that cylinder).
+      c.narrow = (!line_up || (bound_a && bound_b)) && a + b < params.width;
       if (c.narrow) {
         c.centre = q + 0.5 * (a - b) * n;
         // The free interval is biased where one side is an unseen drop (blocked cell by cell) and
@@ -146,7 +162,10 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
         // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
         // by steps or unseen cells on both sides and narrow, is the better centre line.
         Eigen::Vector2d s;
-        if (surface_centre(params, elevation, q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
+        if (surface_centre(params, elevation, q, n, &s)) {  // even over a cell the map blocks: a gap in the sweeps
+          c.centre = s;
+          c.surface = true;
+        }
       }
     }
     out.push_back(c);
@@ -216,7 +235,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       if (!c[j].entry) break;
       const Eigen::Vector2d axis = c[j].entry_axis, normal(-axis.y(), axis.x());
       const double s = axis.dot(p - c[j].entry_point), y = normal.dot(p - c[j].entry_point);
-      if (s > -0.3) break;  // at the entry already (or past it): the rule below
+      if (s > -kLineUpAtEntry) break;  // at the entry already (or past it): the rule below
       // Off the line: the staging point; on it: the entry. Each renewed at arrival (the caller's
       // reach test), at T or on a new plan.
       const Eigen::Vector2d target = std::abs(y) > params.line_up_tolerance ? c[j].stage : c[j].entry_point;
@@ -224,6 +243,8 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       std::optional<NavTarget> n = timed_target(bound, p, target, bound.min_time, params.line_up_speed, t);
       if (!n) return false;
       n->line_up = true;
+      n->entry_W = c[j].entry_point;
+      n->stage_W = c[j].stage;
       n->heading = std::atan2(axis.y(), axis.x());
       *out = *n;
       return true;

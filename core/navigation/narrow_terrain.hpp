@@ -62,7 +62,7 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-21) 6 of 13 start poses cross with the
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-22) 9 of 13 start poses cross with the
   // line-up below, 2 of 13 without, against 13 of 13 with the hold.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
@@ -71,14 +71,24 @@ struct NarrowTerrainParams {
   bool heading_hold{true};
   // Line-up before narrow terrain, the law unmodified (an addition to the paper's choice of target):
   // when the plan enters narrow terrain within line_up_range ahead and the robot stands more than
-  // line_up_tolerance off the extension of its centre line, the law first gets a staging target on
-  // that extension line_up before the entry (checked free on the planning map), then the entry
-  // itself, each renewed at arrival. The PT law drives the bearing delta to 0 together with r, so
-  // the robot arrives at the entry with its heading along the approach from the staging point,
-  // i.e. along the corridor: the approach direction fixes the heading. 0: off.
-  double line_up{1.2};             // [m]
+  // line_up_tolerance off the extension of its centre line, the law first gets a line-up target on
+  // that extension between the staging point line_up before the entry (the segment checked free on
+  // the planning map) and the entry: the point from which it reaches the entry heading along the
+  // corridor (aimed by prediction, core/navigation/line_up_aim.hpp); then the entry itself. Each is
+  // held to arrival, also through new plans that line up with the same entry.
+  // Why the staging distance is 2.33 sqrt(alpha): with k_r = k_delta the PT law (7) keeps
+  // delta / r at its initial value delta0 / r0 while the target is held, and the allocation (6)
+  // turns the heading at d(psi)/ds = 2 f delta / r and the line of sight at d(theta)/ds =
+  // (2 f - 1) delta / r per metre s walked, f = r^2 / (r^2 + alpha) (small delta). At arrival
+  // (delta = 0) the heading is therefore theta0 + (delta0 / r0) (r0 - 2 sqrt(alpha) atan(r0 / sqrt(alpha))):
+  // for r0 = x sqrt(alpha) with x = 2 atan(x), i.e. x = 2.331, the robot arrives with its heading
+  // along the line of sight from where it started, whatever its heading there. From the staging
+  // point on the centre line's extension that line is the corridor's axis: the approach fixes the
+  // heading. (At r0 = 1.2 m instead 46 % of the heading error at the staging point is left.)
+  // The value is for reactive.alpha = 1 (the paper's); scale it by sqrt(alpha). 0: off.
+  double line_up{2.33};            // [m]
   double line_up_tolerance{0.12};  // [m]
-  double line_up_range{3.0};       // narrow terrain this far ahead of the robot along the plan [m]
+  double line_up_range{4.5};       // narrow terrain this far ahead of the robot along the plan [m]
   double line_up_speed{0.5};       // the law's initial speed towards a line-up target (open floor) [m/s]
   double shadow_radius{1.2};       // sensed maps: unknown cells beside raised known cells within this distance of
                                    // the robot count as drops (inside the lowest LiDAR ring, 0.4 m / tan 15° ≈ 1.5 m) [m]
@@ -95,6 +105,7 @@ struct CorridorSample {
   Eigen::Vector2d centre{0, 0};    // centre of the free interval across the trajectory (the point itself if not narrow) [m]
   bool narrow{false};              // the free interval is narrower than NarrowTerrainParams::width
   bool blocked{false};             // the trajectory point itself is in collision on the map
+  bool surface{false};             // narrow, and the centre is the middle of the walkable surface (surface_centre)
   // On the first sample of a narrow stretch (see NarrowTerrainParams::line_up): the entry point on
   // the stretch's fitted centre line, that line's direction, and the staging point line_up before
   // the entry (the straight segment staging -> entry free on the planning map).
@@ -109,9 +120,12 @@ struct CorridorSample {
 inline constexpr double kCorridorDt = 0.05;      // corridor samples this far apart in trajectory time [s]
 inline constexpr double kCorridorBehind = 1.0;   // intervals searched from this long before the sample nearest the robot [s]
 inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (the target looks no further) [s]
-inline constexpr double kCorridorAheadLineUp = 8.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
+inline constexpr double kCorridorAheadLineUp = 10.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
 inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
-inline constexpr double kNarrowFitMargin = 0.5;  // centre-line fit: this far behind the robot and past the target [m]
+inline constexpr double kNarrowFitMargin = 0.5;
+inline constexpr double kLineUpAtEntry = 0.3;     // a line-up ends this close to its entry (the corridor rule takes over) [m]
+inline constexpr double kLineUpOtherEntry = 0.5;  // an entry this far from the line-up's is another one [m]
+inline constexpr double kLineUpAimStep = 0.2;     // aimed line-up targets: candidates this far apart [m]  // centre-line fit: this far behind the robot and past the target [m]
 
 // The straight line through `pts` (at least 5) along their principal axis: their mean and the
 // unit direction of the largest eigenvalue of their scatter. False (outputs untouched) when fewer

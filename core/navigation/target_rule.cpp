@@ -1,5 +1,9 @@
 #include "core/navigation/target_rule.hpp"
 
+#include <algorithm>
+
+#include "core/navigation/line_up_aim.hpp"
+
 namespace ptnav {
 
 namespace {
@@ -10,6 +14,22 @@ void fit_body_limits(const TargetRuleParams& params, const Eigen::Vector3d& pose
   if (!params.local.body_limits || !target->valid) return;
   target->T = body_prescribed_time(params.law, params.local.limit_margin, Pose2{pose.x(), pose.y(), pose.z()},
                                    target->target_W, target->T);
+}
+
+// A new line-up target aimed (core/navigation/line_up_aim.hpp): the point between the staging
+// point and the entry at which the law arrives heading along the corridor, timed as the line-up
+// targets are (narrow_target: the T bound, and the law starting at line_up_speed).
+void aim(const TargetRuleParams& params, const Eigen::Vector3d& pose, NavTarget* target) {
+  const NarrowTerrainParams& w = params.narrow;
+  auto time_of = [&](double r0) {
+    const double T = feasible_prescribed_time(r0, params.law_limits.v_max, params.k_r, params.m, params.local.min_time);
+    return T < 0.0 ? T : std::max(T, (1.0 + params.m) * r0 / w.line_up_speed);
+  };
+  const LineUpAim a = aim_line_up(params.law, Pose2{pose.x(), pose.y(), pose.z()}, target->stage_W, target->entry_W,
+                                  target->heading, kLineUpAimStep, time_of);
+  if (a.heading_error < 0.0) return;  // no candidate: keep the rule's target
+  target->target_W = a.target;
+  target->T = a.T;
 }
 
 }  // namespace
@@ -27,14 +47,21 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
   const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
   if (is_narrow) {
-    // A line-up target is kept to arrival (the law's promise fixes the heading there); a change
-    // between line-up and corridor targets renews at once.
+    // A line-up target is kept to arrival, also through new plans and while the robot's path to
+    // it bends off the centre line, as long as the plan lines up with the same entry: the heading
+    // at arrival follows from the whole approach (NarrowTerrainParams::line_up), and a target
+    // renewed on the way loses it. A change between line-up and corridor targets renews at once.
+    // (A new plan's corridor record may miss the stretch's entry, or place it a few cm elsewhere:
+    // the line-up goes on unless the robot is at the entry or the plan lines up with another one.)
+    const bool at_entry = cur.line_up && (p - cur.entry_W).norm() <= kLineUpAtEntry;
+    const bool other_entry = cur.line_up && narrow.line_up && (narrow.entry_W - cur.entry_W).norm() > kLineUpOtherEntry;
+    if (cur.valid && cur.line_up && !reached && !at_entry && !other_entry) return cur;
     const bool periodic = !cur.line_up && (params.narrow.periodic_retarget || narrow_steers(params.narrow)) &&
                           t >= cur.t0 + params.narrow.retarget_period_s;
-    const bool switched = cur.line_up != narrow.line_up ||
-                          (narrow.line_up && (narrow.target_W - cur.target_W).norm() > 0.25);
+    const bool switched = cur.line_up != narrow.line_up || (narrow.line_up && other_entry);
     const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic || switched;
     if (!stale) return cur;
+    if (narrow.line_up) aim(params, pose, &narrow);
     fit_body_limits(params, pose, &narrow);
     return narrow;
   }

@@ -122,7 +122,7 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
 
 // Issue 17: the paper's law (6)/(7) itself on the bridge (no heading hold): the narrow-terrain rule
 // only chooses targets (the line-up, then steered ones) and T; the report says so. From the
-// scenario's own start it crosses (from 6 of 13 starts of tests/bench/bridge_starts.sh).
+// scenario's own start it crosses (as from 9 of 13 starts of tests/bench/bridge_starts.sh).
 TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   const RunOutput out = run("bridge", "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
   expect_success(out);
@@ -130,7 +130,8 @@ TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   const std::string law = out.report.at("law").get<std::string>();
   EXPECT_NE(law.find("unmodified everywhere"), std::string::npos) << law;
   const std::string rule = out.report.at("narrow_terrain_rule").get<std::string>();
-  EXPECT_NE(rule.find("staging target"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("line-up target"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("staging point 2.33 m before the entry"), std::string::npos) << rule;
   EXPECT_NE(rule.find("the law (6)/(7) unmodified"), std::string::npos) << rule;
 }
 

@@ -3,6 +3,8 @@
 // period in the periodic mode) with the corridor's heading.
 #include "core/navigation/target_rule.hpp"
 
+#include "core/navigation/line_up_aim.hpp"
+
 #include <gtest/gtest.h>
 
 #include "tests/core/planning/disc_map.hpp"
@@ -167,6 +169,67 @@ TEST(TargetRule, SteeredNarrowTargetIsRenewedEveryPeriodWithoutAHeading) {
   EXPECT_DOUBLE_EQ(b.t0, 4.0 + r.narrow.retarget_period_s);
   EXPECT_NEAR((b.target_W - Eigen::Vector2d(2.05, 0.03)).norm(), r.narrow.look_ahead, 1e-6);  // from the robot
   EXPECT_LT(b.target_W.y(), 0.03);  // turned towards the centre line y = 0
+}
+
+// Open floor for x < x0, then a corridor |y| <= 0.2 up to x = 14.
+class EntryCorridor final : public PlanningMap {
+ public:
+  explicit EntryCorridor(double x0) : x0_(x0) {}
+  Eigen::Vector2d min_corner() const override { return {-1, -5}; }
+  Eigen::Vector2d max_corner() const override { return {20, 5}; }
+  double resolution() const override { return 0.1; }
+  bool in_collision(const Eigen::Vector2d& p) const override { return p.x() >= x0_ && p.x() <= 14.0 && std::abs(p.y()) > 0.2; }
+  double clearance(const Eigen::Vector2d&) const override { return 1.0; }
+  bool nearest_obstacle(const Eigen::Vector2d&, double, ObstaclePair*) const override { return false; }
+  double terrain_cost(const Eigen::Vector2d&, Eigen::Vector2d*) const override { return 0.0; }
+  double obstacle_density(const Eigen::Vector2d&, double) const override { return 0.0; }
+
+ private:
+  double x0_;
+};
+
+// Issue 17, the line-up (law unmodified): its target is aimed (core/navigation/line_up_aim.hpp)
+// and held to arrival, through new plans that line up with the same entry; it gives way at the
+// entry (the corridor rule), on arrival, and to a plan that lines up with another entry.
+TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
+  TargetRuleParams r = rule();
+  r.narrow.heading_hold = false;
+  const Trajectory tr = straight({1, 0}, {13, 0}, 0.5);
+  const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  auto corridor = [&](double x0, const Eigen::Vector2d& robot, double t) {
+    return annotate_corridor(r.narrow, EntryCorridor(x0), unknown, tr, t, robot);
+  };
+  const Eigen::Vector3d robot(3.0, 0.6, 0.4);  // 0.6 m off the line, 3 m before the entry at x = 6, turned
+  const std::vector<CorridorSample> c = corridor(6.0, robot.head<2>(), 4.0);
+  const NavTarget a = next_nav_target(r, &c, tr, 4.0, robot, NavTarget{}, false);
+  ASSERT_TRUE(a.valid);
+  ASSERT_TRUE(a.line_up);
+  EXPECT_NEAR(a.entry_W.x(), 6.0, 0.06);
+  EXPECT_NEAR(a.target_W.y(), 0.0, 0.02);  // on the centre line's extension, between staging point and entry
+  EXPECT_GE(a.target_W.x(), a.stage_W.x() - 1e-9);
+  EXPECT_LE(a.target_W.x(), a.entry_W.x() + 1e-9);
+  // The aimed point is the best of the candidates: no worse than the rule's staging point itself.
+  const LineUpAim aimed = aim_line_up(r.law, Pose2{robot.x(), robot.y(), robot.z()}, a.stage_W, a.entry_W, 0.0,
+                                      kLineUpAimStep, [](double r0) { return 2.0 * r0 / 0.5; });
+  EXPECT_NEAR((aimed.target - a.target_W).norm(), 0.0, 1e-9);
+  // Held through a new plan with the same entry, while the robot walks towards it.
+  const Eigen::Vector3d later(3.3, 0.45, 0.3);
+  const std::vector<CorridorSample> c2 = corridor(6.0, later.head<2>(), 5.0);
+  EXPECT_EQ(next_nav_target(r, &c2, tr, 5.0, later, a, true), a);
+  // Arrived: a new line-up target (the robot on the line now: the entry), set now.
+  const Eigen::Vector3d there(a.target_W.x() - 0.02, a.target_W.y(), 0.0);
+  const NavTarget b = next_nav_target(r, &c2, tr, 9.0, there, a, false);
+  EXPECT_DOUBLE_EQ(b.t0, 9.0);
+  EXPECT_TRUE(b.line_up);
+  // At the entry: the corridor rule.
+  const Eigen::Vector3d at_entry(5.85, 0.0, 0.0);
+  EXPECT_FALSE(next_nav_target(r, &c2, tr, 12.0, at_entry, b, false).line_up);
+  // A new plan that lines up with another entry (the corridor now starts at x = 7): replaced.
+  const std::vector<CorridorSample> c3 = corridor(7.0, later.head<2>(), 5.0);
+  const NavTarget d = next_nav_target(r, &c3, tr, 5.0, later, a, true);
+  EXPECT_TRUE(d.line_up);
+  EXPECT_NEAR(d.entry_W.x(), 7.0, 0.06);
+  EXPECT_DOUBLE_EQ(d.t0, 5.0);
 }
 
 }  // namespace
