@@ -72,23 +72,20 @@ void mark_entries(const NarrowTerrainParams& params, const PlanningMap& map, std
   std::vector<CorridorSample>& c = *record;
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!c[i].narrow || (i > 0 && c[i - 1].narrow)) continue;
-    // The line through the stretch from 0.4 m to 2 m in: where the plan comes in diagonally, its
-    // first narrow samples lie between an inflated obstacle and the stretch's side, off its line.
-    // The axis from the samples whose centre is the middle of the walkable surface where there are
-    // enough (a ramp's or plank's top: its sides are steps), else from every narrow sample: the
-    // free interval's centre is biased by the inflation and by unseen cells, and a plan that comes
-    // in diagonally tilts a line fitted to it.
-    auto fit = [&](double from, double to, bool surface_only, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
+    // The line through the stretch from 0.4 m to 4 m in: where the plan comes in diagonally, its
+    // first narrow samples lie between an inflated obstacle and the stretch's side, off its line,
+    // and a fit to its first 2 m only was tilted by up to 0.5 rad (the bridge, 2026-12-22).
+    auto fit = [&](double from, double to, Eigen::Vector2d* mean, Eigen::Vector2d* dir) {
       std::vector<Eigen::Vector2d> pts;
       double along = 0.0;
       for (std::size_t j = i; j < c.size() && along < to; ++j) {
         if (j > i) along += (c[j].centre - c[j - 1].centre).norm();
-        if (c[j].narrow && along >= from && (c[j].surface || !surface_only)) pts.push_back(c[j].centre);
+        if (c[j].narrow && along >= from) pts.push_back(c[j].centre);
       }
       return principal_axis(pts, 0.05, mean, dir);
     };
     Eigen::Vector2d mean, dir;
-    if (!fit(0.4, 4.0, false, &mean, &dir) && !fit(0.0, 1.0, false, &mean, &dir)) continue;
+    if (!fit(0.4, 4.0, &mean, &dir) && !fit(0.0, 1.0, &mean, &dir)) continue;
     if (dir.dot(c[std::min(i + 10, c.size() - 1)].centre - c[i].centre) < 0.0) dir = -dir;
     const Eigen::Vector2d entry = mean + dir * dir.dot(c[i].centre - mean);
     for (double L = params.line_up; L >= params.line_up / 3.0 - 1e-9; L -= 0.2) {
@@ -162,10 +159,7 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
         // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
         // by steps or unseen cells on both sides and narrow, is the better centre line.
         Eigen::Vector2d s;
-        if (surface_centre(params, elevation, q, n, &s)) {  // even over a cell the map blocks: a gap in the sweeps
-          c.centre = s;
-          c.surface = true;
-        }
+        if (surface_centre(params, elevation, q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
       }
     }
     out.push_back(c);
@@ -236,8 +230,8 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       const Eigen::Vector2d axis = c[j].entry_axis, normal(-axis.y(), axis.x());
       const double s = axis.dot(p - c[j].entry_point), y = normal.dot(p - c[j].entry_point);
       if (s > -kLineUpAtEntry) break;  // at the entry already (or past it): the rule below
-      // Off the line: the staging point; on it: the entry. Each renewed at arrival (the caller's
-      // reach test), at T or on a new plan.
+      // Off the line: the staging point; on it: the entry. The caller aims it (the point between the
+      // two from which the law reaches the entry along the axis) and holds it to arrival or T.
       const Eigen::Vector2d target = std::abs(y) > params.line_up_tolerance ? c[j].stage : c[j].entry_point;
       if ((target - p).norm() < 1e-3) break;
       std::optional<NavTarget> n = timed_target(bound, p, target, bound.min_time, params.line_up_speed, t);

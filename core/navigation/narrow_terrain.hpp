@@ -105,7 +105,6 @@ struct CorridorSample {
   Eigen::Vector2d centre{0, 0};    // centre of the free interval across the trajectory (the point itself if not narrow) [m]
   bool narrow{false};              // the free interval is narrower than NarrowTerrainParams::width
   bool blocked{false};             // the trajectory point itself is in collision on the map
-  bool surface{false};             // narrow, and the centre is the middle of the walkable surface (surface_centre)
   // On the first sample of a narrow stretch (see NarrowTerrainParams::line_up): the entry point on
   // the stretch's fitted centre line, that line's direction, and the staging point line_up before
   // the entry (the straight segment staging -> entry free on the planning map).

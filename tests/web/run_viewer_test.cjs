@@ -135,16 +135,13 @@ async function main() {
     // The entity tree: expand the World view and its /world entity in the blueprint panel, then
     // click the rows below one by one and collect what each selects. The Log view is maximised
     // first, so that the software renderer does not redraw the 3D view for every click.
+    // The tree's state is not fixed when the test starts: the viewer sometimes has the World view,
+    // /world and /world/a1 expanded already (seen once in CI: toggling then collapsed the view), so
+    // each row is clicked and what it selects decides whether to expand or collapse.
     await page.mouse.click(tree.maximiseLogX, tree.maximiseLogY);
     await sleep(1500);
-    await page.mouse.click(tree.viewArrowX, tree.viewRowY);
-    await sleep(1500);
-    await page.mouse.click(tree.worldArrowX, tree.worldRowY);
-    await sleep(1500);
-    const selected = [];
-    const wanted = ['/world/robot', '/world/a1', '/world/plan/trajectory', '/world/plan/local_target',
-                    '/world/map/terrain_cost', '/world/map/occupied'];
-    for (let y = tree.worldRowY + tree.pitch; y <= tree.lastY; y += tree.pitch) {
+    // The entity paths the click on the row at y selects (empty: none, or not an entity).
+    const selectRow = async (y) => {
       const before = await page.evaluate(() => window.ptnavEvents.length);
       await page.mouse.move(tree.labelX, y);
       await sleep(200);
@@ -155,7 +152,30 @@ async function main() {
         sel = await page.evaluate((n) => window.ptnavEvents.slice(n).filter((e) => e.name === 'selection_change').pop(), before);
       }
       const items = (sel && sel.event && sel.event.items) || [];
-      const paths = items.filter((it) => it.type === 'entity').map((it) => it.entity_path);
+      return items.filter((it) => it.type === 'entity').map((it) => it.entity_path);
+    };
+    const under = (paths, parent) => paths.some((p) => p.startsWith(parent + '/'));
+    if (!(await selectRow(tree.worldRowY)).includes('/world')) {  // the World view collapsed: expand it
+      log('tree: expanding the World view');
+      await page.mouse.click(tree.viewArrowX, tree.viewRowY);
+      await sleep(1500);
+    }
+    const first = await selectRow(tree.worldRowY + tree.pitch);
+    if (!under(first, '/world')) {  // /world collapsed: expand it
+      log('tree: expanding /world');
+      await page.mouse.click(tree.worldArrowX, tree.worldRowY);
+      await sleep(1500);
+    } else if (under(await selectRow(tree.worldRowY + 2 * tree.pitch), first[0])) {
+      // the first child (the A1 model, 17 rows of links) expanded: collapse it
+      log(`tree: collapsing ${first[0]}`);
+      await page.mouse.click(tree.worldArrowX + (tree.worldArrowX - tree.viewArrowX), tree.worldRowY + tree.pitch);
+      await sleep(1500);
+    }
+    const selected = [];
+    const wanted = ['/world/robot', '/world/a1', '/world/plan/trajectory', '/world/plan/local_target',
+                    '/world/map/terrain_cost', '/world/map/occupied'];
+    for (let y = tree.worldRowY + tree.pitch; y <= tree.lastY; y += tree.pitch) {
+      const paths = await selectRow(y);
       log(`row y=${y}: ${paths.join(', ') || '(no selection)'}`);
       selected.push(...paths);
       if (wanted.every((w) => selected.includes(w))) break;
