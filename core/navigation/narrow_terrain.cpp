@@ -148,7 +148,7 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
       // With the line-up, narrow only between two bounds: a path that passes close to one obstacle
       // with open floor on its other side (beside the cylinder at the bridge's ramp foot) is in no
       // corridor, and an entry and staging point fitted there lead the robot astray (the bridge,
-      // law unmodified: 9 of 13 starts cross with this, 5 of 13 without, 2026-12-22). The
+      // law unmodified, 2026-12-22: 9 of 13 starts crossed with this, 5 of 13 without). The
       // heading hold keeps the one-sided reading it was measured with (13 of 13; 12 of 13 with
       // the two-sided one, which starts its alignment later beside that cylinder).
       c.narrow = (!line_up || (bound_a && bound_b)) && a + b < params.width;

@@ -62,7 +62,7 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-22) 9 of 13 start poses cross with the
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-22) 12 of 13 start poses cross with the
   // line-up below, 2 of 13 without, against 13 of 13 with the hold.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
@@ -122,7 +122,7 @@ inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (t
 inline constexpr double kCorridorAheadLineUp = 10.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
 inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
 inline constexpr double kNarrowFitMargin = 0.5;
-inline constexpr double kLineUpAtEntry = 0.3;     // a line-up ends this close to its entry (the corridor rule takes over) [m]
+inline constexpr double kLineUpAtEntry = 0.15;    // a line-up ends this close to its entry, i.e. on it (the corridor rule takes over) [m]
 inline constexpr double kLineUpOtherEntry = 0.5;  // an entry this far from the line-up's is another one [m]
 inline constexpr double kLineUpAimStep = 0.2;     // aimed line-up targets: candidates this far apart [m]  // centre-line fit: this far behind the robot and past the target [m]
 

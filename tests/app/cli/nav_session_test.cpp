@@ -122,7 +122,7 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
 
 // Issue 17: the paper's law (6)/(7) itself on the bridge (no heading hold): the narrow-terrain rule
 // only chooses targets (the line-up, then steered ones) and T; the report says so. From the
-// scenario's own start it crosses (as from 9 of 13 starts of tests/bench/bridge_starts.sh).
+// scenario's own start it crosses (as from 12 of 13 starts of tests/bench/bridge_starts.sh).
 TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   const RunOutput out = run("bridge", "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
   expect_success(out);

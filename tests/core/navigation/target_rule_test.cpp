@@ -222,7 +222,7 @@ TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
   EXPECT_DOUBLE_EQ(b.t0, 9.0);
   EXPECT_TRUE(b.line_up);
   // At the entry: the corridor rule.
-  const Eigen::Vector3d at_entry(5.85, 0.0, 0.0);
+  const Eigen::Vector3d at_entry(5.9, 0.0, 0.0);
   EXPECT_FALSE(next_nav_target(r, &c2, tr, 12.0, at_entry, b, false).line_up);
   // A new plan that lines up with another entry (the corridor now starts at x = 7): replaced.
   const std::vector<CorridorSample> c3 = corridor(7.0, later.head<2>(), 5.0);
