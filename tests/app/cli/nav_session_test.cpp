@@ -124,8 +124,12 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
 // only chooses targets (the line-up, then steered ones) and T; the report says so. From the
 // scenario's own start it crosses (as from 12 of 13 starts of tests/bench/bridge_starts.sh).
 TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
+  // One planning cycle may fail on the way and the next succeed (2026-12-22: "open set empty" once
+  // at 29.3 s, 1 of the 5 allowed in a row, logged as a warning); more than two is a regression.
+  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge", "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
   expect_success(out);
+  EXPECT_LE(out.report.at("plan_failures").get<int>(), 2);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
   const std::string law = out.report.at("law").get<std::string>();
   EXPECT_NE(law.find("unmodified everywhere"), std::string::npos) << law;
