@@ -25,6 +25,10 @@ namespace ptnav {
 double predicted_arrival_heading(const ReactiveParams& params, const Pose2& pose, const Eigen::Vector2d& target,
                                  double T, double rate_hz, bool* arrived);
 
+// The rate at which aim_line_up() simulates the law [Hz]: the predicted arrival heading differs
+// from the controller's 500 Hz by far less than the body tracks it.
+inline constexpr double kLineUpPredictionRateHz = 50.0;
+
 // One line-up choice: the aimed point and its T.
 struct LineUpAim {
   Eigen::Vector2d target{0, 0};  // on the segment stage -> entry [m]
@@ -41,7 +45,7 @@ bool predicted_arrival(const ReactiveParams& params, const Pose2& pose, const Ei
   const double T = time_of(r0);
   if (!(T > 0.0)) return false;
   bool arrived = false;
-  const double heading = predicted_arrival_heading(params, pose, target, T, 50.0, &arrived);
+  const double heading = predicted_arrival_heading(params, pose, target, T, kLineUpPredictionRateHz, &arrived);
   if (!arrived) return false;
   *out = Pose2{target.x(), target.y(), heading};
   if (T_out) *T_out = T;

@@ -169,20 +169,23 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
   return out;
 }
 
+double narrow_prescribed_time(const PtTimeBound& bound, double r0, double min_time, double speed) {
+  const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m, min_time);
+  return T_rule < 0.0 ? T_rule : std::max(T_rule, (1.0 + bound.m) * r0 / speed);
+}
+
 namespace {
 
-// A narrow-terrain target at `target` for a robot at p, set at t: T is the rule's bound (no less
-// than min_time), and no shorter than the T at which the law starts at `speed` (its initial speed
-// is (k_r + (1 + m)/T)·r0). Nothing when the bound is infeasible.
+// A narrow-terrain target at `target` for a robot at p, set at t, timed by narrow_prescribed_time().
+// Nothing when the bound is infeasible.
 std::optional<NavTarget> timed_target(const PtTimeBound& bound, const Eigen::Vector2d& p, const Eigen::Vector2d& target,
                                       double min_time, double speed, double t) {
-  const double r0 = (target - p).norm();
-  const double T_rule = feasible_prescribed_time(r0, bound.v_max, bound.k_r, bound.m, min_time);
-  if (T_rule < 0.0) return std::nullopt;
+  const double T = narrow_prescribed_time(bound, (target - p).norm(), min_time, speed);
+  if (T < 0.0) return std::nullopt;
   NavTarget n;
   n.valid = true;
   n.target_W = target;
-  n.T = std::max(T_rule, (1.0 + bound.m) * r0 / speed);
+  n.T = T;
   n.t0 = t;
   n.narrow = true;
   return n;

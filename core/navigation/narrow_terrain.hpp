@@ -157,6 +157,11 @@ struct PtTimeBound {
   bool operator==(const PtTimeBound&) const = default;
 };
 
+// T of a narrow-terrain target r0 away: the rule's bound (feasible_prescribed_time, no less than
+// min_time), and no shorter than the T at which the law starts at `speed` (its initial speed is
+// (k_r + (1 + m)/T)·r0). Negative when the bound is infeasible.
+[[nodiscard]] double narrow_prescribed_time(const PtTimeBound& bound, double r0, double min_time, double speed);
+
 // The narrow-terrain target at sim time t for a robot at p, from the corridor record of
 // `trajectory`: from the sample nearest the robot (within ±5 s of the trajectory's clock), the
 // centre-line point params.look_ahead further on (never past a sample now blocked), projected on

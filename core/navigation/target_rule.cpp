@@ -1,7 +1,5 @@
 #include "core/navigation/target_rule.hpp"
 
-#include <algorithm>
-
 #include "core/navigation/line_up_aim.hpp"
 
 namespace ptnav {
@@ -17,14 +15,10 @@ void fit_body_limits(const TargetRuleParams& params, const Eigen::Vector3d& pose
 }
 
 // A new line-up target aimed (core/navigation/line_up_aim.hpp): the point between the staging
-// point and the entry at which the law arrives heading along the corridor, timed as the line-up
-// targets are (narrow_target: the T bound, and the law starting at line_up_speed).
-void aim(const TargetRuleParams& params, const Eigen::Vector3d& pose, NavTarget* target) {
-  const NarrowTerrainParams& w = params.narrow;
-  auto time_of = [&](double r0) {
-    const double T = feasible_prescribed_time(r0, params.law_limits.v_max, params.k_r, params.m, params.local.min_time);
-    return T < 0.0 ? T : std::max(T, (1.0 + params.m) * r0 / w.line_up_speed);
-  };
+// point and the entry at which the law arrives heading along the corridor, timed as narrow_target
+// times line-up targets.
+void aim(const TargetRuleParams& params, const PtTimeBound& bound, const Eigen::Vector3d& pose, NavTarget* target) {
+  auto time_of = [&](double r0) { return narrow_prescribed_time(bound, r0, bound.min_time, params.narrow.line_up_speed); };
   const LineUpAim a = aim_line_up(params.law, Pose2{pose.x(), pose.y(), pose.z()}, target->stage_W, target->entry_W,
                                   target->heading, kLineUpAimStep, time_of);
   if (a.heading_error < 0.0) return;  // no candidate: keep the rule's target
@@ -58,10 +52,10 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
     if (cur.valid && cur.line_up && !reached && !at_entry && !other_entry) return cur;
     const bool periodic = !cur.line_up && (params.narrow.periodic_retarget || narrow_steers(params.narrow)) &&
                           t >= cur.t0 + params.narrow.retarget_period_s;
-    const bool switched = cur.line_up != narrow.line_up || (narrow.line_up && other_entry);
+    const bool switched = cur.line_up != narrow.line_up || other_entry;
     const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic || switched;
     if (!stale) return cur;
-    if (narrow.line_up) aim(params, pose, &narrow);
+    if (narrow.line_up) aim(params, bound, pose, &narrow);
     fit_body_limits(params, pose, &narrow);
     return narrow;
   }

@@ -70,7 +70,9 @@ TEST(LineUpAim, AimsAtThePointFromWhichTheEntryIsReachedAlongTheAxis) {
       best = std::min(best, std::abs(wrap_angle(at_entry.yaw)));
     }
     EXPECT_NEAR(a.heading_error, best, 1e-9) << robot.x << ", " << robot.y << ", " << robot.yaw;
-    if (robot.x < -0.5) EXPECT_LT(a.heading_error, 0.15);
+    if (robot.x < -0.5) {
+      EXPECT_LT(a.heading_error, 0.15);
+    }
     // Aiming at the entry directly arrives no closer to the axis (from the first pose: 3 times further off).
     Pose2 direct;
     ASSERT_TRUE(predicted_arrival(law, robot, entry, line_up_time, &direct, nullptr));

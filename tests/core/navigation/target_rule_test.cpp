@@ -209,9 +209,13 @@ TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
   EXPECT_GE(a.target_W.x(), a.stage_W.x() - 1e-9);
   EXPECT_LE(a.target_W.x(), a.entry_W.x() + 1e-9);
   // The aimed point is the best of the candidates: no worse than the rule's staging point itself.
+  const PtTimeBound bound{r.law_limits.v_max, r.k_r, r.m, r.local.min_time};
   const LineUpAim aimed = aim_line_up(r.law, Pose2{robot.x(), robot.y(), robot.z()}, a.stage_W, a.entry_W, 0.0,
-                                      kLineUpAimStep, [](double r0) { return 2.0 * r0 / 0.5; });
+                                      kLineUpAimStep, [&](double r0) {
+                                        return narrow_prescribed_time(bound, r0, bound.min_time, r.narrow.line_up_speed);
+                                      });
   EXPECT_NEAR((aimed.target - a.target_W).norm(), 0.0, 1e-9);
+  EXPECT_GE(a.T, aimed.T - 1e-9);  // the aimed T (body limits may lengthen it, never shorten it)
   // Held through a new plan with the same entry, while the robot walks towards it.
   const Eigen::Vector3d later(3.3, 0.45, 0.3);
   const std::vector<CorridorSample> c2 = corridor(6.0, later.head<2>(), 5.0);
