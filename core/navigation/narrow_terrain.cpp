@@ -72,6 +72,20 @@ void mark_entries(const NarrowTerrainParams& params, const PlanningMap& map, std
   std::vector<CorridorSample>& c = *record;
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!c[i].narrow || (i > 0 && c[i - 1].narrow)) continue;
+    // Only where the walkable surface itself is narrow within the stretch's first kLineUpSurfaceWithin:
+    // a ramp or plank, whose sides are drops the feet must not cross. Between obstacles on open
+    // floor (a gap between a rock and a tree) the plan keeps the body clear at any heading, and a
+    // line-up there only cost time (grassland, law unmodified: 87.3 s against 69.1 s with the
+    // heading hold, the robot sent 1.9 m back to a staging point beside a gap it had nearly reached).
+    {
+      double along = 0.0;
+      bool surface = false;
+      for (std::size_t j = i; j < c.size() && along < kLineUpSurfaceWithin && !surface; ++j) {
+        if (j > i) along += (c[j].centre - c[j - 1].centre).norm();
+        surface = c[j].narrow && c[j].surface;
+      }
+      if (!surface) continue;
+    }
     // The line through the stretch from 0.4 m to 4 m in: where the plan comes in diagonally, its
     // first narrow samples lie between an inflated obstacle and the stretch's side, off its line,
     // and a fit to its first 2 m only was tilted by up to 0.5 rad (the bridge, 2026-12-22).
@@ -159,7 +173,10 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
         // plank's ±0.045 m margin. The middle of the walkable surface itself, when it is bounded
         // by steps or unseen cells on both sides and narrow, is the better centre line.
         Eigen::Vector2d s;
-        if (surface_centre(params, elevation, q, n, &s)) c.centre = s;  // even over a cell the map blocks: a gap in the sweeps
+        if (surface_centre(params, elevation, q, n, &s)) {  // even over a cell the map blocks: a gap in the sweeps
+          c.centre = s;
+          c.surface = true;
+        }
       }
     }
     out.push_back(c);

@@ -62,15 +62,17 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-22) 12 of 13 start poses cross with the
-  // line-up below, 2 of 13 without, against 13 of 13 with the hold.
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 11 of 13 start poses cross with the
+  // line-up below (12 before it was limited to narrow surfaces), 2 of 13 without, against 13 of 13
+  // with the hold.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
   // hold_look_ahead on (no steering).
   bool heading_hold{true};
   // Line-up before narrow terrain, the law unmodified (an addition to the paper's choice of target):
-  // when the plan enters narrow terrain within line_up_range ahead and the robot stands more than
+  // when the plan enters a narrow surface (a ramp, a plank: CorridorSample::surface within
+  // kLineUpSurfaceWithin of the stretch's start) within line_up_range ahead and the robot stands more than
   // line_up_tolerance off the extension of its centre line, the law first gets a line-up target on
   // that extension between the staging point line_up before the entry (the segment checked free on
   // the planning map) and the entry: the point from which it reaches the entry heading along the
@@ -105,6 +107,8 @@ struct CorridorSample {
   Eigen::Vector2d centre{0, 0};    // centre of the free interval across the trajectory (the point itself if not narrow) [m]
   bool narrow{false};              // the free interval is narrower than NarrowTerrainParams::width
   bool blocked{false};             // the trajectory point itself is in collision on the map
+  bool surface{false};             // narrow, and the walkable surface itself is narrow there (surface_centre(): a plank,
+                                   // a ramp), not only the free interval between obstacles (a gap between two trees)
   // On the first sample of a narrow stretch (see NarrowTerrainParams::line_up): the entry point on
   // the stretch's fitted centre line, that line's direction, and the staging point line_up before
   // the entry (the straight segment staging -> entry free on the planning map).
@@ -121,10 +125,11 @@ inline constexpr double kCorridorBehind = 1.0;   // intervals searched from this
 inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (the target looks no further) [s]
 inline constexpr double kCorridorAheadLineUp = 10.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
 inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
-inline constexpr double kNarrowFitMargin = 0.5;
+inline constexpr double kNarrowFitMargin = 0.5;   // centre-line fit: this far behind the robot and past the target [m]
 inline constexpr double kLineUpAtEntry = 0.15;    // a line-up ends this close to its entry, i.e. on it (the corridor rule takes over) [m]
 inline constexpr double kLineUpOtherEntry = 0.5;  // an entry this far from the line-up's is another one [m]
-inline constexpr double kLineUpAimStep = 0.2;     // aimed line-up targets: candidates this far apart [m]  // centre-line fit: this far behind the robot and past the target [m]
+inline constexpr double kLineUpSurfaceWithin = 4.0;  // a line-up only for a stretch whose surface is narrow this soon (CorridorSample::surface) [m]
+inline constexpr double kLineUpAimStep = 0.2;     // aimed line-up targets: candidates this far apart [m]
 
 // The straight line through `pts` (at least 5) along their principal axis: their mean and the
 // unit direction of the largest eigenvalue of their scatter. False (outputs untouched) when fewer

@@ -17,7 +17,7 @@ struct NavTarget {
   bool line_up{false};             // a line-up target before narrow terrain (NarrowTerrainParams::line_up): renewed at arrival
   Eigen::Vector2d entry_W{0, 0};   // line-up targets: the entry of the narrow stretch they line up with [m]
   Eigen::Vector2d stage_W{0, 0};   // … and its staging point line_up before it [m]
-  // Narrow terrain with narrow_terrain.heading_hold (an addition, off by default since issue 17):
+  // Narrow terrain with narrow_terrain.heading_hold (an addition to the paper, the default; off: the law unmodified):
   // hold this heading (the corridor's direction) while the law's translation drives r; the law's
   // own omega is replaced (core/control/heading_hold.hpp). Without the hold, `heading` is still the
   // corridor's direction (informational) and has_heading is false: the law runs unmodified.

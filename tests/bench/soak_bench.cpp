@@ -4,8 +4,12 @@
 // Every simulated minute it samples the resident memory (/proc/self/statm), the live heap, the wall
 // time that minute took and the mean and longest wall time between two viewer frames (each a fixed
 // stretch of sim time: the loop's timing); at the end it prints the table and the run's loop figures, and fails (exit 1) when
-// the resident memory after the first minute leaves a band of +-10 % around its value at minute 1,
-// or when the last five minutes took more than twice the wall time of minutes 2-6 (drift).
+// the resident memory leaves a band of +-10 % around its median from the first minute boundary
+// after the first tour on, or it or the live heap grows by more than 10 % from the first five of
+// those minutes to the last five (the first tour: every goal of indoor reached once; until then the maps, the
+// OctoMap above all, grow with every part of the hall the LiDAR sees for the first time, which is
+// the map's content, not a leak; the band from minute 1 is printed beside it), or when the last
+// five minutes took more than twice the wall time of minutes 2-6 (drift).
 // Not run by ctest (minutes of wall time); run by hand:
 //   ./build/release/tests/soak_bench [--backend kinematic|sim] [--minutes 30] [--rrd FILE]
 #include <malloc.h>
@@ -51,7 +55,8 @@ struct Sample {
 // Samples at every simulated-minute boundary, from the control thread's frames.
 class MinuteSampler final : public NavViewer {
  public:
-  explicit MinuteSampler(std::vector<Sample>* out) : out_(out), last_(std::chrono::steady_clock::now()) {}
+  MinuteSampler(std::vector<Sample>* out, std::size_t tour, double* tour_done_t)
+      : out_(out), tour_(tour), tour_done_t_(tour_done_t), last_(std::chrono::steady_clock::now()) {}
   void begin(const Scenario&) override {}
   void frame(const NavFrame& f) override {
     const auto now = std::chrono::steady_clock::now();
@@ -73,11 +78,18 @@ class MinuteSampler final : public NavViewer {
   }
   void plan(double, const HighLevelResult&) override {}
   void map(double, const HighLevelResult&) override {}
-  void event(double, const std::string&, const std::string&) override {}
+  // "goal N of M reached at …" (app/nav/nav_step.cpp): the first tour ends with goal `tour_`.
+  void event(double t, const std::string&, const std::string& text) override {
+    if (*tour_done_t_ >= 0.0) return;
+    if (text.rfind("goal " + std::to_string(tour_) + " of ", 0) == 0 && text.find(" reached at ") != std::string::npos)
+      *tour_done_t_ = t;
+  }
   void finish() override {}
 
  private:
   std::vector<Sample>* out_;
+  std::size_t tour_;
+  double* tour_done_t_;
   int next_{0};
   std::chrono::steady_clock::time_point last_;
   std::chrono::steady_clock::time_point last_frame_;
@@ -118,7 +130,8 @@ int main(int argc, char** argv) {
   req.map = backend == "kinematic" ? "exact" : "sensed";  // the ideal robot has no LiDAR
   req.timeout_s = 60.0 * minutes + 1.0;
   req.sinks.rrd_path = rrd;
-  req.observer = [&samples](RobotBackend*) { return std::make_unique<MinuteSampler>(&samples); };
+  double tour_done_t = -1.0;  // sim time the first tour ended [s]
+  req.observer = [&](RobotBackend*) { return std::make_unique<MinuteSampler>(&samples, tour.size(), &tour_done_t); };
   const double rss0 = rss_mb();
   const RunOutput out = run_navigation(req, load_app_config(default_config_path()));
   const RunResult& r = out.result;
@@ -140,15 +153,46 @@ int main(int argc, char** argv) {
     return 1;
   }
   int failures = 0;
-  const double base = samples[0].rss_mb;
-  double lo = base, hi = base;
-  for (const Sample& m : samples) lo = std::min(lo, m.rss_mb), hi = std::max(hi, m.rss_mb);
-  std::printf("RSS after minute 1: %.1f .. %.1f MB (minute 1: %.1f MB, %+.1f %% .. %+.1f %%)\n", lo, hi, base,
-              100.0 * (lo / base - 1.0), 100.0 * (hi / base - 1.0));
-  if (hi > 1.10 * base || lo < 0.90 * base) {
-    std::printf("FAIL: resident memory not flat within 10 %%\n");
-    ++failures;
+  // The band of one column from sample `from` on, relative to its median there (one sample is a
+  // moment: plans and recorded chunks in flight move the live heap by +-8 % minute to minute on
+  // the kinematic backend), and the trend: the mean of the last five minutes against the mean of
+  // the first five from `from`.
+  // rule 2: band and trend; 1: the trend only (the live heap: the recording's chunks in flight move it
+  // by up to 3 MB between two samples of the kinematic run, which records 300 x faster than real time).
+  auto band = [&](const char* what, double Sample::*field, std::size_t from, int rule) {
+    std::vector<double> v;
+    for (std::size_t i = from; i < samples.size(); ++i) v.push_back(samples[i].*field);
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    double first = 0.0, last = 0.0;
+    for (std::size_t i = 0; i < 5; ++i) first += v[i] / 5.0, last += v[v.size() - 5 + i] / 5.0;
+    std::printf("%s from minute %d: %.1f .. %.1f MB (median %.1f MB, %+.1f %% .. %+.1f %%); mean of its first five "
+                "minutes %.1f MB, of the last five %.1f MB (%+.1f %%)\n",
+                what, samples[from].minute, *lo, *hi, median, 100.0 * (*lo / median - 1.0), 100.0 * (*hi / median - 1.0),
+                first, last, 100.0 * (last / first - 1.0));
+    if ((rule == 2 && (*hi > 1.10 * median || *lo < 0.90 * median)) || (rule >= 1 && last > 1.10 * first)) {
+      std::printf("FAIL: %s not flat within 10 %% after the first tour\n", what);
+      ++failures;
+    }
+  };
+  band("RSS", &Sample::rss_mb, 0, 0);
+  band("heap", &Sample::heap_mb, 0, 0);
+  if (tour_done_t < 0.0) {
+    std::printf("FAIL: the first tour of %zu goals did not end\n", tour.size());
+    return 1;
   }
+  // The first minute boundary at or after the tour's end (minute k is sampled at 60 k s).
+  std::size_t from = 0;
+  while (from + 1 < samples.size() && 60.0 * samples[from].minute < tour_done_t) ++from;
+  std::printf("first tour (%zu goals) ended at %.1f s\n", tour.size(), tour_done_t);
+  if (samples.size() - from < 5) {
+    std::printf("FAIL: fewer than 5 minutes sampled after the first tour\n");
+    return 1;
+  }
+  band("RSS", &Sample::rss_mb, from, 2);
+  band("heap", &Sample::heap_mb, from, 1);
   double early = 0.0, late = 0.0;
   for (std::size_t i = 1; i < 6; ++i) early += samples[i].wall_s;
   for (std::size_t i = samples.size() - 5; i < samples.size(); ++i) late += samples[i].wall_s;

@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "tests/core/navigation/corridor_fixtures.hpp"
+
 namespace ptnav {
 namespace {
 
@@ -255,19 +257,22 @@ class EntryMap final : public TestMap {
 
 // The line-up before narrow terrain (the law unmodified): off the extension of the corridor's
 // centre line the law gets the staging point line_up before the entry; on it, the entry itself;
-// at the entry, the corridor rule; with the heading hold, no line-up.
+// at the entry, the corridor rule; with the heading hold, or where only the free interval between
+// obstacles is narrow (the floor itself open), no line-up.
 TEST(NarrowTarget, LinesUpOnTheCentreLineBeforeNarrowTerrain) {
   NarrowTerrainParams params;
   params.heading_hold = false;
   const PtTimeBound bound{1.0, 0.01, 1, 0.5};
-  const ElevationMap unknown(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  // The corridor of EntryMap (x in [6, 12]) is a plank 0.35 m wide.
+  const ElevationMap plank = testing::plank_elevation(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), 6.0, 12.0, 0.175);
+  const ElevationMap* elevation = &plank;
   // Diagonally from (2, 1.5) to the corridor's entry (6, 0), then along it.
   Trajectory tr = straight({2, 1.5}, {6, 0}, 0.5);
   const double t1 = tr.duration();
   tr.pieces.push_back(constant_acceleration_piece({6, 0}, {0.5, 0}, Eigen::Vector2d::Zero(), 12.0));
   auto target_at = [&](const PlanningMap& map, const NarrowTerrainParams& p, const Eigen::Vector2d& robot, NavTarget* t) {
     const double clock = robot.x() < 6.0 ? t1 * (robot.x() - 2.0) / 4.0 : t1 + (robot.x() - 6.0) / 0.5;
-    const std::vector<CorridorSample> c = annotate_corridor(p, map, unknown, tr, clock, robot);
+    const std::vector<CorridorSample> c = annotate_corridor(p, map, *elevation, tr, clock, robot);
     return narrow_target(p, bound, c, tr, clock, robot, t);
   };
   const EntryMap open;
@@ -300,6 +305,13 @@ TEST(NarrowTarget, LinesUpOnTheCentreLineBeforeNarrowTerrain) {
   NarrowTerrainParams hold = params;
   hold.heading_hold = true;
   EXPECT_FALSE(target_at(open, hold, {4.5, 0.5}, &t) && t.line_up);
+  // A gap between obstacles on open floor (the elevation map shows no narrow surface): the plan
+  // keeps the body clear at any heading, so no line-up, whereas the corridor rule still applies.
+  const ElevationMap floor = testing::plank_elevation(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), 0.0, -1.0, 0.0);
+  elevation = &floor;
+  EXPECT_FALSE(target_at(open, params, {4.5, 0.5}, &t) && t.line_up);
+  ASSERT_TRUE(target_at(open, params, {6.5, 0.05}, &t));
+  EXPECT_FALSE(t.line_up);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/navigation/corridor_fixtures.hpp"
 #include "tests/core/planning/disc_map.hpp"
 
 namespace ptnav {
@@ -195,9 +196,10 @@ TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
   TargetRuleParams r = rule();
   r.narrow.heading_hold = false;
   const Trajectory tr = straight({1, 0}, {13, 0}, 0.5);
-  const ElevationMap unknown(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), MappingParams{});
   auto corridor = [&](double x0, const Eigen::Vector2d& robot, double t) {
-    return annotate_corridor(r.narrow, EntryCorridor(x0), unknown, tr, t, robot);
+    // the corridor is a plank 0.35 m wide (a line-up only before a narrow surface)
+    const ElevationMap plank = testing::plank_elevation(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), x0, 14.0, 0.175);
+    return annotate_corridor(r.narrow, EntryCorridor(x0), plank, tr, t, robot);
   };
   const Eigen::Vector3d robot(3.0, 0.6, 0.4);  // 0.6 m off the line, 3 m before the entry at x = 6, turned
   const std::vector<CorridorSample> c = corridor(6.0, robot.head<2>(), 4.0);
