@@ -129,6 +129,7 @@ std::string validate(const AppConfig& c) {
   if (!(o.weight_energy >= 0.0)) return "planner.optimizer.weight_energy: must be >= 0";
   if (!(o.clearance_margin >= 0.0)) return "planner.optimizer.clearance_margin: must be >= 0";
   if (!(o.piece_length > 0.0)) return "planner.optimizer.piece_length: must be positive";
+  if (!(o.tube_width > 0.0 && o.tube_width <= 5.0)) return "planner.optimizer.tube_width: must be in (0, 5] m";
   if (o.samples_per_piece < 1) return "planner.optimizer.samples_per_piece: must be >= 1";
   if (o.memory_size < 1) return "planner.optimizer.memory_size: must be >= 1";
   if (o.max_iterations < 0) return "planner.optimizer.max_iterations: must be >= 0 (0 = unlimited)";
@@ -337,6 +338,7 @@ void apply_paper_literal(AppConfig* c) {
   c->planner.optimizer.waypoint_penalties = true; // J_o, J_d at the q_i with max{.}
   c->planner.optimizer.sv_pairs = true;           // the {s, v} pairs of [28]
   c->planner.optimizer.corridor_clearance = false; // J_o from the distance itself (also off with waypoint_penalties)
+  c->planner.optimizer.guide_tube = false;         // (13) without the tube around the search path's narrow stretches
   c->planner.optimizer.weight_energy = 0.0;       // (13) has no J_e
   c->narrow_terrain.heading_hold = false;         // the law (6)/(7) unmodified on narrow terrain,
   c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp),

@@ -138,6 +138,9 @@ template <class V> void describe_fields(V& v, TrajectoryOptimizerParams* p) {
   v.field("sv_pairs", &p->sv_pairs, "paper-literal J_o distance from the nearest {s, v} obstacle pair, not the interpolated field");
   v.field("corridor_clearance", &p->corridor_clearance,
           "J_o beside an uninflated drop measured in units of the clearance the guess keeps there (2-cell planks; false: the field alone)");
+  v.field("guide_tube", &p->guide_tube,
+          "an addition to (13): on the search path's narrow stretches keep the result within the free half-width of the path (false: (13) alone)");
+  v.field("tube_width", &p->tube_width, "guide_tube: corridors narrower than this [m]");
 }
 template <class V> void describe_fields(V& v, physics::PhysicsParams* p) {
   v.field("step_s", &p->step_s, "fixed physics step [s]");
@@ -314,7 +317,8 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
 // planner.literal (issue 17): the paper's method as printed, one switch per departure. When
 // config->planner.literal is true, sets planner.astar.lambda_heu = 1, astar.cost_per_duration =
 // false, astar.obstacle_count = true, optimizer.waypoint_penalties = true, optimizer.sv_pairs =
-// true, optimizer.corridor_clearance = false, optimizer.weight_energy = 0, narrow_terrain.heading_hold = false,
+// true, optimizer.corridor_clearance = false, optimizer.guide_tube = false, optimizer.weight_energy = 0,
+// narrow_terrain.heading_hold = false,
 // narrow_terrain.look_ahead = 1.0 and narrow_terrain.steer_gain = 0 (over any value given
 // for them); otherwise leaves the config alone. To measure one departure, leave literal false and
 // flip that switch alone (ptnav experiments --ablation).

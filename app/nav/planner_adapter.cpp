@@ -172,6 +172,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
                   job.t, ptnav::to_string(a.status), 1e3 * r.plan_cpu_s, 1e3 * r.search_cpu_s, a.stats.expansions,
                   a.stats.nodes, 1e3 * r.optimise_cpu_s, a.stats.optimiser_iterations,
                   a.stats.warm_started ? ", warm" : "", a.stats.optimised ? "" : ", A* path kept");
+    if (!a.stats.optimised && a.status == PlanStatus::kSuccess) spdlog::debug("  optimiser: {}", a.stats.optimiser_detail);
     if (a.status != PlanStatus::kSuccess) {
       r.event = PlanEvent::kFailed;
       // Retrying cannot help on the exact map when the goal itself is blocked, outside the map or

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -143,11 +144,18 @@ OptimizerInput make_optimizer_input(const Trajectory& guess, double piece_length
     in.durations(k) = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
     if (k + 1 < n) in.waypoints.col(k) = guess.eval(times[static_cast<std::size_t>(k) + 1]);
   }
+  in.guide = guess;
   return in;
 }
 
 // ---------------------------------------------------------------------------------------------
 // TrajectoryCost
+
+// A point the map reports free keeps at least the robot radius + safety margin from every
+// obstacle it inflates (0.4 m of the grid map's 0.59 m inflation radius; the whole radius on the
+// analytic maps of the tests), so a guess closer than this fraction of the inflation radius
+// passes an obstacle the map does not inflate: a drop or a step (a plank's, a ramp's edge).
+constexpr double kDropFraction = 0.5;
 
 TrajectoryCost::TrajectoryCost(const TrajectoryOptimizerParams& params, const PlanningMap& map,
                                const OptimizerInput& input)
@@ -166,13 +174,102 @@ TrajectoryCost::TrajectoryCost(const TrajectoryOptimizerParams& params, const Pl
   if (params_.corridor_clearance && !params_.waypoint_penalties && params_.weight_obstacle != 0.0 &&
       input.waypoints.allFinite() && input.durations.allFinite() && (input.durations.array() > 0.0).all())
     certify_corridor(input);
+  if (params_.guide_tube && !params_.waypoint_penalties && params_.weight_obstacle != 0.0 && !input.guide.empty() &&
+      input.durations.allFinite() && (input.durations.array() > 0.0).all())
+    build_tube(input);
 }
 
-// A point the map reports free keeps at least the robot radius + safety margin from every
-// obstacle it inflates (0.4 m of the grid map's 0.59 m inflation radius; the whole radius on the
-// analytic maps of the tests), so a guess closer than this fraction of the inflation radius
-// passes an obstacle the map does not inflate: a drop or a step (a plank's, a ramp's edge).
-constexpr double kDropFraction = 0.5;
+void TrajectoryCost::build_tube(const OptimizerInput& input) {
+  // The guide as a polyline (every kTubeDt of its time) with the free half-width across it at each
+  // point, negative where it is no corridor; each sample's expected point is the one at the same
+  // place in the guess's time (piece i spans the durations before it + durations(i)).
+  const int nt = std::max(1, params_.samples_per_piece);
+  const Trajectory& g = input.guide;
+  const double end = g.duration(), res = map_.resolution(), ds = 0.25 * res;
+  const double reach = params_.tube_width;  // probe this far each side: a corridor narrower than it is bounded within it
+  const double inflation = map_.inflation_radius();
+  const int m = std::max(1, static_cast<int>(std::ceil(end / kTubeDt)));
+  tube_points_.resize(2, m + 1);
+  tube_radius_.assign(static_cast<std::size_t>(m) + 1, -1.0);
+  bool any = false;
+  for (int k = 0; k <= m; ++k) {
+    const double t = std::min(k * kTubeDt, end);
+    const Eigen::Vector2d c = g.position(t);
+    tube_points_.col(k) = c;
+    Eigen::Vector2d v = g.velocity(t);
+    if (v.norm() < 1e-3) v = g.position(std::min(end, t + 0.2)) - g.position(std::max(0.0, t - 0.2));
+    if (v.norm() < 1e-6 || map_.in_collision(c)) continue;
+    // Only beside an obstacle the map does not inflate (a drop, a step: a plank's or ramp's edge),
+    // as corridor_clearance's test: between inflated obstacles J_o alone keeps the result free.
+    double dist = 0.0;
+    Eigen::Vector2d grad;
+    if (!(inflation > 0.0) || !obstacle_distance(c, kDropFraction * inflation, &dist, &grad) ||
+        dist >= kDropFraction * inflation)
+      continue;
+    const Eigen::Vector2d nrm(-v.y() / v.norm(), v.x() / v.norm());
+    auto free_to = [&](double sign) {
+      double d = 0.0;
+      while (d + ds <= reach && !map_.in_collision(c + sign * (d + ds) * nrm)) d += ds;
+      return d;
+    };
+    const double a = free_to(1.0), b = free_to(-1.0);
+    if (a + ds > reach || b + ds > reach || a + b >= params_.tube_width) continue;  // not a corridor here
+    // Centred on the free interval (the path may hug one side of it), half its width less half a cell.
+    tube_points_.col(k) = c + 0.5 * (a - b) * nrm;
+    tube_radius_[static_cast<std::size_t>(k)] = std::max(0.5 * res, 0.5 * (a + b) - 0.5 * res);
+    any = true;
+  }
+  if (!any) {
+    tube_radius_.clear();
+    return;
+  }
+  tube_expected_.assign(static_cast<std::size_t>(n_ * (nt + 1)), 0);
+  double t0 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j <= nt; ++j)
+      tube_expected_[static_cast<std::size_t>(i * (nt + 1) + j)] =
+          std::clamp(static_cast<int>(std::lround((t0 + input.durations(i) * j / nt) / kTubeDt)), 0, m);
+    t0 += input.durations(i);
+  }
+}
+
+bool TrajectoryCost::tube_nearest(int expected, const Eigen::Vector2d& p, Eigen::Vector2d* nearest, double* radius,
+                                  double* weight) const {
+  // From the expected point, downhill along the polyline to the nearest vertex (a corridor is
+  // locally straight: the first local minimum within kTubeWalk points), then the nearest point of
+  // the two segments at it. Radius and weight are interpolated along the segment (a vertex with
+  // no tube has weight 0 and its neighbour's radius), so the penalty is continuous in p as the
+  // nearest point moves from segment to segment.
+  const int m = static_cast<int>(tube_points_.cols()) - 1;
+  const auto d2 = [&](int k) { return (tube_points_.col(k) - p).squaredNorm(); };
+  int k = expected;
+  for (int step = 0; step < kTubeWalk; ++step) {
+    if (k > 0 && d2(k - 1) < d2(k)) --k;
+    else if (k < m && d2(k + 1) < d2(k)) ++k;
+    else break;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  bool found = false;
+  for (int side = -1; side <= 1; side += 2) {
+    const int k2 = std::clamp(k + side, 0, m);
+    const double ra = tube_radius_[static_cast<std::size_t>(k)], rb = tube_radius_[static_cast<std::size_t>(k2)];
+    if (!(ra > 0.0) && !(rb > 0.0)) continue;
+    const Eigen::Vector2d a = tube_points_.col(k), ab = tube_points_.col(k2) - a;
+    const double l2 = ab.squaredNorm();
+    const double u = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d q = a + u * ab;
+    const double dq = (q - p).squaredNorm();
+    if (dq >= best) continue;
+    best = dq;
+    found = true;
+    *nearest = q;
+    const double r0 = ra > 0.0 ? ra : rb, r1 = rb > 0.0 ? rb : ra;
+    *radius = (1.0 - u) * r0 + u * r1;
+    *weight = (1.0 - u) * (ra > 0.0 ? 1.0 : 0.0) + u * (rb > 0.0 ? 1.0 : 0.0);
+  }
+  return found;
+}
+
 
 void TrajectoryCost::certify_corridor(const OptimizerInput& input) {
   const double inflation = map_.inflation_radius();
@@ -303,6 +400,22 @@ double TrajectoryCost::evaluate(const Eigen::Matrix2Xd& q, const Eigen::VectorXd
           }
         }
       }
+      // guide_tube: within the free half-width of the guess's path on its narrow stretches.
+      Eigen::Vector2d near;
+      double r = 0.0, tw = 0.0;
+      if (!tube_radius_.empty() && p.weight_obstacle != 0.0 &&
+          tube_nearest(tube_expected_[static_cast<std::size_t>(i * (nt + 1) + j)], pos, &near, &r, &tw)) {
+        const Eigen::Vector2d e = pos - near;
+        const double len = e.norm();
+        if (len > r && tw > 0.0) {
+          // (nearest point, radius and weight held fixed: the distance's gradient is e / |e|)
+          const double sc = dc / r, x = sc * (len - r);
+          const double pen = tw * x * x * x;
+          j_o += (j == 0 || j == nt ? 0.5 : 1.0) * step * pen;
+          f += p.weight_obstacle * pen;
+          gp += p.weight_obstacle * tw * 3.0 * x * x * sc * e / len;
+        }
+      }
       // J_d: velocity, acceleration and jerk limits.
       if (!p.waypoint_penalties && p.weight_dynamics != 0.0) {
         Eigen::Vector2d gv_d = Eigen::Vector2d::Zero(), ga_d = Eigen::Vector2d::Zero(), gj_d = Eigen::Vector2d::Zero();
@@ -405,15 +518,33 @@ const char* to_string(OptimizeStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// " (t 3.10 .. 8.20 s, first at (x, y))": where a result collides.
+std::string fmt_collision(const TrajectoryCheck& c) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, " (t %.2f .. %.2f s, first at (%.2f, %.2f))", c.first_collision_t, c.last_collision_t,
+                c.first_collision.x(), c.first_collision.y());
+  return buf;
+}
+
+}  // namespace
+
 TrajectoryCheck check_trajectory(const TrajectoryOptimizerParams& params, const PlanningMap& map,
                                  const Trajectory& traj, double dt) {
   TrajectoryCheck check;
   check.min_clearance = std::numeric_limits<double>::infinity();
   const auto size = [&](const Eigen::Vector2d& v) { return params.per_axis_limits ? v.lpNorm<Eigen::Infinity>() : v.norm(); };
   const double slack = params.collision_slack * map.resolution();
-  for_each_sample(traj, dt, [&](double, const PolyPiece& piece, double s) {
+  for_each_sample(traj, dt, [&](double t, const PolyPiece& piece, double s) {
     const Eigen::Vector2d pos = piece.eval(s);
-    if (params.collision_slack > 0.0 ? deep_collision(map, pos, slack) : map.in_collision(pos)) ++check.collisions;
+    if (params.collision_slack > 0.0 ? deep_collision(map, pos, slack) : map.in_collision(pos)) {
+      if (check.collisions++ == 0) {
+        check.first_collision_t = t;
+        check.first_collision = pos;
+      }
+      check.last_collision_t = t;
+    }
     double dist = 0.0;
     Eigen::Vector2d grad;
     if (map.obstacle_distance(pos, std::numeric_limits<double>::infinity(), &dist, &grad))
@@ -491,7 +622,8 @@ OptimizeResult optimize_trajectory(const TrajectoryOptimizerParams& params, cons
   result.detail = std::string(to_string(result.status)) + " after " + std::to_string(result.restarts + 1) +
                   " solve(s), " + std::to_string(result.iterations) + " iterations (last: " +
                   lbfgs_strerror(result.solver_status) + "); duration " + std::to_string(result.trajectory.duration()) +
-                  " s, " + std::to_string(c.collisions) + " colliding samples, max v/a/j " + std::to_string(c.max_vel) +
+                  " s, " + std::to_string(c.collisions) + " colliding samples" +
+                  (c.collisions > 0 ? fmt_collision(c) : std::string()) + ", max v/a/j " + std::to_string(c.max_vel) +
                   "/" + std::to_string(c.max_acc) + "/" + std::to_string(c.max_jerk) + ", min clearance " +
                   std::to_string(c.min_clearance) + " m";
   return result;

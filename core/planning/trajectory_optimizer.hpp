@@ -50,6 +50,7 @@
 // 1e-5 over 3 iterations almost never fired before the cap).
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -115,6 +116,20 @@ struct TrajectoryOptimizerParams {
   // Pieces whose guess keeps more than half the inflation radius are unchanged. Off by default until
   // it is measured in closed loop on the bridges (it has unit tests only).
   bool corridor_clearance{false};
+  // guide_tube (an addition to (13)): where the guess's own path (OptimizerInput::guide) runs
+  // through a corridor narrower than tube_width (free on the map across it on both sides within
+  // tube_width), each sample of the result is kept within the free half-width r the path has
+  // there (less half a cell) of the path's point at the same place in the guess's time: a penalty
+  // (s (|p - g| - r))^3 for |p - g| > r, s = d_c / r, so leaving the free interval costs what
+  // touching an obstacle surface costs in J_o. Why: the map blocks cells that its obstacle cells O
+  // (the distance field J_o reads) do not explain — the floor beside a ramp or plank, blocked
+  // because the walkable surface next to it rises above its ground by more than a step, is no
+  // obstacle cell — so J_o lets a result slide off a ramp onto that floor, and the post-check
+  // then keeps the A* path (bridge, sensed map: every plan of the ramp approach, 500+ colliding
+  // samples each at 0.3 m from the nearest obstacle cell, 2026-12-25). Inside the tube the
+  // optimiser still times the pieces freely. false (and planner.literal): (13) without it.
+  bool guide_tube{true};
+  double tube_width{0.6};          // corridors narrower than this get the tube (as narrow_terrain.width) [m]
   bool operator==(const TrajectoryOptimizerParams&) const = default;
 };
 
@@ -124,6 +139,10 @@ struct OptimizerInput {
   Eigen::Matrix<double, 2, 3> tail{Eigen::Matrix<double, 2, 3>::Zero()};  // goal p, v, a
   Eigen::Matrix2Xd waypoints;  // initial inner waypoints q [m]
   Eigen::VectorXd durations;   // initial piece durations [s], all > 0
+  // The path the guess was made from (make_optimizer_input sets it), in the same time as the
+  // durations: piece i spans [sum of the durations before it, + durations(i)] of it. Empty: no
+  // guide (TrajectoryOptimizerParams::guide_tube then does nothing).
+  Trajectory guide;
 };
 
 // Builds the input from a trajectory (e.g. the kinodynamic A* path): head and tail p, v, a from
@@ -160,6 +179,8 @@ class TrajectoryCost final {
   void unpack(const Eigen::VectorXd& x, Eigen::Matrix2Xd* q, Eigen::VectorXd* durations) const;
   // corridor_clearance: the factor piece i's obstacle distance is multiplied by (1: unchanged).
   double obstacle_scale(int piece) const { return obstacle_scale_(piece); }
+  // guide_tube: whether the input's guide has a narrow stretch (the tube applies somewhere).
+  bool has_tube() const { return !tube_radius_.empty(); }
   // Changes lambda_o / lambda_d (restarts).
   void set_weights(double weight_obstacle, double weight_dynamics);
   // The trajectory at the last evaluated parameters.
@@ -174,7 +195,18 @@ class TrajectoryCost final {
   // corridor_clearance: the scale d_c / g of piece i's obstacle distance (1 where unchanged), and
   // how it is computed from the input guess.
   void certify_corridor(const OptimizerInput& input);
+  // guide_tube: the polyline and radii from input.guide (nothing when it is empty or has no
+  // narrow stretch), and the point of it nearest p, found from the polyline point `expected`, with
+  // its radius and weight (1 on the tube, falling to 0 across a segment to a point with none;
+  // false where neither end of the nearest segment has a tube).
+  void build_tube(const OptimizerInput& input);
+  bool tube_nearest(int expected, const Eigen::Vector2d& p, Eigen::Vector2d* nearest, double* radius, double* weight) const;
+  static constexpr double kTubeDt = 0.05;  // guide polyline: a point this often in its time [s]
+  static constexpr int kTubeWalk = 60;     // … and at most this many points from the expected one to the nearest
   TrajectoryOptimizerParams params_;
+  Eigen::Matrix2Xd tube_points_;      // the guide polyline
+  std::vector<double> tube_radius_;   // free half-width (less half a cell) at each of its points, <= 0: no tube; empty: none at all
+  std::vector<int> tube_expected_;    // per sample (piece-major, samples_per_piece + 1 each): its expected polyline point
   const PlanningMap& map_;
   int n_{0};
   Eigen::VectorXd obstacle_scale_;
@@ -199,6 +231,9 @@ const char* to_string(OptimizeStatus status);
 // What the post-check measured on the sampled result.
 struct TrajectoryCheck {
   int collisions{0};          // samples in collision (deep_collision with params.collision_slack)
+  double first_collision_t{-1.0};            // time of the first of them (-1: none) [s]
+  Eigen::Vector2d first_collision{0, 0};     // … its position [m]
+  double last_collision_t{-1.0};             // time of the last of them [s]
   double max_vel{0.0};        // largest |v| per axis (or norm, as the limits) [m/s]
   double max_acc{0.0};        // [m/s^2]
   double max_jerk{0.0};       // [m/s^3]

@@ -207,6 +207,7 @@ const std::vector<Variant> kAblation = {
     {"J_o/J_d at waypoints", {"planner.optimizer.waypoint_penalties=true"}, true},
     {"{s,v} pairs", {"planner.optimizer.sv_pairs=true"}, true},
     {"no J_e", {"planner.optimizer.weight_energy=0"}, true},
+    {"no guide tube", {"planner.optimizer.guide_tube=false"}, true},
     {"+ J_o corridor scaling", {"planner.optimizer.corridor_clearance=true"}, true},
     {"+ geodesic A* heuristic", {"planner.astar.geodesic_heuristic=true"}, true},
     {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false"}, false},

@@ -210,11 +210,12 @@ TEST(AppConfig, PaperLiteralSetsEverySwitch) {
   EXPECT_DOUBLE_EQ(c.narrow_terrain.steer_gain, 0.0);
   EXPECT_DOUBLE_EQ(c.narrow_terrain.line_up, 0.0);  // no staging target (an addition)
   EXPECT_FALSE(c.planner.optimizer.corridor_clearance);
+  EXPECT_FALSE(c.planner.optimizer.guide_tube);  // an addition to (13)
   const std::vector<std::string> keys = config_keys();
   for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
                         "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold",
                         "narrow_terrain.steer_gain", "narrow_terrain.line_up", "planner.optimizer.corridor_clearance",
-                        "sim.lidar.threads"})
+                        "planner.optimizer.guide_tube", "sim.lidar.threads"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
 }
 

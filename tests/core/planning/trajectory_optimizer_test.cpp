@@ -4,6 +4,7 @@
 // degenerate and invalid inputs, and make_optimizer_input.
 #include "core/planning/trajectory_optimizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -362,6 +363,70 @@ TEST(OptimizeTrajectory, SucceedsOnATwoCellPlankAndStaysOnIt) {
   const OptimizeResult o = optimize_trajectory(old, map, in);
   std::printf("2-cell plank: corridor_clearance %s (%d iterations, %.2f s); distance field alone %s\n",
               to_string(r.status), r.iterations, r.trajectory.duration(), o.detail.c_str());
+}
+
+// guide_tube (issue 14 item 4): a guess diagonally up a 0.35 m ramp onto a plank, on the exact
+// grid map. The floor beside the ramp and plank is blocked (the walkable surface next to it rises
+// above its ground by more than a step) but is no obstacle cell, so J_o, pushing away from the
+// edge cells, moves the result sideways off; the tube keeps every sample of the narrow stretch
+// within the free half-width of the corridor it runs through. Property over seeded guesses with
+// random lateral offsets (inside the two free cells) and speeds.
+TEST(OptimizeTrajectory, TheGuideTubeKeepsTheResultOnARampAndPlank) {
+  for (const bool CC : {false, true}) {
+  Scenario s;
+  s.name = "ramp";
+  s.bounds.min = Eigen::Vector2d(-1, -3);
+  s.bounds.max = Eigen::Vector2d(14, 3);
+  s.terrain.emplace_back(Ramp{{1.0, 0.0}, {4.0, 0.0}, 0.35, 0.3});
+  s.terrain.emplace_back(Plank{{4.0, 0.0}, {11.0, 0.0}, 0.35, 0.3});
+  s.terrain.emplace_back(Ramp{{13.0, 0.0}, {11.0, 0.0}, 0.35, 0.3});
+  const GridPlanningMap map = GridPlanningMap::from_scenario(s, {}, MappingParams{});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> off(-0.04, 0.04), speed(0.3, 0.6);
+  int with_tube_ok = 0, without_ok = 0, trials = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const double y = off(rng);
+    const Trajectory guess = polyline({{0.0, 0.0}, {2.0, y}, {9.0, y}}, speed(rng));
+    if (check_trajectory(TrajectoryOptimizerParams{}, map, guess, 0.01).collisions > 0) continue;
+    ++trials;
+    TrajectoryOptimizerParams p;
+    p.collision_slack = 0.45;  // as the planner facade (kSampleSlackCells)
+    p.corridor_clearance = CC;
+    ASSERT_TRUE(p.guide_tube);  // the default
+    const OptimizerInput in = rest_to_rest(guess, 1.0);
+    TrajectoryCost cost(p, map, in);
+    ASSERT_TRUE(cost.has_tube()) << "the guess runs through a corridor: the tube applies";
+    const OptimizeResult r = optimize_trajectory(p, map, in);
+    if (r.status == OptimizeStatus::kSuccess) ++with_tube_ok;
+    EXPECT_EQ(r.check.collisions, 0) << "trial " << trial << ": " << r.detail;
+    // On the plank itself (x in [4.2, 10.8]) every sample stays on its top.
+    for (double t = 0.0; t <= r.trajectory.duration(); t += 0.02) {
+      const Eigen::Vector2d q = r.trajectory.position(t);
+      if (q.x() < 4.2 || q.x() > 8.8) continue;
+      const Eigen::Vector2i c = map.elevation().cell_of(q);
+      ASSERT_GT(map.elevation().ground(c.x(), c.y()), 0.29) << "trial " << trial << ": off the plank at t = " << t;
+    }
+    TrajectoryOptimizerParams no = p;
+    no.guide_tube = false;
+    if (optimize_trajectory(no, map, in).status == OptimizeStatus::kSuccess) ++without_ok;
+  }
+  ASSERT_GE(trials, 6);
+  if (CC) EXPECT_EQ(with_tube_ok, trials);  // without corridor_clearance J_o's push into the limits remains (limits_violated)
+  std::printf("ramp and plank (corridor_clearance %d): with the tube %d of %d optimised, without %d\n", CC, with_tube_ok, trials, without_ok);
+  }
+}
+
+// The tube is nowhere when the guess runs between inflated obstacles only (J_o keeps those):
+// the result is the one without it, bit for bit.
+TEST(OptimizeTrajectory, TheGuideTubeLeavesGapsBetweenInflatedObstaclesAlone) {
+  const DiscMap map = two_disc_map();
+  const OptimizerInput in = rest_to_rest(polyline({{0, -1.0}, {10, 1.0}}, 0.5));
+  TrajectoryOptimizerParams on;
+  TrajectoryCost cost(on, map, in);
+  EXPECT_FALSE(cost.has_tube());
+  TrajectoryOptimizerParams off = on;
+  off.guide_tube = false;
+  EXPECT_EQ(optimize_trajectory(on, map, in).trajectory, optimize_trajectory(off, map, in).trajectory);
 }
 
 TEST(CheckTrajectory, CollisionSlackCountsOnlySamplesDeepInsideTheInflation) {
