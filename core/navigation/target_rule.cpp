@@ -55,6 +55,13 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
     const bool switched = cur.line_up != narrow.line_up || other_entry;
     const bool stale = !cur.valid || new_plan || reached || !cur.narrow || periodic || switched;
     if (!stale) return cur;
+    // Reached, and the rule's next target is within reach too (it waits short of a blocked point,
+    // or its fitted line ends beside the robot): keep the current one rather than set a new
+    // target every tick, each "reached" at once (bridge, 2026-12-25: 1 000 such targets in 2.5 s
+    // at the ramp's foot, which filled the arrival statistics).
+    if (cur.valid && cur.narrow && !new_plan && !time_up && !switched && !periodic && !cur.final &&
+        (narrow.target_W - p).norm() <= params.local.reach_radius)
+      return cur;
     if (narrow.line_up) aim(params, bound, pose, &narrow);
     fit_body_limits(params, pose, &narrow);
     return narrow;
