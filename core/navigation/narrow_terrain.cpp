@@ -238,6 +238,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
     along += (c[k + 1].centre - c[k].centre).norm();
   }
   any = any || c[k].narrow;
+  const bool walked_full = along >= look_ahead;  // not stopped short by a blocked point or the record's end
   // Line-up (the law unmodified): narrow terrain that starts within line_up_range ahead while the
   // robot is off the extension of its centre line: the staging point first, then the entry.
   if (!params.heading_hold && params.line_up > 0.0 && !c[k0].narrow) {
@@ -309,6 +310,24 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       axis = d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
       target = mean + axis * axis.dot(c[k].centre - mean);
       fitted = true;
+      // A robot beside the plan stays nearest to an earlier sample than the one it is level with
+      // (bridge, 2026-12-25: 0.2 m beside a new plan at the ramp's foot, its nearest sample the
+      // plan's first, the target reached and re-set 2.5 cm ahead until the next plan, 2.5 s): walk
+      // on until the target lies look_ahead ahead of the robot along the axis, unless a blocked
+      // point or the record's end stops the walk.
+      if (walked_full) {
+        std::size_t k2 = k;
+        double extra = 0.0;
+        const double need = look_ahead - axis.dot(target - p);
+        while (need > 0.01 && extra < need && k2 + 1 < c.size() && !c[k2 + 1].blocked) {
+          extra += (c[k2 + 1].centre - c[k2].centre).norm();
+          ++k2;
+        }
+        if (k2 != k) {
+          k = k2;
+          target = mean + axis * axis.dot(c[k].centre - mean);
+        }
+      }
     }
   }
   if (approach && !fitted) return false;

@@ -174,11 +174,29 @@ async function main() {
     const selected = [];
     const wanted = ['/world/robot', '/world/a1', '/world/plan/trajectory', '/world/plan/local_target',
                     '/world/map/terrain_cost', '/world/map/occupied'];
-    for (let y = tree.worldRowY + tree.pitch; y <= tree.lastY; y += tree.pitch) {
-      const paths = await selectRow(y);
-      log(`row y=${y}: ${paths.join(', ') || '(no selection)'}`);
-      selected.push(...paths);
-      if (wanted.every((w) => selected.includes(w))) break;
+    const rows = [];  // {y, paths} of every row clicked
+    const scan = async (from) => {
+      for (let y = from; y <= tree.lastY; y += tree.pitch) {
+        const paths = await selectRow(y);
+        log(`row y=${y}: ${paths.join(', ') || '(no selection)'}`);
+        rows.push({ y, paths });
+        selected.push(...paths);
+        if (wanted.every((w) => selected.includes(w))) break;
+      }
+    };
+    await scan(tree.worldRowY + tree.pitch);
+    // A second-level entity the viewer left collapsed (it varies from run to run which ones it
+    // expands: seen in CI with /world/plan open and /world/map closed): expand its parent's row
+    // (its arrow one indent right of /world's) and click the rows below it again.
+    for (const w of wanted) {
+      if (selected.includes(w)) continue;
+      const parent = w.substring(0, w.lastIndexOf('/'));
+      const row = rows.find((r) => r.paths.includes(parent));
+      if (!row) continue;
+      log(`tree: expanding ${parent}`);
+      await page.mouse.click(tree.worldArrowX + (tree.worldArrowX - tree.viewArrowX), row.y);
+      await sleep(1500);
+      await scan(row.y + tree.pitch);
     }
     for (const w of wanted) check(selected.includes(w), `the blueprint tree lists ${w} and clicking it selects it`);
     await sleep(500);

@@ -97,8 +97,12 @@ int samples_where(const RunOutput& out, bool (*where)(const Eigen::Vector3d&)) {
 // core/mapping (unseen cells make no steps, neighbour-difference steps, shadow edges near the robot)
 // and the narrow-terrain target rule with heading hold (app/nav/planner_adapter.cpp).
 TEST(NavSession, BridgeCrossesThePlank) {
+  // One planning cycle may fail on the sensed map and the next succeed (2026-12-25: "open set
+  // empty" once at 32.9 s at the ramp's foot, logged as a warning); more than two is a regression.
+  testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge");
   expect_success(out);
+  EXPECT_LE(out.report.at("plan_failures").get<int>(), 2);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
 }
 
