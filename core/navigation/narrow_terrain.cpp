@@ -315,7 +315,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
       // plan's first, the target reached and re-set 2.5 cm ahead until the next plan, 2.5 s): walk
       // on until the target lies look_ahead ahead of the robot along the axis, unless a blocked
       // point or the record's end stops the walk.
-      if (walked_full) {
+      if (walked_full && axis.dot(target - p) < kNarrowBehindFraction * look_ahead) {
         std::size_t k2 = k;
         double extra = 0.0;
         const double need = look_ahead - axis.dot(target - p);

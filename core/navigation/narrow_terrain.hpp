@@ -62,9 +62,9 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 11 of 13 start poses cross with the
-  // line-up below (12 before it was limited to narrow surfaces), 2 of 13 without, against 13 of 13
-  // with the hold.
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 7 of 13 start poses cross with the
+  // line-up below (11 before the optimiser's guide tube, 12 before the line-up was limited to narrow
+  // surfaces), 2 of 13 without it, against 13 of 13 with the hold.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
@@ -125,6 +125,7 @@ inline constexpr double kCorridorBehind = 1.0;   // intervals searched from this
 inline constexpr double kCorridorAhead = 4.0;    // … to this long after it (the target looks no further) [s]
 inline constexpr double kCorridorAheadLineUp = 10.0;  // … with the line-up on (NarrowTerrainParams::line_up) [s]
 inline constexpr double kNarrowApproach = 1.0;   // line up with narrow terrain this far past the target [m]
+inline constexpr double kNarrowBehindFraction = 0.25;  // a target less than this part of the look-ahead ahead of the robot is walked on
 inline constexpr double kNarrowFitMargin = 0.5;   // centre-line fit: this far behind the robot and past the target [m]
 inline constexpr double kLineUpAtEntry = 0.15;    // a line-up ends this close to its entry, i.e. on it (the corridor rule takes over) [m]
 inline constexpr double kLineUpOtherEntry = 0.5;  // an entry this far from the line-up's is another one [m]

@@ -126,7 +126,7 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
 
 // Issue 17: the paper's law (6)/(7) itself on the bridge (no heading hold): the narrow-terrain rule
 // only chooses targets (the line-up, then steered ones) and T; the report says so. From the
-// scenario's own start it crosses (as from 11 of 13 starts of tests/bench/bridge_starts.sh, 2026-12-25).
+// scenario's own start it crosses (as from 7 of 13 starts of tests/bench/bridge_starts.sh, 2026-12-25).
 TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   // One planning cycle may fail on the way and the next succeed (2026-12-22: "open set empty" once
   // at 29.3 s, 1 of the 5 allowed in a row, logged as a warning); more than two is a regression.
