@@ -183,6 +183,27 @@ TEST(NarrowTarget, AimsAlongTheCentreLineAtWalkingSpeed) {
   EXPECT_NEAR(tl.T, 2.0 * (tl.target_W - robot).norm() / literal.speed, 1e-9);
 }
 
+// A robot ahead of the sample nearest it (a plan that starts behind it, or a robot beside a plan
+// that bends away: the bridge's ramp foot, 2026-12-25) gets its target ahead of itself along the
+// corridor, not the point look_ahead past that sample, which it has already passed.
+TEST(NarrowTarget, TheTargetStaysAheadOfARobotPastItsNearestSample) {
+  NarrowTerrainParams hold;
+  hold.heading_hold = true;
+  const PtTimeBound bound{1.0, 0.01, 1, 0.5};
+  const CorridorMap map(0.08, 0.2);
+  const ElevationMap unknown(Eigen::Vector2d(0, -5), Eigen::Vector2d(20, 5), MappingParams{});
+  const Trajectory tr = straight({1, 0}, {11, 0}, 0.5);
+  // The clock at 4 s puts the plan at x = 3; the samples searched (within 5 s of it) end at
+  // x = 5.5; the robot stands at x = 7.
+  const Eigen::Vector2d robot(7.0, 0.1);
+  const std::vector<CorridorSample> c = annotate_corridor(hold, map, unknown, tr, 4.0, robot);
+  NavTarget t;
+  ASSERT_TRUE(narrow_target(hold, bound, c, tr, 4.0, robot, &t));
+  EXPECT_GT(t.target_W.x() - robot.x(), kNarrowBehindFraction * hold.hold_look_ahead);
+  EXPECT_NEAR(t.target_W.x(), robot.x() + hold.hold_look_ahead, 0.06);
+  EXPECT_NEAR(t.target_W.y(), 0.08, 0.011);
+}
+
 // The default (issue 17): the target look_ahead from the robot, turned from the corridor's
 // direction towards its centre line by atan(steer_gain * offset), at most steer_max; no heading
 // for the controller; T from the walking speed.
