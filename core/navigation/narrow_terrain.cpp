@@ -151,14 +151,9 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
     if (in_window && v.norm() > 1e-6 && !c.blocked) {
       const Eigen::Vector2d n(-v.y() / v.norm(), v.x() / v.norm());
       // How far the free interval reaches along ±n, and whether a blocked cell bounds it there.
-      auto free_to = [&](double sign, bool* bounded) {
-        double d = 0.0;
-        while (d + ds <= params.search_half_width && !map.in_collision(q + sign * (d + ds) * n)) d += ds;
-        *bounded = d + ds <= params.search_half_width;
-        return d;
-      };
       bool bound_a = false, bound_b = false;
-      const double a = free_to(1.0, &bound_a), b = free_to(-1.0, &bound_b);
+      const double a = free_extent(map, q, n, params.search_half_width, ds, &bound_a);
+      const double b = free_extent(map, q, -n, params.search_half_width, ds, &bound_b);
       // With the line-up, narrow only between two bounds: a path that passes close to one obstacle
       // with open floor on its other side (beside the cylinder at the bridge's ramp foot) is in no
       // corridor, and an entry and staging point fitted there lead the robot astray (the bridge,

@@ -66,4 +66,16 @@ inline bool deep_collision(const PlanningMap& map, const Eigen::Vector2d& p, dou
   return true;
 }
 
+// How far the free space reaches from q along the unit direction dir, in steps of `step` up to
+// `limit`: the largest multiple of step not beyond limit whose points from q on are all free.
+// *bounded (if given): a collision stopped it before limit. (The free interval across a path:
+// the narrow-terrain rule and the optimiser's guide tube.)
+inline double free_extent(const PlanningMap& map, const Eigen::Vector2d& q, const Eigen::Vector2d& dir, double limit,
+                          double step, bool* bounded = nullptr) {
+  double d = 0.0;
+  while (d + step <= limit && !map.in_collision(q + (d + step) * dir)) d += step;
+  if (bounded) *bounded = d + step <= limit;
+  return d;
+}
+
 }  // namespace ptnav

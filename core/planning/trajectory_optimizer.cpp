@@ -207,13 +207,9 @@ void TrajectoryCost::build_tube(const OptimizerInput& input) {
         dist >= kDropFraction * inflation)
       continue;
     const Eigen::Vector2d nrm(-v.y() / v.norm(), v.x() / v.norm());
-    auto free_to = [&](double sign) {
-      double d = 0.0;
-      while (d + ds <= reach && !map_.in_collision(c + sign * (d + ds) * nrm)) d += ds;
-      return d;
-    };
-    const double a = free_to(1.0), b = free_to(-1.0);
-    if (a + ds > reach || b + ds > reach || a + b >= params_.tube_width) continue;  // not a corridor here
+    bool bound_a = false, bound_b = false;
+    const double a = free_extent(map_, c, nrm, reach, ds, &bound_a), b = free_extent(map_, c, -nrm, reach, ds, &bound_b);
+    if (!bound_a || !bound_b || a + b >= params_.tube_width) continue;  // not a corridor here
     // Centred on the free interval (the path may hug one side of it), half its width less half a cell.
     tube_points_.col(k) = c + 0.5 * (a - b) * nrm;
     tube_radius_[static_cast<std::size_t>(k)] = std::max(0.5 * res, 0.5 * (a + b) - 0.5 * res);

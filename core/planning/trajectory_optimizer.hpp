@@ -116,12 +116,14 @@ struct TrajectoryOptimizerParams {
   // Pieces whose guess keeps more than half the inflation radius are unchanged. Off by default until
   // it is measured in closed loop on the bridges (it has unit tests only).
   bool corridor_clearance{false};
-  // guide_tube (an addition to (13)): where the guess's own path (OptimizerInput::guide) runs
-  // through a corridor narrower than tube_width (free on the map across it on both sides within
-  // tube_width), each sample of the result is kept within the free half-width r the path has
-  // there (less half a cell) of the path's point at the same place in the guess's time: a penalty
-  // (s (|p - g| - r))^3 for |p - g| > r, s = d_c / r, so leaving the free interval costs what
-  // touching an obstacle surface costs in J_o. Why: the map blocks cells that its obstacle cells O
+  // guide_tube (an addition to (13)): where the guess's own path (OptimizerInput::guide) passes
+  // an obstacle cell closer than half the inflation radius (only beside an uninflated drop or
+  // step, as corridor_clearance's test) through a corridor narrower than tube_width (free on the
+  // map across it, bounded on both sides within tube_width), each sample of the result is kept
+  // within r of g, the nearest point of the path's polyline shifted to the middle of the free
+  // interval, r half the interval less half a cell: a penalty (s (|p - g| - r))^3 for
+  // |p - g| > r, s = d_c / r, so leaving the free interval costs what touching an obstacle
+  // surface costs in J_o. Why: the map blocks cells that its obstacle cells O
   // (the distance field J_o reads) do not explain — the floor beside a ramp or plank, blocked
   // because the walkable surface next to it rises above its ground by more than a step, is no
   // obstacle cell — so J_o lets a result slide off a ramp onto that floor, and the post-check
