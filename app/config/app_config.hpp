@@ -73,6 +73,8 @@ template <class V> void describe_fields(V& v, NavigatorParams* p) {
   v.field("planner_latency_s", &p->planner_latency_s, "a plan requested at t starts at t + this [s]");
   v.field("goal_tolerance", &p->goal_tolerance, "goal reached within this distance [m]");
   v.field("max_plan_failures", &p->max_plan_failures, "consecutive failed planning cycles before a planner fault");
+  v.field("keep_narrow_plan_on_failure", &p->keep_narrow_plan_on_failure,
+          "a failed cycle on narrow terrain keeps the last plan instead of stopping the robot");
   v.field("arrival_tolerance", &p->arrival_tolerance, "local target arrived within this distance [m]");
   v.field("viewer_rate_hz", &p->viewer_rate_hz, "viewer frames per second of sim time [Hz]");
   v.field("field_grid_half_width", &p->field_grid_half_width, "PT field arrows: grid half width [m]");

@@ -166,6 +166,14 @@ void NavStep::adopt(const HighLevelResult& r, double t) {
       res_.planner_total_s.add(r.search_s + r.optimise_s);
       ++res_.plan_failures;
       ++consecutive_failures_;
+      // On narrow terrain the robot walks on with the last plan (NavigatorParams::keep_narrow_plan_on_failure).
+      if (params_.keep_narrow_plan_on_failure && has_plan_ && target_.valid && target_.narrow) {
+        log_event(t, "warn",
+                  fmt::format("planning failed for goal {} ({} of {} allowed): {}; on narrow terrain: the robot "
+                              "goes on with the last plan",
+                              goal_index_ + 1, consecutive_failures_, params_.max_plan_failures, r.reason));
+        break;
+      }
       // Without a valid plan the robot stops and waits for the next cycle.
       trajectory_ = Trajectory{};
       has_plan_ = false;

@@ -12,6 +12,14 @@ struct NavigatorParams {
   double planner_latency_s{0.1};      // L: a plan requested at t starts at t + L [s]
   double goal_tolerance{0.25};        // goal reached when the trunk is this close [m]
   int max_plan_failures{5};           // consecutive failed planning cycles before a planner fault
+  // A failed planning cycle while the robot follows a narrow-terrain target (a ramp, the plank)
+  // keeps the last plan instead of stopping the robot there: the narrow-terrain rule stops short of
+  // any point the map now blocks (the corridor record is renewed every cycle, also a failed one),
+  // and a legged body halted on a 0.35 m ramp and restarted 0.2 s later is worse off than one
+  // walking on (the bridge, law unmodified, start (-7, -3, 1.0): a failed cycle at 37.7 s stopped it
+  // on the ramp, it fell 1 s after restarting; tests/bench/bridge_starts.sh: 7 -> 9 of 13 starts
+  // cross, the heading hold 13 of 13 either way). max_plan_failures still ends the run. false: stop.
+  bool keep_narrow_plan_on_failure{true};
   double arrival_tolerance{0.05};     // local target "arrived" at this distance [m] (the rule's reach radius)
   double viewer_rate_hz{25.0};        // viewer frames per second of sim time [Hz]
   double field_grid_half_width{2.0};  // PT vector field arrows: grid half width around the robot [m]

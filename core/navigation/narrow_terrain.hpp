@@ -62,9 +62,18 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 7 of 13 start poses cross with the
-  // line-up below (11 before the optimiser's guide tube, 12 before the line-up was limited to narrow
-  // surfaces), 2 of 13 without it, against 13 of 13 with the hold.
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 9 of 13 start poses cross with the
+  // line-up below and NavigatorParams::keep_narrow_plan_on_failure (7 without that, 11 before the
+  // optimiser's guide tube, 12 before the line-up was limited to narrow surfaces), 2 of 13 without
+  // the line-up, against 13 of 13 with the hold. Why no choice of target can stand in for the hold:
+  // the allocation (6) with equal gains on r and delta gives omega / v_y = r cos(delta) / alpha, so
+  // for any target ahead the law turns towards the side it strafes to; the hold strafes back onto
+  // the centre line while turning the other way, to the corridor's heading, which no target gives.
+  // And for pi/2 < |delta| < 2.03 rad (sin(delta) + delta cos(delta) > 0, the target behind the
+  // robot's side) the law even turns away from it. The four starts that still fall come down to the
+  // ramp from its +y side, reach the staging point at 1.6-1.9 rad to the axis, and enter the ramp
+  // 0.25-1.1 rad off its heading: with the feet at ±0.13 m and the hips 0.18 m ahead and behind,
+  // a heading error of 0.2 rad leaves the trunk 1 cm either side of the centre line on a 0.35 m ramp.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point

@@ -3,6 +3,7 @@
 // Each run's wall time is printed (the suite's timing lives in the report, not in assertions).
 #include "app/cli/nav_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -143,6 +144,19 @@ TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   EXPECT_NE(rule.find("the law (6)/(7) unmodified"), std::string::npos) << rule;
 }
 
+// The start that failed a planning cycle on the ramp (37.7 s) and, stopped there and restarted,
+// fell (before NavigatorParams::keep_narrow_plan_on_failure, 2026-12-25): it walks on now and crosses.
+TEST(NavSession, BridgeCrossesWithTheLawUnmodifiedThroughAFailedCycleOnTheRamp) {
+  testing::AllowLogWarnings allow;
+  const std::string path = variant("bridge", [](Scenario* s) { s->robot.start = {-7.0, -3.0, 1.0}; }, "bridge-start-slanted");
+  const RunOutput out = run(path, "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
+  expect_success(out);
+  EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
+  bool went_on = false;
+  for (const std::string& e : out.result.events) went_on = went_on || e.find("goes on with the last plan") != std::string::npos;
+  EXPECT_TRUE(went_on) << "no planning cycle failed on narrow terrain: the test no longer covers the case";
+}
+
 TEST(NavSession, BridgeDetourGoesAround) {
   const RunOutput out = run("bridge-detour");
   expect_success(out);
@@ -213,6 +227,37 @@ TEST(NavSessionFaults, PlannerFailingRepeatedly) {
   EXPECT_GE(out.result.plan_failures, 5);
   EXPECT_NE(out.result.reason.find("in a row"), std::string::npos) << out.result.reason;
   expect_stopped(out);
+}
+
+// Planning failing for good while the robot is on the ramp (the bridge at 30 s, trunk 0.2 m up):
+// the robot walks on with its last plan through the failed cycles instead of halting on the slope,
+// and the run still ends as a planner fault after max_plan_failures, the robot stopped.
+TEST(NavSessionFaults, PlannerFailingOnTheRampWalksOnThenStops) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("bridge", "sensed", "ptc", 120.0, /*fault_after=*/30.0);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
+  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  EXPECT_GE(out.result.plan_failures, 5);
+  expect_stopped(out);
+  EXPECT_EQ(out.result.falls, 0);
+  // Between the first failed cycle and the fault the robot kept walking up the ramp, and it stayed
+  // on it (stopped there instead, it stood for 0.4 s, then tipped off the ramp's side: y -0.55 m
+  // and the trunk 0.17 m lower 1.3 s after the stop, 2026-12-25).
+  const auto& tr = out.result.trajectory;
+  ASSERT_FALSE(tr.empty());
+  Eigen::Vector3d at_first{0, 0, 0};  // the pose as the first cycle failed (30.1 s)
+  for (const PoseSample& p : tr)
+    if (p.t <= 30.11) at_first = p.p_W;
+  EXPECT_GT(at_first.z(), 0.4) << "not on the ramp when planning failed: the test no longer covers the case";
+  double progress = 0.0, off = 0.0;
+  for (const PoseSample& p : tr) {
+    if (p.t <= 30.11) continue;
+    if (p.t <= out.result.sim_time + 1e-9) progress = std::max(progress, p.p_W.x() - at_first.x());
+    off = std::max(off, std::abs(p.p_W.y()));
+  }
+  std::printf("up the ramp %.3f m during the failed cycles, at most %.3f m off its centre line\n", progress, off);
+  EXPECT_GT(progress, 0.1) << "the robot stood on the ramp through the failed cycles";
+  EXPECT_LT(off, 0.1) << "the robot left the ramp";
 }
 
 TEST(NavSessionFaults, AFall) {
