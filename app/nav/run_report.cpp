@@ -94,8 +94,10 @@ std::string describe_narrow_rule(const NarrowTerrainParams& n) {
                   "; before narrow terrain within %.1f m ahead, more than %.2f m off its centre line: a line-up target "
                   "on that line between the staging point %.2f m before the entry and the entry (the one from which "
                   "the law, predicted on the ideal body, reaches the entry heading along the corridor), then the "
-                  "entry, each held to arrival, T for %.2f m/s (an addition to the target choice)",
-                  n.line_up_range, n.line_up_tolerance, n.line_up, n.line_up_speed);
+                  "entry, each held to arrival, T for %.2f m/s; where even that line-up would reach the entry more "
+                  "than %.2f rad off the corridor's heading, first one via point beside and behind the staging point "
+                  "(chosen the same way, held to arrival; once per entry) (an addition to the target choice)",
+                  n.line_up_range, n.line_up_tolerance, n.line_up, n.line_up_speed, kLineUpViaAbove);
     rule += buf;
   }
   return rule;

@@ -10,6 +10,7 @@
 // entry lies straight ahead along the axis. Pure; deterministic.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -78,6 +79,49 @@ LineUpAim aim_line_up(const ReactiveParams& params, const Pose2& pose, const Eig
       best.target = q;
       best.T = T;
       best.heading_error = err;
+    }
+  }
+  return best;
+}
+
+// A via point for a line-up from the side (NarrowTerrainParams::line_up): a robot that comes to
+// the staging point from beside or ahead of it (down to a ramp's foot from the side) reaches it
+// turned by up to 1.9 rad, and from there no aimed point brings the law to the entry along the
+// axis (the allocation (6) turns at most about 0.5 rad per metre walked, and for a target behind
+// the robot's side even the wrong way). A detour through a point beside and behind the staging
+// point turns the robot on the way: of `vias`, the one for which the law to it, then to the
+// staging point, then to the entry (every leg predicted on the ideal body, T = time_of(distance))
+// arrives at the entry with its heading closest to `axis_heading`, counting each metre the detour
+// adds (robot -> via -> staging point against robot -> staging point, straight lines) as
+// `per_metre` rad. heading_error < 0: none arrives.
+struct LineUpVia {
+  Eigen::Vector2d target{0, 0};  // the via point [m]
+  double T{0.0};                 // [s]
+  double heading_error{-1.0};    // predicted |heading - axis| at the entry [rad]
+  double score{0.0};             // heading_error + per_metre * added length [rad]
+};
+
+template <class TimeOf>
+LineUpVia aim_line_up_via(const ReactiveParams& params, const Pose2& pose, const std::vector<Eigen::Vector2d>& vias,
+                          const Eigen::Vector2d& stage, const Eigen::Vector2d& entry, double axis_heading,
+                          double per_metre, TimeOf time_of) {
+  LineUpVia best;
+  const Eigen::Vector2d p(pose.x, pose.y);
+  for (const Eigen::Vector2d& v : vias) {
+    if ((v - p).norm() < 0.3) continue;
+    Pose2 at_v, at_stage, at_entry;
+    double T = 0.0;
+    if (!predicted_arrival(params, pose, v, time_of, &at_v, &T)) continue;
+    if (!predicted_arrival(params, at_v, stage, time_of, &at_stage, nullptr)) continue;
+    if (!predicted_arrival(params, at_stage, entry, time_of, &at_entry, nullptr)) continue;
+    const double err = std::abs(wrap_angle(at_entry.yaw - axis_heading));
+    const double added = (v - p).norm() + (stage - v).norm() - (stage - p).norm();
+    const double score = err + per_metre * added;
+    if (best.heading_error < 0.0 || score < best.score - 1e-9) {
+      best.target = v;
+      best.T = T;
+      best.heading_error = err;
+      best.score = score;
     }
   }
   return best;

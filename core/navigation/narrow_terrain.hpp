@@ -62,18 +62,22 @@ struct NarrowTerrainParams {
   // false: the paper's law (6)/(7) runs unmodified on narrow terrain; the rule only chooses which
   // targets (steered towards the centre line, look_ahead on) and which T (params.speed) it gets,
   // and the heading follows from the law driving the bearing delta to 0. Not the default: measured
-  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 9 of 13 start poses cross with the
-  // line-up below and NavigatorParams::keep_narrow_plan_on_failure (7 without that, 11 before the
-  // optimiser's guide tube, 12 before the line-up was limited to narrow surfaces), 2 of 13 without
-  // the line-up, against 13 of 13 with the hold. Why no choice of target can stand in for the hold:
+  // on the bridge (tests/bench/bridge_starts.sh, 2026-12-25) 11 of 13 start poses cross with the
+  // line-up below, its via points and NavigatorParams::keep_narrow_plan_on_failure (9 without the
+  // via points, 7 without either, 11 before the optimiser's guide tube, 12 before the line-up was
+  // limited to narrow surfaces), 2 of 13 without the line-up, against 13 of 13 with the hold. Why no choice of target can stand in for the hold:
   // the allocation (6) with equal gains on r and delta gives omega / v_y = r cos(delta) / alpha, so
   // for any target ahead the law turns towards the side it strafes to; the hold strafes back onto
   // the centre line while turning the other way, to the corridor's heading, which no target gives.
   // And for pi/2 < |delta| < 2.03 rad (sin(delta) + delta cos(delta) > 0, the target behind the
-  // robot's side) the law even turns away from it. The four starts that still fall come down to the
-  // ramp from its +y side, reach the staging point at 1.6-1.9 rad to the axis, and enter the ramp
-  // 0.25-1.1 rad off its heading: with the feet at ±0.13 m and the hips 0.18 m ahead and behind,
-  // a heading error of 0.2 rad leaves the trunk 1 cm either side of the centre line on a 0.35 m ramp.
+  // robot's side) the law even turns away from it. Before the via points, four starts came down to
+  // the ramp from its +y side, reached the staging point at 1.6-1.9 rad to the axis and entered the
+  // ramp 0.25-1.1 rad off its heading: with the feet at ±0.13 m and the hips 0.18 m ahead and
+  // behind, a heading error of 0.2 rad leaves the trunk 1 cm either side of the centre line on a
+  // 0.35 m ramp. The two that still fall: (-6.5, 3.5, 0.3), where a sensed-map narrowing 1.7 m
+  // beside the ramp puts the robot "in" narrow terrain before any line-up (steered targets along a
+  // tilted fit lead it onto the ramp's foot diagonally), and (-4.5, 1, -1), 1.2 m from the foot and
+  // turned 1 rad away from it.
   // true (the default; an addition to the paper): the controller replaces the
   // law's omega by a heading hold along the corridor and scales its translation by cos^2 of the
   // heading error (core/control/heading_hold.hpp); the target is then the centre-line point
@@ -96,6 +100,9 @@ struct NarrowTerrainParams {
   // along the line of sight from where it started, whatever its heading there. From the staging
   // point on the centre line's extension that line is the corridor's axis: the approach fixes the
   // heading. (At r0 = 1.2 m instead 46 % of the heading error at the staging point is left.)
+  // A robot that comes from beside or ahead of the staging point reaches it turned by up to 1.9 rad,
+  // beyond what that approach corrects: it goes through a via point first (core/navigation/line_up_aim.hpp,
+  // aim_line_up_via; CorridorSample::vias), once per entry.
   // The value is for reactive.alpha = 1 (the paper's); scale it by sqrt(alpha). 0: off.
   double line_up{2.33};            // [m]
   double line_up_tolerance{0.12};  // [m]
@@ -125,6 +132,10 @@ struct CorridorSample {
   Eigen::Vector2d entry_point{0, 0};
   Eigen::Vector2d entry_axis{1, 0};
   Eigen::Vector2d stage{0, 0};
+  // … and the via points for a line-up from the side (core/navigation/line_up_aim.hpp,
+  // aim_line_up_via): beside and behind the staging point (kLineUpViaBack x kLineUpViaSide), each
+  // free on the planning map with the straight segment from it to the staging point.
+  std::vector<Eigen::Vector2d> vias;
   bool operator==(const CorridorSample&) const = default;
 };
 
@@ -140,6 +151,15 @@ inline constexpr double kLineUpAtEntry = 0.15;    // a line-up ends this close t
 inline constexpr double kLineUpOtherEntry = 0.5;  // an entry this far from the line-up's is another one [m]
 inline constexpr double kLineUpSurfaceWithin = 4.0;  // a line-up only for a stretch whose surface is narrow this soon (CorridorSample::surface) [m]
 inline constexpr double kLineUpAimStep = 0.2;     // aimed line-up targets: candidates this far apart [m]
+// Via points (CorridorSample::vias): this far behind the staging point along the axis, and this far
+// to either side of it [m]; used when the aimed line-up leaves more than kLineUpViaAbove at the
+// entry and a via's score (its predicted error plus kLineUpViaPerMetre per metre of detour) is lower.
+inline constexpr double kLineUpViaBack[] = {0.5, 1.0, 1.5, 2.0};
+inline constexpr double kLineUpViaSide[] = {-2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0};
+inline constexpr double kLineUpViaAbove = 0.3;     // [rad]
+inline constexpr double kLineUpViaPerMetre = 0.1;  // [rad/m]
+inline constexpr double kLineUpViaFrom = 1.0;      // only for a robot at least this far from the staging point [m]
+inline constexpr double kLineUpViaMemory = 1.0;    // one via per entry: entries this close are the same one [m]
 
 // The straight line through `pts` (at least 5) along their principal axis: their mean and the
 // unit direction of the largest eigenvalue of their scatter. False (outputs untouched) when fewer

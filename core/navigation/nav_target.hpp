@@ -17,6 +17,9 @@ struct NavTarget {
   bool line_up{false};             // a line-up target before narrow terrain (NarrowTerrainParams::line_up): renewed at arrival
   Eigen::Vector2d entry_W{0, 0};   // line-up targets: the entry of the narrow stretch they line up with [m]
   Eigen::Vector2d stage_W{0, 0};   // … and its staging point line_up before it [m]
+  bool via{false};                 // a line-up target that is a via point on the way to the staging point (aim_line_up_via)
+  bool via_used{false};            // a via point was used before, for the entry via_entry_W (no second one there);
+  Eigen::Vector2d via_entry_W{0, 0};  // carried from target to target by the rule [m]
   // Narrow terrain with narrow_terrain.heading_hold (an addition to the paper, the default; off: the law unmodified):
   // hold this heading (the corridor's direction) while the law's translation drives r; the law's
   // own omega is replaced (core/control/heading_hold.hpp). Without the hold, `heading` is still the

@@ -17,13 +17,44 @@ void fit_body_limits(const TargetRuleParams& params, const Eigen::Vector3d& pose
 // A new line-up target aimed (core/navigation/line_up_aim.hpp): the point between the staging
 // point and the entry at which the law arrives heading along the corridor, timed as narrow_target
 // times line-up targets.
-void aim(const TargetRuleParams& params, const PtTimeBound& bound, const Eigen::Vector3d& pose, NavTarget* target) {
+// A robot more than kLineUpViaFrom from the staging point, for which even the aimed target leaves
+// more than kLineUpViaAbove at the entry, gets a via point instead when one scores better
+// (aim_line_up_via; `vias` from the corridor record; none after a via for the same entry).
+void aim(const TargetRuleParams& params, const PtTimeBound& bound, const Eigen::Vector3d& pose,
+         const std::vector<Eigen::Vector2d>* vias, NavTarget* target) {
   auto time_of = [&](double r0) { return narrow_prescribed_time(bound, r0, bound.min_time, params.narrow.line_up_speed); };
-  const LineUpAim a = aim_line_up(params.law, Pose2{pose.x(), pose.y(), pose.z()}, target->stage_W, target->entry_W,
-                                  target->heading, kLineUpAimStep, time_of);
+  const Pose2 p{pose.x(), pose.y(), pose.z()};
+  const LineUpAim a = aim_line_up(params.law, p, target->stage_W, target->entry_W, target->heading, kLineUpAimStep, time_of);
   if (a.heading_error < 0.0) return;  // no candidate: keep the rule's target
   target->target_W = a.target;
   target->T = a.T;
+  const bool used_here = target->via_used && (target->via_entry_W - target->entry_W).norm() <= kLineUpViaMemory;
+  if (!vias || vias->empty() || used_here || a.heading_error <= kLineUpViaAbove ||
+      (target->stage_W - pose.head<2>()).norm() < kLineUpViaFrom)
+    return;
+  const LineUpVia v = aim_line_up_via(params.law, p, *vias, target->stage_W, target->entry_W, target->heading,
+                                      kLineUpViaPerMetre, time_of);
+  if (v.heading_error < 0.0 || v.score >= a.heading_error) return;
+  target->target_W = v.target;
+  target->T = v.T;
+  target->via = true;
+}
+
+// A via point is used once per entry (kLineUpViaMemory): the memory passes from each target to the
+// next (a robot that reached its via and then met a new plan with a slightly different entry went
+// round a second and a third via, 100 s, the bridge from (-5, -4, 0.3), 2026-12-25).
+void inherit_via(const NavTarget& cur, NavTarget* next) {
+  if (!cur.valid) return;
+  next->via_used = cur.via || cur.via_used;
+  next->via_entry_W = cur.via ? cur.entry_W : cur.via_entry_W;
+}
+
+// The via points of the entry a line-up target lines up with (nullptr: none recorded).
+const std::vector<Eigen::Vector2d>* vias_of(const std::vector<CorridorSample>* corridor, const NavTarget& target) {
+  if (!corridor) return nullptr;
+  for (const CorridorSample& c : *corridor)
+    if (c.entry && (c.entry_point - target.entry_W).norm() < 1e-9) return &c.vias;
+  return nullptr;
 }
 
 }  // namespace
@@ -40,6 +71,14 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   NavTarget narrow;
   const PtTimeBound bound{params.law_limits.v_max, params.k_r, params.m, params.local.min_time};
   const bool is_narrow = corridor && narrow_target(params.narrow, bound, *corridor, tr, t, p, &narrow);
+  // A via point lies off the plan by design: it is held to arrival or its T also through plans
+  // whose record shows no narrow terrain near the robot (walking to it, the robot leaves the plan,
+  // and the new plan from there may not reach narrow terrain within the rule's window), unless a
+  // plan lines up with another entry. (Dropped at each such plan, the robot went back and forth
+  // between the via and the plan for 150 s: the bridge from (-6, 4, -0.3), 2026-12-25.)
+  if (cur.valid && cur.via && !reached &&
+      !(is_narrow && narrow.line_up && (narrow.entry_W - cur.entry_W).norm() > kLineUpOtherEntry))
+    return cur;
   if (is_narrow) {
     // A line-up target is kept to arrival, also through new plans and while the robot's path to
     // it bends off the centre line, as long as the plan lines up with the same entry: the heading
@@ -62,7 +101,8 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
     if (cur.valid && cur.narrow && !new_plan && !time_up && !switched && !periodic && !cur.final &&
         (narrow.target_W - p).norm() <= params.local.reach_radius)
       return cur;
-    if (narrow.line_up) aim(params, bound, pose, &narrow);
+    inherit_via(cur, &narrow);
+    if (narrow.line_up) aim(params, bound, pose, vias_of(corridor, narrow), &narrow);
     fit_body_limits(params, pose, &narrow);
     return narrow;
   }
@@ -80,6 +120,7 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   out.T = lt.T;
   out.t0 = t;
   out.final = lt.is_goal;
+  inherit_via(cur, &out);
   fit_body_limits(params, pose, &out);
   return out;
 }

@@ -3,10 +3,14 @@
 // derivation in core/navigation/narrow_terrain.hpp), and the aimed line-up target.
 #include "core/navigation/line_up_aim.hpp"
 
+#include <vector>
+
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
+
+#include "core/navigation/narrow_terrain.hpp"
 
 namespace ptnav {
 namespace {
@@ -82,6 +86,43 @@ TEST(LineUpAim, AimsAtThePointFromWhichTheEntryIsReachedAlongTheAxis) {
   // No feasible T for any candidate: nothing aimed (the caller keeps the rule's target).
   a = aim_line_up(law, Pose2{-1.0, 1.0, 0.0}, stage, entry, 0.0, step, [](double) { return -1.0; });
   EXPECT_LT(a.heading_error, 0.0);
+}
+
+// A robot that comes to the staging point from beside and ahead of it (the bridge's ramp from its
+// +y side, 2026-12-25: at (-3.66, 2.63) turned -0.58 rad, the staging point 2.0 m west and 2.5 m
+// south of it) reaches the entry more than 1 rad off the axis however the target is aimed on the
+// segment; through the best via point beside and behind the staging point the law arrives within
+// 0.2 rad, and the chosen via is the best of the candidates by its score (checked by hand).
+TEST(LineUpAim, AViaPointTurnsARobotComingFromTheSide) {
+  const ReactiveParams law;
+  const Eigen::Vector2d stage(-5.66, 0.12), entry(-3.33, 0.04);
+  const double axis = std::atan2(entry.y() - stage.y(), entry.x() - stage.x());
+  const Pose2 robot{-3.66, 2.63, -0.58};
+  const LineUpAim direct = aim_line_up(law, robot, stage, entry, axis, 0.2, line_up_time);
+  ASSERT_GE(direct.heading_error, 0.0);
+  EXPECT_GT(direct.heading_error, 1.0);
+  const Eigen::Vector2d d = (entry - stage).normalized(), n(-d.y(), d.x());
+  std::vector<Eigen::Vector2d> vias;
+  for (const double back : kLineUpViaBack)
+    for (const double side : kLineUpViaSide) vias.push_back(stage - back * d + side * n);
+  const LineUpVia v = aim_line_up_via(law, robot, vias, stage, entry, axis, kLineUpViaPerMetre, line_up_time);
+  ASSERT_GE(v.heading_error, 0.0);
+  EXPECT_LT(v.heading_error, 0.2);
+  EXPECT_LT(v.score, direct.heading_error);
+  EXPECT_GT(n.dot(v.target - stage), 0.0) << "the via lies on the robot's side of the axis";
+  for (const Eigen::Vector2d& q : vias) {
+    Pose2 a, b, c;
+    if (!predicted_arrival(law, robot, q, line_up_time, &a, nullptr) ||
+        !predicted_arrival(law, a, stage, line_up_time, &b, nullptr) ||
+        !predicted_arrival(law, b, entry, line_up_time, &c, nullptr))
+      continue;
+    const Eigen::Vector2d p(robot.x, robot.y);
+    const double score = std::abs(wrap_angle(c.yaw - axis)) +
+                         kLineUpViaPerMetre * ((q - p).norm() + (stage - q).norm() - (stage - p).norm());
+    EXPECT_GE(score, v.score - 1e-9) << q.transpose();
+  }
+  // No candidate: nothing chosen.
+  EXPECT_LT(aim_line_up_via(law, robot, {}, stage, entry, axis, kLineUpViaPerMetre, line_up_time).heading_error, 0.0);
 }
 
 }  // namespace

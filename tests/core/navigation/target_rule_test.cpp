@@ -189,18 +189,28 @@ class EntryCorridor final : public PlanningMap {
   double x0_;
 };
 
+// The rule with the law unmodified (the line-up on).
+TargetRuleParams line_up_rule() {
+  TargetRuleParams r = rule();
+  r.narrow.heading_hold = false;
+  return r;
+}
+
+// The corridor record of `tr` for a robot at `robot` at time t, on EntryCorridor(x0) with a plank
+// 0.35 m wide from x0 to 14 (a line-up only before a narrow surface).
+std::vector<CorridorSample> plank_record(const TargetRuleParams& r, const Trajectory& tr, double x0,
+                                         const Eigen::Vector2d& robot, double t) {
+  const ElevationMap plank = testing::plank_elevation(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), x0, 14.0, 0.175);
+  return annotate_corridor(r.narrow, EntryCorridor(x0), plank, tr, t, robot);
+}
+
 // Issue 17, the line-up (law unmodified): its target is aimed (core/navigation/line_up_aim.hpp)
 // and held to arrival, through new plans that line up with the same entry; it gives way at the
 // entry (the corridor rule), on arrival, and to a plan that lines up with another entry.
 TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
-  TargetRuleParams r = rule();
-  r.narrow.heading_hold = false;
+  const TargetRuleParams r = line_up_rule();
   const Trajectory tr = straight({1, 0}, {13, 0}, 0.5);
-  auto corridor = [&](double x0, const Eigen::Vector2d& robot, double t) {
-    // the corridor is a plank 0.35 m wide (a line-up only before a narrow surface)
-    const ElevationMap plank = testing::plank_elevation(Eigen::Vector2d(-1, -5), Eigen::Vector2d(20, 5), x0, 14.0, 0.175);
-    return annotate_corridor(r.narrow, EntryCorridor(x0), plank, tr, t, robot);
-  };
+  auto corridor = [&](double x0, const Eigen::Vector2d& robot, double t) { return plank_record(r, tr, x0, robot, t); };
   const Eigen::Vector3d robot(3.0, 0.6, 0.4);  // 0.6 m off the line, 3 m before the entry at x = 6, turned
   const std::vector<CorridorSample> c = corridor(6.0, robot.head<2>(), 4.0);
   const NavTarget a = next_nav_target(r, &c, tr, 4.0, robot, NavTarget{}, false);
@@ -236,6 +246,55 @@ TEST(TargetRule, ALineUpTargetIsHeldThroughNewPlansUntilArrival) {
   EXPECT_TRUE(d.line_up);
   EXPECT_NEAR(d.entry_W.x(), 7.0, 0.06);
   EXPECT_DOUBLE_EQ(d.t0, 5.0);
+}
+
+// A robot that comes to the staging point from beside and ahead of it, turned (as down to the
+// bridge's ramp from its +y side): the aimed line-up would reach the entry more than
+// kLineUpViaAbove off the axis, so the rule sends it to one of the record's via points first; the
+// via is held through a plan whose record shows no narrow terrain near the robot; once reached the
+// rule goes on to the staging point, and no second via is chosen for that entry, even for a robot
+// turned away again.
+TEST(TargetRule, ARobotComingFromTheSideGoesThroughOneViaPoint) {
+  const TargetRuleParams r = line_up_rule();
+  const Trajectory tr = straight({1, 0}, {13, 0}, 0.5);
+  auto corridor = [&](double x0, const Eigen::Vector2d& robot, double t) { return plank_record(r, tr, x0, robot, t); };
+  const Eigen::Vector3d robot(5.67, 2.59, -0.58);  // 2.6 m beside the entry at x = 6, 0.3 m before it, turned
+  const std::vector<CorridorSample> c = corridor(6.0, robot.head<2>(), 6.0);
+  const CorridorSample* entry = nullptr;
+  for (const CorridorSample& s : c)
+    if (s.entry) entry = &s;
+  ASSERT_NE(entry, nullptr);
+  ASSERT_FALSE(entry->vias.empty());
+  const NavTarget a = next_nav_target(r, &c, tr, 6.0, robot, NavTarget{}, false);
+  ASSERT_TRUE(a.line_up);
+  ASSERT_TRUE(a.via) << "target (" << a.target_W.transpose() << ")";
+  bool listed = false;
+  for (const Eigen::Vector2d& v : entry->vias) listed = listed || (v - a.target_W).norm() < 1e-9;
+  EXPECT_TRUE(listed);
+  EXPECT_GT(a.target_W.y(), 0.0) << "the via lies on the robot's side";
+  EXPECT_LT(a.target_W.x(), a.stage_W.x()) << "and behind the staging point";
+  // Held through a plan whose record has no narrow terrain near the robot (the plank far ahead).
+  const Eigen::Vector3d on_the_way(4.5, 2.2, -1.5);
+  const std::vector<CorridorSample> far = corridor(12.5, on_the_way.head<2>(), 7.0);
+  EXPECT_EQ(next_nav_target(r, &far, tr, 7.0, on_the_way, a, true), a);
+  // Reached: on to the staging point (aimed), no via, the memory kept.
+  const Eigen::Vector3d at_via(a.target_W.x(), a.target_W.y() - 0.02, -2.5);
+  const std::vector<CorridorSample> c2 = corridor(6.0, at_via.head<2>(), 8.0);
+  const NavTarget b = next_nav_target(r, &c2, tr, 8.0, at_via, a, false);
+  ASSERT_TRUE(b.line_up);
+  EXPECT_FALSE(b.via);
+  EXPECT_TRUE(b.via_used);
+  // Back at the first pose (b reached there, so the rule chooses anew): no second via for this
+  // entry; the same target without the memory gets one.
+  NavTarget reached_here = b;
+  reached_here.target_W = robot.head<2>();
+  reached_here.t0 = 8.5;
+  const NavTarget d = next_nav_target(r, &c, tr, 9.0, robot, reached_here, false);
+  ASSERT_TRUE(d.line_up);
+  EXPECT_FALSE(d.via);
+  EXPECT_TRUE(d.via_used);
+  reached_here.via_used = false;
+  EXPECT_TRUE(next_nav_target(r, &c, tr, 9.0, robot, reached_here, false).via);
 }
 
 }  // namespace
