@@ -87,8 +87,9 @@ LineUpAim aim_line_up(const ReactiveParams& params, const Pose2& pose, const Eig
 // A via point for a line-up from the side (NarrowTerrainParams::line_up): a robot that comes to
 // the staging point from beside or ahead of it (down to a ramp's foot from the side) reaches it
 // turned by up to 1.9 rad, and from there no aimed point brings the law to the entry along the
-// axis (the allocation (6) turns at most about 0.5 rad per metre walked, and for a target behind
-// the robot's side even the wrong way). A detour through a point beside and behind the staging
+// axis (with the allocation (6) the law turns about 0.5-0.6 rad per metre walked at r = sqrt(alpha),
+// worked out for delta = 0.5, 1 and pi - 0.3 rad, and for a target behind the robot's side even the
+// wrong way). A detour through a point beside and behind the staging
 // point turns the robot on the way: of `vias`, the one for which the law to it, then to the
 // staging point, then to the entry (every leg predicted on the ideal body, T = time_of(distance))
 // arrives at the entry with its heading closest to `axis_heading`, counting each metre the detour

@@ -113,15 +113,16 @@ void mark_entries(const NarrowTerrainParams& params, const PlanningMap& map, std
       c[i].entry_point = entry;
       c[i].entry_axis = dir;
       c[i].stage = entry - L * dir;
-      // Via points: free, with a free straight segment to the staging point (every 5 cm).
+      // Via points: free, with a free straight segment to the staging point (every 5 cm; the
+      // staging point itself was checked above).
       const Eigen::Vector2d normal(-dir.y(), dir.x());
       for (const double back : kLineUpViaBack)
         for (const double side : kLineUpViaSide) {
           const Eigen::Vector2d v = c[i].stage - back * dir + side * normal;
-          const double len = (v - c[i].stage).norm();
-          bool via_free = true;
-          for (double u = 0.0; via_free && u <= len + 1e-9; u += 0.05) via_free = !map.in_collision(v + (c[i].stage - v) * (u / len));
-          if (via_free) c[i].vias.push_back(v);
+          const double len = (c[i].stage - v).norm();
+          bool blocked = map.in_collision(v);
+          if (!blocked) (void)free_extent(map, v, (c[i].stage - v) / len, len, 0.05, &blocked);
+          if (!blocked) c[i].vias.push_back(v);
         }
       break;
     }

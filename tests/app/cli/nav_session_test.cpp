@@ -219,14 +219,20 @@ TEST(NavSessionFaults, GoalUnreachableMidRun) {
   expect_stopped(out);
 }
 
-TEST(NavSessionFaults, PlannerFailingRepeatedly) {
-  testing::AllowLogWarnings allow;
-  const RunOutput out = run("indoor", "exact", "ptc", 60.0, /*fault_after=*/3.0);
+// The injected planner faults (every cycle fails from fault_after on): a planner fault after the
+// allowed failures in a row, the robot stopped.
+void expect_planner_fault_after_failures(const RunOutput& out) {
   EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
   EXPECT_EQ(out.exit_code, kExitPlannerFault);
   EXPECT_GE(out.result.plan_failures, 5);
-  EXPECT_NE(out.result.reason.find("in a row"), std::string::npos) << out.result.reason;
   expect_stopped(out);
+}
+
+TEST(NavSessionFaults, PlannerFailingRepeatedly) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run("indoor", "exact", "ptc", 60.0, /*fault_after=*/3.0);
+  expect_planner_fault_after_failures(out);
+  EXPECT_NE(out.result.reason.find("in a row"), std::string::npos) << out.result.reason;
 }
 
 // Planning failing for good while the robot is on the ramp (the bridge at 30 s, trunk 0.2 m up):
@@ -235,10 +241,7 @@ TEST(NavSessionFaults, PlannerFailingRepeatedly) {
 TEST(NavSessionFaults, PlannerFailingOnTheRampWalksOnThenStops) {
   testing::AllowLogWarnings allow;
   const RunOutput out = run("bridge", "sensed", "ptc", 120.0, /*fault_after=*/30.0);
-  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
-  EXPECT_EQ(out.exit_code, kExitPlannerFault);
-  EXPECT_GE(out.result.plan_failures, 5);
-  expect_stopped(out);
+  expect_planner_fault_after_failures(out);
   EXPECT_EQ(out.result.falls, 0);
   // Between the first failed cycle and the fault the robot kept walking up the ramp, and it stayed
   // on it (stopped there instead, it stood for 0.4 s, then tipped off the ramp's side: y -0.55 m
