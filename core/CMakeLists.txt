@@ -11,6 +11,7 @@ target_sources(ptnav_core PRIVATE
   control/closed_loop_sim.cpp
   control/ptc_study.cpp
   control/heading_hold.cpp
+  control/lag_compensation.cpp
   planning/minco.cpp
   planning/lbfgs.cpp
   planning/trajectory_optimizer.cpp

@@ -58,6 +58,7 @@ add_ptnav_test(reactive_controller_test core/control/reactive_controller_test.cp
 add_ptnav_test(closed_loop_sim_test core/control/closed_loop_sim_test.cpp LIBS ptnav_core)
 add_ptnav_test(ptc_study_test core/control/ptc_study_test.cpp LIBS ptnav_core)
 add_ptnav_test(heading_hold_test core/control/heading_hold_test.cpp LIBS ptnav_core)
+add_ptnav_test(lag_compensation_test core/control/lag_compensation_test.cpp LIBS ptnav_core)
 
 # ---- core/planning: MINCO, L-BFGS, the optimiser, kinodynamic A*, OBVP, local target, facade ----
 add_ptnav_test(minco_test core/planning/minco_test.cpp LIBS ptnav_core)
@@ -206,6 +207,7 @@ set(PTNAV_ASAN_TESTS
   reactive_laws_test
   reactive_controller_test
   closed_loop_sim_test
+  lag_compensation_test
   minco_test
   trajectory_test
   lbfgs_test

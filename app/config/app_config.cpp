@@ -160,6 +160,7 @@ std::string validate(const AppConfig& c) {
   if (!(r.delta_hysteresis >= 0.0 && r.delta_hysteresis <= 1.5707963267948966)) {
     return "reactive.delta_hysteresis: must be in [0, pi/2]";
   }
+  if (!(r.lag_compensation_s >= 0.0 && r.lag_compensation_s <= 1.0)) return "reactive.lag_compensation_s: must be in [0, 1] s";
   const MappingParams& m = c.mapping;
   if (!(m.resolution > 0.0 && m.resolution <= 1.0)) return "mapping.resolution: must be in (0, 1] m";
   if (!(m.robot_radius > 0.0)) return "mapping.robot_radius: must be positive";

@@ -67,6 +67,8 @@ template <class V> void describe_fields(V& v, ReactiveParams* p) {
   v.field("control_rate_hz", &p->control_rate_hz, "[Hz]");
   v.field("r_stop", &p->r_stop, "translation stops below this distance [m]");
   v.field("delta_hysteresis", &p->delta_hysteresis, "band near delta = ±pi keeping the previous side [rad]");
+  v.field("lag_compensation_s", &p->lag_compensation_s,
+          "lead compensation of a first-order body lag, applied after the law (0 = off) [s]");
 }
 template <class V> void describe_fields(V& v, NavigatorParams* p) {
   v.field("planning_rate_hz", &p->planning_rate_hz, "planning cycles per second [Hz]");

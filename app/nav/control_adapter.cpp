@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/control/heading_hold.hpp"
+#include "core/control/lag_compensation.hpp"
 #include "core/control/reactive_controller.hpp"
 
 namespace ptnav::app {
@@ -15,10 +16,14 @@ class ReactiveLocalController final : public LocalController {
   void set_target(const NavTarget& t) override {
     set_reactive_target(t.target_W, t.t0, t.T, &state_);
     has_heading_ = t.has_heading;
+    compensate_lag_reset(&lag_);
     heading_ = t.heading;
   }
   VelocityCommand step(const Eigen::Vector3d& pose, double t, ControlDiag* diag) override {
     ReactiveOutput o = step_reactive(params_, Pose2{pose.x(), pose.y(), pose.z()}, t, &state_);
+    // The body's lag compensated (ReactiveParams::lag_compensation_s), before the narrow-terrain
+    // heading hold replaces omega.
+    o.twist = compensate_lag(params_.lag_compensation_s, params_.limits, o.twist, t, &lag_);
     if (has_heading_) o.twist = hold_heading(HeadingHoldParams{kHeadingGain, params_.limits.wz_max}, heading_, pose.z(), o.twist);
     if (diag) {
       diag->r = o.polar.r;
@@ -45,6 +50,7 @@ class ReactiveLocalController final : public LocalController {
   ReactiveParams params_;
   ReactiveState state_;
   bool has_heading_{false};
+  LagCompensationState lag_;
   double heading_{0.0};
 };
 

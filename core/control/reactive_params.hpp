@@ -57,6 +57,11 @@ struct ReactiveParams {
   // Near delta = ±pi, (7b) flips sign with the wrap. Within this band of ±pi the controller keeps
   // the side it came from (uses the unwrapped delta, up to pi + band) [rad].
   double delta_hysteresis{0.1};
+  // Lead compensation of a body that lags its velocity command by a first-order time constant
+  // (core/control/lag_compensation.hpp), applied by the caller after the law; the laws ignore it.
+  // 0 = off (the default; on the simulated A1, whose response is mostly an acceleration limit, it
+  // did not help: issue 14's notes). The kinematic backend's lag is kinematic.lag_s.
+  double lag_compensation_s{0.0};  // [s]
   bool operator==(const ReactiveParams&) const = default;
 };
 
