@@ -24,6 +24,7 @@ target_sources(ptnav_core PRIVATE
   planning/ompl_planners.cpp
   planning/local_target.cpp
   planning/planner.cpp
+  planning/nearest_reachable.cpp
   navigation/run_metrics.cpp
   navigation/clearance.cpp
   navigation/narrow_terrain.cpp

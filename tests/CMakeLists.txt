@@ -74,6 +74,7 @@ add_ptnav_test(local_target_test core/planning/local_target_test.cpp LIBS ptnav_
 add_ptnav_test(planner_test core/planning/planner_test.cpp TIMEOUT 300)
 add_ptnav_test(planner_warm_start_test core/planning/planner_warm_start_test.cpp LIBS ptnav_core TIMEOUT 300)
 add_ptnav_test(astar_tail_test core/planning/astar_tail_test.cpp LIBS ptnav_core)
+add_ptnav_test(nearest_reachable_test core/planning/nearest_reachable_test.cpp LIBS ptnav_core)
 
 # ---- core/mapping: occupancy, elevation and planning maps ----
 add_ptnav_test(occupancy_map_test core/mapping/occupancy_map_test.cpp LIBS ptnav_core)

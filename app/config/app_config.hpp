@@ -266,6 +266,8 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
   v.field("check_dt", &p->check_dt, "final collision re-check spacing [s]");
   v.field("warm_start", &p->warm_start, "on a replan, start the optimiser from the rest of the previous trajectory when it follows the new search path");
   v.field("warm_start_distance", &p->warm_start_distance, "largest distance between the previous trajectory and the new search path for a warm start [m]");
+  v.field("partial_plans", &p->partial_plans,
+          "sensed map: a goal cut off on the map is replaced by the reachable point nearest to it, if >= 1 m nearer (false: the cycle fails)");
   v.field("literal", &p->literal,
           "paper-literal mode: lambda_heu 1, (12) as printed, m_o a count, straight-line heuristic, J_o/J_d at the waypoints, {s,v} pairs, "
           "no J_e, the law unmodified on narrow terrain (sets those switches; apply_paper_literal)");

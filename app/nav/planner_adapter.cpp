@@ -22,6 +22,7 @@
 #include "core/navigation/start_state.hpp"
 #include "core/navigation/target_rule.hpp"
 #include "core/planning/local_target.hpp"
+#include "core/planning/nearest_reachable.hpp"
 #include "core/planning/planner.hpp"
 
 namespace ptnav::app {
@@ -132,11 +133,33 @@ class PtnavHighLevel final : public HighLevelPlanner {
     const NearRobotMap view(*map_, job.p_W, setup_.sensed ? narrow_.shadow_radius : 0.0);
     if (!job.current.empty()) record_corridor(view, job.current, job.t, job.p_W, &r);
 
-    // 3. the replanning policy
-    const ReplanDecision decision =
-        decide_replan(local_, view, job.current, job.t, job.p_W, job.goal_W, job.goal_changed);
+    // 3. the replanning policy. A plan towards the nearest reachable point (the goal cut off on
+    // the sensed map, below) is judged as a plan to that point, while the goal stays cut off; once a
+    // corridor joins the robot to the goal again it is replaced at once.
+    Eigen::Vector2d policy_goal = job.goal_W;
+    bool towards_partial = false;
+    if (partial_goal_ && !job.goal_changed && !job.current.empty() &&
+        (job.current.position(job.current.duration()) - *partial_goal_).norm() < 1e-6) {
+      if (grid_reachable(view, job.p_W, job.goal_W)) {
+        partial_goal_.reset();
+      } else {
+        policy_goal = *partial_goal_;
+        towards_partial = true;
+      }
+    }
+    ReplanDecision decision = decide_replan(local_, view, job.current, job.t, job.p_W, policy_goal, job.goal_changed);
+    if (partial_goal_ && !towards_partial && !job.goal_changed && !decision.replan) decision = {true, "goal reachable again"};
+    if (towards_partial && (job.p_W - policy_goal).norm() <= kPartialArrived && !decision.replan) {
+      // At the nearest reachable point and the goal still cut off: a failed cycle (the navigator's
+      // max_plan_failures ends the run if nothing changes).
+      r.event = PlanEvent::kFailed;
+      r.reason = fmt::format("planner: unreachable (goal ({:.2f}, {:.2f}) is cut off on the sensed map; the robot is at "
+                             "the nearest reachable point ({:.2f}, {:.2f}))",
+                             job.goal_W.x(), job.goal_W.y(), policy_goal.x(), policy_goal.y());
+      return r;
+    }
     if (!decision.replan) return r;
-    const std::string& why = decision.reason;
+    std::string why = decision.reason;
 
     // 4. plan: kinodynamic A* from the state predicted at t + L, then MINCO
     const PlanStart start = plan_start_state(view, job.p_W, job.v_W, job.plan_start_t - job.t, limits_.v_max);
@@ -162,6 +185,25 @@ class PtnavHighLevel final : public HighLevelPlanner {
     budget.enforce_time = setup_.time_budget;
     const double cpu0 = thread_cpu_s();
     PlanResult a = plan(view, q, PlannerKind::kPtnav, params_, budget);
+    // The goal cut off on the sensed map: head for the reachable point nearest to it, if that is
+    // kPartialProgress nearer than the robot (the map's far side fills in as the robot comes
+    // closer: a plank's far ramp, shadowed by the plank's end, is seen only from the plank).
+    // Exact maps and the other failures are as before.
+    partial_goal_.reset();
+    if (a.status == PlanStatus::kUnreachable && setup_.sensed && params_.partial_plans) {
+      const std::optional<Eigen::Vector2d> near = nearest_reachable(view, q.start, q.goal);
+      if (near && (q.start - q.goal).norm() - (*near - q.goal).norm() >= kPartialProgress) {
+        PlanRequest qp = q;
+        qp.goal = *near;
+        PlanResult b = plan(view, qp, PlannerKind::kPtnav, params_, budget);
+        if (b.status == PlanStatus::kSuccess) {
+          a = std::move(b);
+          partial_goal_ = *near;
+          why = fmt::format("goal cut off on the sensed map, towards the nearest reachable point ({:.2f}, {:.2f})",
+                            near->x(), near->y());
+        }
+      }
+    }
     r.plan_cpu_s = thread_cpu_s() - cpu0;
     r.search_s = a.stats.search_time_s;
     r.optimise_s = a.stats.optimisation_time_s;
@@ -284,6 +326,10 @@ class PtnavHighLevel final : public HighLevelPlanner {
   }
 
   PlannerSetup setup_;
+  // The nearest reachable point the current plan heads for while the goal is cut off (sensed map).
+  std::optional<Eigen::Vector2d> partial_goal_;
+  static constexpr double kPartialProgress = 1.0;  // a partial plan must bring the robot this much nearer the goal [m]
+  static constexpr double kPartialArrived = 0.3;   // … and counts as done within this of its end [m]
   mutable std::mutex truth_mutex_;       // truth_ (set_world on the control thread)
   ClearanceModel truth_;
   std::string scenario_file_;            // resolves the scenario's mesh files

@@ -55,6 +55,11 @@ struct PlannerParams {
   // (planner_warm_start_test), and it did not lower the replan maximum (astar_tail_test's figures).
   bool warm_start{false};
   double warm_start_distance{0.5};  // [m]
+  // Navigation on a sensed map (app/nav/planner_adapter.cpp; plan() itself ignores it): a goal
+  // cut off on the map (kUnreachable) is replaced for that cycle by the reachable point nearest to
+  // it (core/planning/nearest_reachable.hpp) when that is at least 1 m nearer than the robot,
+  // re-tried every cycle; false: the failure counts towards max_plan_failures as it is.
+  bool partial_plans{true};
   bool operator==(const PlannerParams&) const = default;
 };
 

@@ -125,6 +125,26 @@ TEST(NavSession, BridgeCrossesFromSeveralStarts) {
   }
 }
 
+// A start from which the sensed map shows the bridge cut off (side-face returns at the ramp's top
+// read as a step; the far ramp is shadowed by the plank's end for a LiDAR on the floor): the robot
+// heads for the reachable point nearest to the goal (planner.partial_plans) and, once on the ramp,
+// sees the way on and crosses. Without it the run ended in a planner fault at 4.7 s, the robot
+// standing where the map could not change (one of 5 such starts in 40 random ones of
+// tests/bench/bridge_random_starts.py, 2026-12-25).
+TEST(NavSession, BridgeThatLooksCutOffFromTheStartIsCrossed) {
+  testing::AllowLogWarnings allow;
+  const std::string path =
+      variant("bridge", [](Scenario* s) { s->robot.start = {-5.89, -2.1, -3.01}; }, "bridge-cut-off");
+  const RunOutput out = run(path);
+  expect_success(out);
+  EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
+  int partial = 0;
+  for (const std::string& e : out.result.events) partial += e.find("goal cut off on the sensed map") != std::string::npos;
+  EXPECT_GT(partial, 0) << "no plan went for the nearest reachable point: the test no longer covers the case";
+  const RunOutput without = run(path, "sensed", "ptc", 300.0, -1.0, {"planner.partial_plans=false"});
+  EXPECT_EQ(without.result.outcome, RunOutcome::kPlannerFault) << "without partial plans it should fail as it did";
+}
+
 // Issue 17: the paper's law (6)/(7) itself on the bridge (no heading hold): the narrow-terrain rule
 // only chooses targets (the line-up, then steered ones) and T; the report says so. From the
 // scenario's own start it crosses (as from 7 of 13 starts of tests/bench/bridge_starts.sh, 2026-12-25).
