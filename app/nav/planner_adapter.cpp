@@ -137,18 +137,19 @@ class PtnavHighLevel final : public HighLevelPlanner {
     // the sensed map, below) is judged as a plan to that point, while the goal stays cut off; once a
     // corridor joins the robot to the goal again it is replaced at once.
     Eigen::Vector2d policy_goal = job.goal_W;
-    bool towards_partial = false;
+    bool towards_partial = false, reachable_again = false;
     if (partial_goal_ && !job.goal_changed && !job.current.empty() &&
         (job.current.position(job.current.duration()) - *partial_goal_).norm() < 1e-6) {
       if (grid_reachable(view, job.p_W, job.goal_W)) {
         partial_goal_.reset();
+        reachable_again = true;
       } else {
         policy_goal = *partial_goal_;
         towards_partial = true;
       }
     }
     ReplanDecision decision = decide_replan(local_, view, job.current, job.t, job.p_W, policy_goal, job.goal_changed);
-    if (partial_goal_ && !towards_partial && !job.goal_changed && !decision.replan) decision = {true, "goal reachable again"};
+    if (reachable_again) decision = {true, "the goal is reachable again on the sensed map"};
     if (towards_partial && (job.p_W - policy_goal).norm() <= kPartialArrived && !decision.replan) {
       // At the nearest reachable point and the goal still cut off: a failed cycle (the navigator's
       // max_plan_failures ends the run if nothing changes).

@@ -138,9 +138,13 @@ TEST(NavSession, BridgeThatLooksCutOffFromTheStartIsCrossed) {
   const RunOutput out = run(path);
   expect_success(out);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
-  int partial = 0;
-  for (const std::string& e : out.result.events) partial += e.find("goal cut off on the sensed map") != std::string::npos;
+  int partial = 0, again = 0;
+  for (const std::string& e : out.result.events) {
+    partial += e.find("goal cut off on the sensed map") != std::string::npos;
+    again += e.find("the goal is reachable again") != std::string::npos;
+  }
   EXPECT_GT(partial, 0) << "no plan went for the nearest reachable point: the test no longer covers the case";
+  EXPECT_GT(again, 0) << "no plan for the goal itself once the map opened";
   const RunOutput without = run(path, "sensed", "ptc", 300.0, -1.0, {"planner.partial_plans=false"});
   EXPECT_EQ(without.result.outcome, RunOutcome::kPlannerFault) << "without partial plans it should fail as it did";
 }
