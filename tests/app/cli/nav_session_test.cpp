@@ -218,10 +218,9 @@ TEST(NavSessionFaults, GoalInsideAnObstacle) {
   }
 }
 
-TEST(NavSessionFaults, GoalUnreachableMidRun) {
-  testing::AllowLogWarnings allow;
-  // Goal 1 is fine; goal 2 sits in a closed pen of walls: known only once goal 1 is reached.
-  const std::string path = variant(
+// Indoor with goal 1 fine and goal 2 inside a closed pen of walls (centre (-6, 6), 2.4 m square).
+std::string pen_variant() {
+  return variant(
       "indoor",
       [](Scenario* s) {
         s->goals = {Goal{{-4.0, -8.0}, std::nullopt}, Goal{{-6.0, 6.0}, std::nullopt}};
@@ -235,11 +234,35 @@ TEST(NavSessionFaults, GoalUnreachableMidRun) {
         }
       },
       "goal-unreachable");
-  const RunOutput out = run(path, "exact", "ptc", 120.0);
+}
+
+TEST(NavSessionFaults, GoalUnreachableMidRun) {
+  testing::AllowLogWarnings allow;
+  // On the exact map the pen is known once goal 1 is reached: a planner fault at once.
+  const RunOutput out = run(pen_variant(), "exact", "ptc", 120.0);
   EXPECT_TRUE(out.result.goals[0].reached);
   EXPECT_FALSE(out.result.goals[1].reached);
   EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
   EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  expect_stopped(out);
+}
+
+// The same pen on the sensed map: the robot goes and looks (plans while the pen's far walls are
+// unseen, planner.partial_plans if it looks cut off from afar), and once the map shows the pen
+// closed with the robot at the nearest point it can reach, the run ends as a planner fault —
+// not a walk round the pen until the timeout (measured 2026-12-25: the fault at 74.2 s, the robot
+// 2.6 m from the pen's centre, its walls at 1.2 m).
+TEST(NavSessionFaults, GoalWalledOffOnTheSensedMapEndsBesideTheWalls) {
+  testing::AllowLogWarnings allow;
+  const RunOutput out = run(pen_variant(), "sensed", "ptc", 300.0);
+  EXPECT_TRUE(out.result.goals[0].reached);
+  EXPECT_FALSE(out.result.goals[1].reached);
+  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
+  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  EXPECT_LT(out.result.sim_time, 150.0) << "it should give up once the pen is seen closed";
+  ASSERT_FALSE(out.result.trajectory.empty());
+  const Eigen::Vector3d end = out.result.trajectory.back().p_W;
+  EXPECT_LT(std::hypot(end.x() + 6.0, end.y() - 6.0), 3.5) << "the robot did not go and look";
   expect_stopped(out);
 }
 
