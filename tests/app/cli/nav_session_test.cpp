@@ -236,15 +236,19 @@ std::string pen_variant() {
       "goal-unreachable");
 }
 
-TEST(NavSessionFaults, GoalUnreachableMidRun) {
-  testing::AllowLogWarnings allow;
-  // On the exact map the pen is known once goal 1 is reached: a planner fault at once.
-  const RunOutput out = run(pen_variant(), "exact", "ptc", 120.0);
+// Goal 1 reached, goal 2 (in the pen) not: a planner fault, the robot stopped.
+void expect_pen_fault(const RunOutput& out) {
   EXPECT_TRUE(out.result.goals[0].reached);
   EXPECT_FALSE(out.result.goals[1].reached);
   EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
   EXPECT_EQ(out.exit_code, kExitPlannerFault);
   expect_stopped(out);
+}
+
+TEST(NavSessionFaults, GoalUnreachableMidRun) {
+  testing::AllowLogWarnings allow;
+  // On the exact map the pen is known once goal 1 is reached: a planner fault at once.
+  expect_pen_fault(run(pen_variant(), "exact", "ptc", 120.0));
 }
 
 // The same pen on the sensed map: the robot goes and looks (plans while the pen's far walls are
@@ -255,15 +259,11 @@ TEST(NavSessionFaults, GoalUnreachableMidRun) {
 TEST(NavSessionFaults, GoalWalledOffOnTheSensedMapEndsBesideTheWalls) {
   testing::AllowLogWarnings allow;
   const RunOutput out = run(pen_variant(), "sensed", "ptc", 300.0);
-  EXPECT_TRUE(out.result.goals[0].reached);
-  EXPECT_FALSE(out.result.goals[1].reached);
-  EXPECT_EQ(out.result.outcome, RunOutcome::kPlannerFault);
-  EXPECT_EQ(out.exit_code, kExitPlannerFault);
+  expect_pen_fault(out);
   EXPECT_LT(out.result.sim_time, 150.0) << "it should give up once the pen is seen closed";
   ASSERT_FALSE(out.result.trajectory.empty());
   const Eigen::Vector3d end = out.result.trajectory.back().p_W;
   EXPECT_LT(std::hypot(end.x() + 6.0, end.y() - 6.0), 3.5) << "the robot did not go and look";
-  expect_stopped(out);
 }
 
 // The injected planner faults (every cycle fails from fault_after on): a planner fault after the
