@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/planning/grid_flood.hpp"
+
 namespace ptnav {
 
 const char* to_string(PlannerKind kind) {
@@ -44,35 +46,18 @@ const char* to_string(PlanStatus status) {
 }
 
 bool grid_reachable(const PlanningMap& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const double res = map.resolution();
-  const Eigen::Vector2d lo = map.min_corner(), hi = map.max_corner();
-  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / res - 1e-9));
-  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / res - 1e-9));
-  auto cell = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2i(std::clamp(static_cast<int>(std::floor((p.x() - lo.x()) / res)), 0, nx - 1),
-                           std::clamp(static_cast<int>(std::floor((p.y() - lo.y()) / res)), 0, ny - 1));
+  const GridCells g(map);
+  auto clamped = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2i c = g.cell(p);
+    return Eigen::Vector2i(std::clamp(c.x(), 0, g.nx - 1), std::clamp(c.y(), 0, g.ny - 1));
   };
-  auto free = [&](int i, int j) { return !map.in_collision(lo + res * Eigen::Vector2d(i + 0.5, j + 0.5)); };
-  const Eigen::Vector2i ca = cell(a), cb = cell(b);
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
-  std::vector<Eigen::Vector2i> stack{ca};
-  seen[static_cast<std::size_t>(ca.y() * nx + ca.x())] = 1;
-  while (!stack.empty()) {
-    const Eigen::Vector2i c = stack.back();
-    stack.pop_back();
-    if (c == cb) return true;
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const int i = c.x() + di, j = c.y() + dj;
-        if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
-        auto& s = seen[static_cast<std::size_t>(j * nx + i)];
-        if (s) continue;
-        s = 1;
-        if (free(i, j) || (i == cb.x() && j == cb.y())) stack.emplace_back(i, j);
-      }
-    }
-  }
-  return false;
+  const Eigen::Vector2i ca = clamped(a), cb = clamped(b);
+  bool found = false;
+  flood_cells(
+      g, ca.x(), ca.y(),
+      [&](int i, int j) { return !map.in_collision(g.centre(i, j)) || (i == cb.x() && j == cb.y()); },
+      [&](int i, int j) { return !(found = i == cb.x() && j == cb.y()); });
+  return found;
 }
 
 double first_collision_time(const PlanningMap& map, const Trajectory& trajectory, double dt) {
