@@ -8,6 +8,11 @@ reactive:
   control_rate_hz: 500.0
   r_stop: 0.03          # translation stops below this distance [m]
   delta_hysteresis: 0.1 # band near delta = ±pi that keeps the turning side [rad]
+  # Lead u + tau u' on the law's output for the body's lag (an addition, core/control/lag_compensation.hpp).
+  # 0.1 s, measured with targets held to T: kinematic body (0.15 s lag) r(T) 0.0033 / 0.0045 / 0.0042 m
+  # on indoor / disturbances / grassland against 0.0110 / 0.0202 / 0.0113 m without (0.15 s: 0.0055 /
+  # 0.0053 / 0.0054); Bullet A1 0.0103 / 0.0316 / 0.0102 against 0.0085 / 0.0499 / 0.0092.
+  lag_compensation_s: 0.1
 # The high-level planner plans at half the law's speed limit: the PT law (7) with m = 1 peaks at
 # twice its average speed (core/DESIGN.md D3), so a trajectory at v_max / 2 is one the law can
 # follow on schedule. Limits on the norm, as the kinodynamic A* (core/planning/planning_limits.hpp).
@@ -17,8 +22,12 @@ planner:
 # The PT law front-loads each local target (r(t) = r0·exp(-c·Phi(t)): 87 % of the way after half
 # of T), so the robot runs up to ~0.4 r0 ahead of the trajectory's clock by design; the 0.3 m
 # deviation trigger of core/DESIGN.md D7 would then replan on every target.
-# renew_at_T: true holds each open-terrain target to t0 + T (the paper's promise measured on every
-# target: r(T) mean 0.0085 / 0.0499 / 0.0092 m on indoor / disturbances / grassland, but ~40 % longer
-# time to goals and twice the replans, and the bridge start (-7, 0, 0.3) then falls at the far ramp);
-# this file ships the rule before it: a target is renewed once the robot is within reach of it.
-local_target: {max_deviation: 0.6, renew_at_T: false}
+# renew_at_T: true (what this file ships) holds each open-terrain target to t0 + T and renews it
+# then (or on a new plan): the law runs every target's whole window, so the report's r(T) is the
+# distance left at T of every target not replaced by a replan (issue 14's promise). Measured on the
+# Bullet A1 with reactive.lag_compensation_s 0.1: r(T) mean 0.0103 / 0.0316 / 0.0102 m on indoor / disturbances /
+# grassland; the price is time, the robot keeps the plan's schedule and stands on each target from
+# ~0.7 T: 212.9 / 58.8 / 100.6 s to the goals against 149.0 / 41.1 / 69.1 s with renew_at_T: false
+# (a target renewed as soon as the robot is within reach_radius, before T; r(T) then observed only
+# for the targets still short at T).
+local_target: {max_deviation: 0.6, renew_at_T: true}

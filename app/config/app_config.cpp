@@ -345,6 +345,8 @@ void apply_paper_literal(AppConfig* c) {
   c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp),
   c->narrow_terrain.steer_gain = 0.0;             // on the centre line itself (no steering), renewed at arrival
   c->narrow_terrain.line_up = 0.0;                // no staging target before narrow terrain (an addition)
+  c->reactive.lag_compensation_s = 0.0;           // the law's output as it is (the lead is an addition)
+  c->local_target.renew_at_T = true;              // each target held to its T (the law's promise)
 }
 
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }

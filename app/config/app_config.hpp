@@ -270,7 +270,7 @@ template <class V> void describe_fields(V& v, PlannerParams* p) {
           "sensed map: a goal cut off on the map is replaced by the reachable point nearest to it, if >= 1 m nearer (false: the cycle fails)");
   v.field("literal", &p->literal,
           "paper-literal mode: lambda_heu 1, (12) as printed, m_o a count, straight-line heuristic, J_o/J_d at the waypoints, {s,v} pairs, "
-          "no J_e, the law unmodified on narrow terrain (sets those switches; apply_paper_literal)");
+          "no J_e, the law unmodified on narrow terrain and without the lag lead, targets held to T (sets those switches; apply_paper_literal)");
 }
 template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("look_ahead", &p->look_ahead, "local target look-ahead on the trajectory [s]");
@@ -325,7 +325,8 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
 // false, astar.obstacle_count = true, optimizer.waypoint_penalties = true, optimizer.sv_pairs =
 // true, optimizer.corridor_clearance = false, optimizer.guide_tube = false, optimizer.weight_energy = 0,
 // narrow_terrain.heading_hold = false,
-// narrow_terrain.look_ahead = 1.0 and narrow_terrain.steer_gain = 0 (over any value given
+// narrow_terrain.look_ahead = 1.0, narrow_terrain.steer_gain = 0, narrow_terrain.line_up = 0,
+// reactive.lag_compensation_s = 0 and local_target.renew_at_T = true (over any value given
 // for them); otherwise leaves the config alone. To measure one departure, leave literal false and
 // flip that switch alone (ptnav experiments --ablation).
 void apply_paper_literal(AppConfig* config);

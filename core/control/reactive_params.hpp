@@ -59,8 +59,10 @@ struct ReactiveParams {
   double delta_hysteresis{0.1};
   // Lead compensation of a body that lags its velocity command by a first-order time constant
   // (core/control/lag_compensation.hpp), applied by the caller after the law; the laws ignore it.
-  // 0 = off (the default; on the simulated A1, whose response is mostly an acceleration limit, it
-  // did not help: issue 14's notes). The kinematic backend's lag is kinematic.lag_s.
+  // 0 = off here (the paper's law as it is); config/ptnav.yaml ships 0.1 s, measured with targets
+  // held to T (local_target.renew_at_T): r(T) on the kinematic body (0.15 s lag) 0.011 -> 0.003 m on
+  // indoor, on the Bullet A1 (mostly an acceleration limit) 0.0499 -> 0.0316 m on disturbances,
+  // 0.0085 -> 0.0103 m on indoor. The kinematic backend's lag is kinematic.lag_s.
   double lag_compensation_s{0.0};  // [s]
   bool operator==(const ReactiveParams&) const = default;
 };

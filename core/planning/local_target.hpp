@@ -48,8 +48,8 @@ struct LocalTargetParams {
   // its whole window and r(T) is observed for every target; false = also as soon as the robot is
   // within reach_radius (before T: the next target comes early and r(T) is seen only for the
   // targets missed at T). Narrow terrain keeps its own rule (core/navigation/narrow_terrain.hpp).
-  // Off by default (as config/ptnav.yaml ships it): with it the A1 meets r(T) < 5 cm but takes
-  // ~40 % longer to its goals, and one bridge start fell at the far ramp.
+  // config/ptnav.yaml ships true (the A1 meets r(T) < 5 cm, at ~40 % more time to its goals than
+  // with false); false here keeps the unit tests' rule (tests/core/navigation/target_rule_test.cpp).
   bool renew_at_T{false};
   bool operator==(const LocalTargetParams&) const = default;
 };

@@ -168,11 +168,13 @@ TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   EXPECT_NE(rule.find("the law (6)/(7) unmodified"), std::string::npos) << rule;
 }
 
-// The start that failed a planning cycle on the ramp (37.7 s) and, stopped there and restarted,
-// fell (before NavigatorParams::keep_narrow_plan_on_failure, 2026-12-25): it walks on now and crosses.
+// A start whose run fails a planning cycle on the ramp (44.7 s, at x = -2.63): stopped there and
+// restarted the robot fell (before NavigatorParams::keep_narrow_plan_on_failure, 2026-12-25); it
+// walks on now and crosses (80.6 s). (Until targets were held to T, the start (-7, -3, 1) did this;
+// with them its run fails no cycle.)
 TEST(NavSession, BridgeCrossesWithTheLawUnmodifiedThroughAFailedCycleOnTheRamp) {
   testing::AllowLogWarnings allow;
-  const std::string path = variant("bridge", [](Scenario* s) { s->robot.start = {-7.0, -3.0, 1.0}; }, "bridge-start-slanted");
+  const std::string path = variant("bridge", [](Scenario* s) { s->robot.start = {-7.08, -1.67, 1.39}; }, "bridge-start-slanted");
   const RunOutput out = run(path, "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
   expect_success(out);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
