@@ -24,10 +24,15 @@ planner:
 # deviation trigger of core/DESIGN.md D7 would then replan on every target.
 # renew_at_T: true (what this file ships) holds each open-terrain target to t0 + T and renews it
 # then (or on a new plan): the law runs every target's whole window, so the report's r(T) is the
-# distance left at T of every target not replaced by a replan (issue 14's promise). Measured on the
-# Bullet A1 with reactive.lag_compensation_s 0.1: r(T) mean 0.0103 / 0.0316 / 0.0102 m on indoor / disturbances /
-# grassland; the price is time, the robot keeps the plan's schedule and stands on each target from
-# ~0.7 T: 212.9 / 58.8 / 100.6 s to the goals against 149.0 / 41.1 / 69.1 s with renew_at_T: false
-# (a target renewed as soon as the robot is within reach_radius, before T; r(T) then observed only
-# for the targets still short at T).
-local_target: {max_deviation: 0.6, renew_at_T: true}
+# distance left at T of every target not replaced by a replan (issue 14's promise). The price is
+# time: the robot keeps the plan's schedule and stands on each target from ~0.7 T (indoor on the
+# Bullet A1 202.5 s to its goals against 149.0 s with renew_at_T: false, which renews a target as
+# soon as the robot is within reach_radius, before T, so r(T) is observed only for targets still
+# short at T). A target held longer than the plan gave it holds the plan's clock back
+# (hold_plan_clock, the default: indoor 43 -> 28 replans, 212.9 -> 202.5 s). retime_deviation: a
+# target the robot was pushed 0.35 m farther from than the law's own solution gets a new window
+# from there (the disturbances run: 5 targets, one per kick or drag; 0 on indoor, grassland and
+# the bridges, whose body lag stays under it: 0.25 m retimed 43 indoor targets). Measured (Bullet
+# A1, reactive.lag_compensation_s 0.1): r(T) mean 0.0104 / 0.0358 / 0.0106 m on indoor /
+# disturbances / grassland (0.064 m on disturbances without the retime).
+local_target: {max_deviation: 0.6, renew_at_T: true, retime_deviation: 0.35}

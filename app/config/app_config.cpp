@@ -209,6 +209,7 @@ std::string validate(const AppConfig& c) {
   if (!(l.check_dt > 0.0)) return "local_target.check_dt: must be positive";
   if (!(l.max_deviation > 0.0)) return "local_target.max_deviation: must be positive";
   if (!(l.goal_tolerance >= 0.0)) return "local_target.goal_tolerance: must be >= 0";
+  if (!(l.retime_deviation >= 0.0)) return "local_target.retime_deviation: must be >= 0";
   const NarrowTerrainParams& w = c.narrow_terrain;
   if (!(w.width > 0.0)) return "narrow_terrain.width: must be positive";
   if (!(w.search_half_width > 0.0)) return "narrow_terrain.search_half_width: must be positive";

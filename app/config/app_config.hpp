@@ -285,6 +285,12 @@ template <class V> void describe_fields(V& v, LocalTargetParams* p) {
   v.field("renew_at_T", &p->renew_at_T,
           "open terrain: renew the local target at its prescribed time t0 + T or on a new plan (false: also at "
           "reach_radius)");
+  v.field("hold_plan_clock", &p->hold_plan_clock,
+          "with renew_at_T: a held target whose T outran its time on the plan holds the plan's clock back to it "
+          "(false: the clock runs on and the robot falls behind the plan target after target)");
+  v.field("retime_deviation", &p->retime_deviation,
+          "with renew_at_T: a held target the robot is pushed this much farther from than the law's own solution is set "
+          "again from there with a new T (0: off) [m]");
 }
 template <class V> void describe_fields(V& v, NarrowTerrainParams* p) {
   v.field("enabled", &p->enabled, "use the narrow-terrain target rule");

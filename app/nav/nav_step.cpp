@@ -360,6 +360,8 @@ TickOutput NavStep::tick(std::int64_t tick, const BackendState& s, std::optional
     const NavTarget lt = planner_->local_target(trajectory_, t, pose, target_, new_plan_);
     new_plan_ = false;
     if (lt.valid && !(lt == target_)) {
+      trajectory_.delay += lt.clock_slip;  // a held target that outran the plan (LocalTargetParams::hold_plan_clock)
+      if (lt.retimed) ++res_.arrival.retimed;
       target_ = lt;
       controller_->set_target(lt);
       res_.arrival.set_target(lt.target_W, lt.t0, lt.T);

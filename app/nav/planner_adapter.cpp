@@ -176,7 +176,7 @@ class PtnavHighLevel final : public HighLevelPlanner {
     q.goal = job.goal_W;
     if (!job.current.empty()) {
       q.previous = &job.current;
-      q.previous_time = job.plan_start_t - job.current.start_time;
+      q.previous_time = job.current.clock(job.plan_start_t);
     }
     const auto t_plan = Clock::now();
     PlanBudget budget;

@@ -155,6 +155,7 @@ nlohmann::json run_report_json(const RunInfo& info, const RunResult& r, int exit
   j["arrival_time_error"] = {{"tolerance_m", a.arrival_tolerance},
                              {"arrived", a.arrived},
                              {"superseded", a.superseded},
+                             {"retimed", a.retimed},
                              {"mean_s", a.error.count ? num(a.error.mean()) : json(nullptr)},
                              {"mean_abs_s", a.abs_error.count ? num(a.abs_error.mean()) : json(nullptr)},
                              {"max_abs_s", a.abs_error.count ? num(a.abs_error.max) : json(nullptr)},

@@ -136,7 +136,7 @@ std::vector<CorridorSample> annotate_corridor(const NarrowTerrainParams& params,
                                               const Eigen::Vector2d& robot) {
   std::vector<CorridorSample> out;
   const double end = tr.duration(), ds = 0.1 * map.resolution();  // 1 cm steps at 0.1 m cells
-  const double clock = t - tr.start_time;
+  const double clock = tr.clock(t);
   // The sample nearest the robot (within ±5 s of the trajectory's clock).
   double t_robot = std::clamp(clock, 0.0, end), best = std::numeric_limits<double>::infinity();
   for (double u = std::max(0.0, clock - 5.0); u <= std::min(end, clock + 5.0); u += kCorridorDt) {
@@ -220,7 +220,7 @@ bool narrow_target(const NarrowTerrainParams& params, const PtTimeBound& bound, 
                    const Trajectory& tr, double t, const Eigen::Vector2d& p, NavTarget* out) {
   if (!params.enabled || c.empty()) return false;
   // The sample nearest the robot within ±5 s of the trajectory's clock.
-  const double clock = t - tr.start_time;
+  const double clock = tr.clock(t);
   std::size_t k0 = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < c.size(); ++k) {

@@ -13,6 +13,12 @@ struct NavTarget {
   double T{0.0};                   // planned time to reach it, counted from t0 [s]
   double t0{0.0};                  // sim time the target was set [s]
   bool final{false};               // the target is the goal itself
+  double plan_time{-1.0};          // open-terrain targets: the trajectory's clock at the target (< 0: none) [s]
+  // Set by the rule when it renews a held target whose T outran its time on the plan
+  // (LocalTargetParams::hold_plan_clock): the caller adds it to the trajectory's delay [s].
+  double clock_slip{0.0};
+  double r0{-1.0};                 // open-terrain targets: the distance to it when it was set (< 0: not kept) [m]
+  bool retimed{false};             // set again with a new T after a disturbance (LocalTargetParams::retime_deviation)
   bool narrow{false};              // chosen by the narrow-terrain rule (core/navigation/narrow_terrain.hpp)
   bool line_up{false};             // a line-up target before narrow terrain (NarrowTerrainParams::line_up): renewed at arrival
   Eigen::Vector2d entry_W{0, 0};   // line-up targets: the entry of the narrow stretch they line up with [m]

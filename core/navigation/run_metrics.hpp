@@ -49,6 +49,7 @@ struct ArrivalTracker {
   SampleStats r_at_T_all;
   std::int64_t arrived{0};         // targets reached
   std::int64_t superseded{0};      // targets replaced before they were reached
+  std::int64_t retimed{0};         // of them, set again with a new T after a disturbance (LocalTargetParams::retime_deviation)
   std::int64_t targets{0};         // targets set (each counted once)
   std::int64_t reached_by_T{0};    // targets reached (r <= arrival_tolerance) by the first tick at or after t0 + T
 

@@ -1,5 +1,8 @@
 #include "core/navigation/target_rule.hpp"
 
+#include <cmath>
+
+#include "core/control/reactive_laws.hpp"
 #include "core/navigation/line_up_aim.hpp"
 
 namespace ptnav {
@@ -109,13 +112,45 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   // Elsewhere: keep the target until its time is up (renew_at_T; or also until it is reached) or
   // a new plan comes; hold the goal itself.
   const bool renew = params.local.renew_at_T ? time_up : reached;
+  // A held target the robot was pushed away from (farther than the law's own solution by
+  // retime_deviation): set again from here with a new T, the plan's time of it kept.
+  if (params.local.renew_at_T && params.local.retime_deviation > 0.0 && cur.valid && !new_plan && !renew &&
+      !cur.final && !cur.narrow && cur.r0 > 0.0 && t > cur.t0 && t < cur.t0 + cur.T) {
+    const double tau = t - cur.t0;
+    const double c = pt_rate_constant(params.k_r, params.m, cur.T);
+    const double r_nom = cur.r0 * std::exp(-c * pt_phi_increment(params.m, cur.T, 0.0, tau));
+    const double r = (cur.target_W - p).norm();
+    if (r - r_nom > params.local.retime_deviation) {
+      const double T = feasible_prescribed_time(r, params.law_limits.v_max, params.k_r, params.m, params.local.min_time);
+      if (T > 0.0) {
+        NavTarget out = cur;
+        out.t0 = t;
+        out.T = T;
+        out.r0 = r;
+        out.clock_slip = 0.0;
+        out.retimed = true;
+        fit_body_limits(params, pose, &out);
+        return out;
+      }
+    }
+  }
   if (cur.valid && !new_plan && !renew) return cur;
   if (cur.valid && cur.final && !new_plan) return cur;  // the goal itself: hold it (the law's (9) after T)
-  const LocalTarget lt =
-      choose_local_target(params.local, params.law_limits, params.k_r, params.m, tr, t - tr.start_time, p);
+  // A target held to its T that outran its time on the plan: the plan's clock is held back to
+  // where that target lay on it (LocalTargetParams::hold_plan_clock).
+  double clock = tr.clock(t), slip = 0.0;
+  if (params.local.renew_at_T && params.local.hold_plan_clock && cur.valid && !new_plan && time_up && !cur.narrow &&
+      cur.plan_time >= 0.0 && clock > cur.plan_time) {
+    slip = clock - cur.plan_time;
+    clock = cur.plan_time;
+  }
+  const LocalTarget lt = choose_local_target(params.local, params.law_limits, params.k_r, params.m, tr, clock, p);
   if (!lt.feasible) return NavTarget{};
   NavTarget out;
   out.valid = true;
+  out.plan_time = lt.trajectory_time;
+  out.clock_slip = slip;
+  out.r0 = (lt.position - p).norm();
   out.target_W = lt.position;
   out.T = lt.T;
   out.t0 = t;

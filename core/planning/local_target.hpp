@@ -51,6 +51,17 @@ struct LocalTargetParams {
   // config/ptnav.yaml ships true (the A1 meets r(T) < 5 cm, at ~40 % more time to its goals than
   // with false); false here keeps the unit tests' rule (tests/core/navigation/target_rule_test.cpp).
   bool renew_at_T{false};
+  // With renew_at_T: a target held to its T that took longer than the plan gave it (T above its
+  // time on the trajectory: the law's speed bound, the body-frame limits) holds the plan's clock
+  // back by the difference at its renewal (Trajectory::delay), so the next target follows on from
+  // where this one lay on the plan and the lag does not add up target after target into a
+  // `deviated` replan. false: the clock runs on (the robot falls behind it by T - t_plan per target).
+  bool hold_plan_clock{true};
+  // With renew_at_T: a held open-terrain target from which the robot is this much farther than the
+  // law's own solution r0 exp(-c Phi(t)) (a push, a drag: the rest of the window no longer fits
+  // the body's limits) is set again from where the robot is, with a new T (counted in the report as
+  // arrival_time_error.retimed). 0: off [m].
+  double retime_deviation{0.0};
   bool operator==(const LocalTargetParams&) const = default;
 };
 

@@ -23,7 +23,14 @@ struct PolyPiece {
 struct Trajectory {
   std::vector<PolyPiece> pieces;  // in time order
   double start_time{0.0};         // time of the first piece's start on the caller's clock [s]
+  // The plan's clock held back by this much: a robot that spent longer on a local target than the
+  // plan gave it (a target held to its prescribed time T, LocalTargetParams::hold_plan_clock) is
+  // on schedule again where the target lies on the plan [s].
+  double delay{0.0};
   bool operator==(const Trajectory&) const = default;
+
+  // The plan's clock (time since start, less the delay) at time t of the caller's clock [s].
+  double clock(double t) const { return t - start_time - delay; }
 
   bool empty() const { return pieces.empty(); }
   double duration() const;                    // sum of piece durations [s]

@@ -3,6 +3,10 @@
 // period in the periodic mode) with the corridor's heading.
 #include "core/navigation/target_rule.hpp"
 
+#include <cmath>
+
+#include "core/control/reactive_laws.hpp"
+
 #include "core/navigation/line_up_aim.hpp"
 
 #include <gtest/gtest.h>
@@ -72,6 +76,65 @@ TEST(TargetRule, OpenTerrainTargetIsHeldUntilItsPrescribedTime) {
   // A new plan renews it at once, before T.
   const NavTarget c = next_nav_target(r, nullptr, tr, a.t0 + 0.5 * a.T, on, a, true);
   EXPECT_DOUBLE_EQ(c.t0, a.t0 + 0.5 * a.T);
+}
+
+// local_target.hold_plan_clock: a held target whose T is longer than its time on the plan (here
+// the robot stands 1.5 m behind the plan's clock, so the speed bound stretches T) holds the
+// plan's clock back at its renewal: the next target follows on from where this one lay on the
+// plan, not from where the clock ran to; without it the next target lies T - t_plan further on.
+TEST(TargetRule, AHeldTargetThatOutranItsPlanTimeHoldsThePlansClockBack) {
+  TargetRuleParams r = rule();
+  r.local.renew_at_T = true;
+  r.local.body_limits = false;
+  Trajectory tr = straight({0, 0}, {20, 0}, 0.5);
+  const Eigen::Vector3d behind(-1.5, 0, 0);  // the plan's clock 0 is at x = 0
+  const NavTarget a = next_nav_target(r, nullptr, tr, 0.0, behind, NavTarget{}, true);
+  ASSERT_TRUE(a.valid);
+  EXPECT_DOUBLE_EQ(a.plan_time, r.local.look_ahead);
+  ASSERT_GT(a.T, r.local.look_ahead + 0.5) << "the speed bound should stretch T past its plan time";
+  const Eigen::Vector3d on(a.target_W.x(), a.target_W.y(), 0.0);
+  const NavTarget b = next_nav_target(r, nullptr, tr, a.t0 + a.T, on, a, false);
+  ASSERT_TRUE(b.valid);
+  EXPECT_NEAR(b.clock_slip, a.T - r.local.look_ahead, 1e-9);
+  EXPECT_NEAR(b.plan_time, 2.0 * r.local.look_ahead, 1e-9);
+  EXPECT_TRUE(b.target_W.isApprox(tr.position(2.0 * r.local.look_ahead)));
+  // The caller adds the slip to the trajectory's delay: its clock then reads b's start.
+  tr.delay += b.clock_slip;
+  EXPECT_NEAR(tr.clock(a.t0 + a.T), r.local.look_ahead, 1e-9);
+  r.local.hold_plan_clock = false;
+  const NavTarget c = next_nav_target(r, nullptr, straight({0, 0}, {20, 0}, 0.5), a.t0 + a.T, on, a, false);
+  EXPECT_DOUBLE_EQ(c.clock_slip, 0.0);
+  EXPECT_NEAR(c.plan_time, a.T + r.local.look_ahead, 1e-9);
+}
+
+// local_target.retime_deviation: a held target the robot is pushed away from (farther than the
+// law's own solution r0 exp(-c Phi) by more than the threshold) is set again from where the robot
+// is, with a T that fits the new distance; a robot on the law's solution keeps its target.
+TEST(TargetRule, AHeldTargetIsRetimedWhenThePushLeavesTheLawsSolution) {
+  TargetRuleParams r = rule();
+  r.local.renew_at_T = true;
+  r.local.retime_deviation = 0.35;
+  const Trajectory tr = straight({0, 0}, {20, 0}, 0.5);
+  const NavTarget a = next_nav_target(r, nullptr, tr, 0.0, Eigen::Vector3d(0, 0, 0), NavTarget{}, true);
+  ASSERT_TRUE(a.valid);
+  ASSERT_NEAR(a.r0, 1.0, 1e-9);
+  const double tau = 0.5 * a.T;
+  const double r_nom = a.r0 * std::exp(-pt_rate_constant(r.k_r, r.m, a.T) * pt_phi_increment(r.m, a.T, 0.0, tau));
+  // On the law's solution, and 0.3 m behind it: kept.
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, tau, Eigen::Vector3d(a.target_W.x() - r_nom, 0, 0), a, false), a);
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, tau, Eigen::Vector3d(a.target_W.x() - r_nom - 0.3, 0, 0), a, false), a);
+  // Pushed 0.5 m sideways off it: the same point from here, a new window.
+  const Eigen::Vector3d pushed(a.target_W.x() - r_nom, 0.5, 0);
+  const NavTarget b = next_nav_target(r, nullptr, tr, tau, pushed, a, false);
+  EXPECT_TRUE(b.retimed);
+  EXPECT_TRUE(b.target_W.isApprox(a.target_W));
+  EXPECT_DOUBLE_EQ(b.t0, tau);
+  EXPECT_NEAR(b.r0, (a.target_W - pushed.head<2>()).norm(), 1e-12);
+  EXPECT_GE(b.T, r.local.min_time);
+  EXPECT_DOUBLE_EQ(b.plan_time, a.plan_time);
+  // Off (0) or with targets renewed at arrival: kept.
+  r.local.retime_deviation = 0.0;
+  EXPECT_EQ(next_nav_target(r, nullptr, tr, tau, pushed, a, false), a);
 }
 
 TEST(TargetRule, TheGoalIsHeldOnceItIsTheTarget) {
