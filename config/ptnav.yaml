@@ -9,10 +9,10 @@ reactive:
   r_stop: 0.03          # translation stops below this distance [m]
   delta_hysteresis: 0.1 # band near delta = ±pi that keeps the turning side [rad]
   # Lead u + tau u' on the law's output for the body's lag (an addition, core/control/lag_compensation.hpp).
-  # 0.1 s, measured with targets held to T: kinematic body (0.15 s lag) r(T) 0.0033 / 0.0045 / 0.0042 m
-  # on indoor / disturbances / grassland against 0.0110 / 0.0202 / 0.0113 m without (0.15 s: 0.0055 /
-  # 0.0053 / 0.0054); Bullet A1 0.0103 / 0.0316 / 0.0102 against 0.0085 / 0.0499 / 0.0092.
-  lag_compensation_s: 0.1
+  # 0 for the A1 (sim and live): its response is mostly an acceleration limit, and with targets held
+  # to T a 0.1 s lead gave r(T) 0.010 / 0.036 / 0.011 m on indoor / disturbances / grassland against
+  # 0.007 / 0.025 / 0.009 m without. The kinematic backend has its own (kinematic.lag_compensation_s).
+  lag_compensation_s: 0.0
 # The high-level planner plans at half the law's speed limit: the PT law (7) with m = 1 peaks at
 # twice its average speed (core/DESIGN.md D3), so a trajectory at v_max / 2 is one the law can
 # follow on schedule. Limits on the norm, as the kinodynamic A* (core/planning/planning_limits.hpp).
@@ -31,8 +31,7 @@ planner:
 # short at T). A target held longer than the plan gave it holds the plan's clock back
 # (hold_plan_clock, the default: indoor 43 -> 28 replans, 212.9 -> 202.5 s). retime_deviation: a
 # target the robot was pushed 0.35 m farther from than the law's own solution gets a new window
-# from there (the disturbances run: 5 targets, one per kick or drag; 0 on indoor, grassland and
-# the bridges, whose body lag stays under it: 0.25 m retimed 43 indoor targets). Measured (Bullet
-# A1, reactive.lag_compensation_s 0.1): r(T) mean 0.0104 / 0.0358 / 0.0106 m on indoor /
-# disturbances / grassland (0.064 m on disturbances without the retime).
+# from there (the disturbances run: 5 targets, on a run with 5 kicks and drags; 0 on indoor, grassland
+# and the bridges, whose body lag stays under it: 0.25 m retimed 43 indoor targets). Measured on the
+# Bullet A1: see README.md, "The arrival promise".
 local_target: {max_deviation: 0.6, renew_at_T: true, retime_deviation: 0.35}

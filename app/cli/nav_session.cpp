@@ -113,7 +113,11 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
               req.extra_sink;
   std::unique_ptr<HighLevelPlanner> planner = make_high_level_planner(scenario, path, config, truth, ps);
   HighLevelPlanner* planner_ptr = planner.get();  // edits reach its maps (the navigator owns it)
-  std::unique_ptr<LocalController> controller = make_local_controller(controller_kind, config.reactive);
+  // The lead for the body's lag: the kinematic backend's own (its lag is a known first-order one),
+  // reactive.lag_compensation_s for the A1 (sim and live).
+  ReactiveParams law = config.reactive;
+  if (backend_kind == BackendKind::kKinematic) law.lag_compensation_s = config.kinematic.lag_compensation_s;
+  std::unique_ptr<LocalController> controller = make_local_controller(controller_kind, law);
   const std::string planner_name = planner->name();
 
   // viewer: the recording session (file / stdout / live page) and what the run shows in it

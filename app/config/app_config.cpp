@@ -238,6 +238,7 @@ std::string validate(const AppConfig& c) {
   if (n.stuck_collisions < 1) return "nav.stuck_collisions: must be >= 1";
   const KinematicBackendParams& k = c.kinematic;
   if (!(k.lag_s >= 0.0)) return "kinematic.lag_s: must be >= 0";
+  if (!(k.lag_compensation_s >= 0.0 && k.lag_compensation_s <= 1.0)) return "kinematic.lag_compensation_s: must be in [0, 1] s";
   if (!(k.mass > 0.0)) return "kinematic.mass: must be positive";
   if (!(k.body_radius >= 0.0)) return "kinematic.body_radius: must be >= 0";
   return {};
@@ -346,8 +347,11 @@ void apply_paper_literal(AppConfig* c) {
   c->narrow_terrain.look_ahead = 1.0;             // with targets far enough on that it turns (see narrow_terrain.hpp),
   c->narrow_terrain.steer_gain = 0.0;             // on the centre line itself (no steering), renewed at arrival
   c->narrow_terrain.line_up = 0.0;                // no staging target before narrow terrain (an addition)
-  c->reactive.lag_compensation_s = 0.0;           // the law's output as it is (the lead is an addition)
-  c->local_target.renew_at_T = true;              // each target held to its T (the law's promise)
+  c->reactive.lag_compensation_s = 0.0;           // the law's output as it is (the lead is an addition),
+  c->kinematic.lag_compensation_s = 0.0;          // on either body
+  c->local_target.renew_at_T = true;              // each target held to its T (the law's promise),
+  c->local_target.hold_plan_clock = false;        // the plan's clock the sim clock (the simplest reading),
+  c->local_target.retime_deviation = 0.0;         // no new window after a push (an addition)
 }
 
 std::string default_config_path() { return source_path("config/ptnav.yaml"); }

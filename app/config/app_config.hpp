@@ -89,6 +89,8 @@ template <class V> void describe_fields(V& v, NavigatorParams* p) {
 }
 template <class V> void describe_fields(V& v, KinematicBackendParams* p) {
   v.field("lag_s", &p->lag_s, "velocity tracking time constant [s]");
+  v.field("lag_compensation_s", &p->lag_compensation_s,
+          "the controller's lead on this backend, in place of reactive.lag_compensation_s (0: off) [s]");
   v.field("mass", &p->mass, "trunk mass for disturbances [kg]");
   v.field("body_radius", &p->body_radius, "collision footprint radius [m]");
   v.field("height", &p->height, "trunk height [m]");
@@ -332,8 +334,8 @@ template <class V> void describe_fields(V& v, AppConfig* c) {
 // true, optimizer.corridor_clearance = false, optimizer.guide_tube = false, optimizer.weight_energy = 0,
 // narrow_terrain.heading_hold = false,
 // narrow_terrain.look_ahead = 1.0, narrow_terrain.steer_gain = 0, narrow_terrain.line_up = 0,
-// reactive.lag_compensation_s = 0 and local_target.renew_at_T = true (over any value given
-// for them); otherwise leaves the config alone. To measure one departure, leave literal false and
+// reactive.lag_compensation_s = 0, local_target.renew_at_T = true, local_target.hold_plan_clock =
+// false and local_target.retime_deviation = 0 (over any value given for them); otherwise leaves the config alone. To measure one departure, leave literal false and
 // flip that switch alone (ptnav experiments --ablation).
 void apply_paper_literal(AppConfig* config);
 

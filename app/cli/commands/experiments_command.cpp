@@ -212,7 +212,10 @@ const std::vector<Variant> kAblation = {
     {"+ geodesic A* heuristic", {"planner.astar.geodesic_heuristic=true"}, true},
     {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false"}, false},
     {"law unmodified, targets not steered", {"narrow_terrain.heading_hold=false", "narrow_terrain.steer_gain=0"}, false},
-    {"+ targets held to T", {"local_target.renew_at_T=true"}, false},
+    {"no lag lead", {"reactive.lag_compensation_s=0"}, false},
+    {"plan clock not held", {"local_target.hold_plan_clock=false"}, false},
+    {"no retime after a push", {"local_target.retime_deviation=0"}, false},
+    {"+ targets renewed at arrival", {"local_target.renew_at_T=false"}, false},
 };
 
 std::string slug(const std::string& name) {

@@ -168,13 +168,16 @@ TEST(NavSession, BridgeCrossesWithTheLawUnmodified) {
   EXPECT_NE(rule.find("the law (6)/(7) unmodified"), std::string::npos) << rule;
 }
 
-// A start whose run fails a planning cycle on the ramp (44.7 s, at x = -2.63): stopped there and
-// restarted the robot fell (before NavigatorParams::keep_narrow_plan_on_failure, 2026-12-25); it
-// walks on now and crosses (80.6 s). (Until targets were held to T, the start (-7, -3, 1) did this;
-// with them its run fails no cycle.)
-TEST(NavSession, BridgeCrossesWithTheLawUnmodifiedThroughAFailedCycleOnTheRamp) {
+// A start whose run fails a planning cycle on narrow terrain (24.3 s, on the plank at x = -0.73):
+// stopped there and restarted, the robot fell off a ramp in such a run (before
+// NavigatorParams::keep_narrow_plan_on_failure, 2026-12-25); it walks on now and crosses (53.3 s).
+// (The start changes when the open-terrain rule does: (-7, -3, 1) until targets were held to T,
+// then (-7.08, -1.67, 1.39) until the plan's clock was held; with the rule of the day neither fails
+// a cycle on narrow terrain. Pick another from `tests/bench/bridge_random_starts.py --set
+// narrow_terrain.heading_hold=false` if this one stops failing one.)
+TEST(NavSession, BridgeCrossesWithTheLawUnmodifiedThroughAFailedCycleOnNarrowTerrain) {
   testing::AllowLogWarnings allow;
-  const std::string path = variant("bridge", [](Scenario* s) { s->robot.start = {-7.08, -1.67, 1.39}; }, "bridge-start-slanted");
+  const std::string path = variant("bridge", [](Scenario* s) { s->robot.start = {-4.57, 0.56, 0.89}; }, "bridge-start-slanted");
   const RunOutput out = run(path, "sensed", "ptc", 300.0, -1.0, {"narrow_terrain.heading_hold=false"});
   expect_success(out);
   EXPECT_GT(samples_where(out, on_plank), 10) << "the robot never walked along the plank";
@@ -289,7 +292,10 @@ TEST(NavSessionFaults, PlannerFailingRepeatedly) {
 // and the run still ends as a planner fault after max_plan_failures, the robot stopped.
 TEST(NavSessionFaults, PlannerFailingOnTheRampWalksOnThenStops) {
   testing::AllowLogWarnings allow;
-  const RunOutput out = run("bridge", "sensed", "ptc", 120.0, /*fault_after=*/30.0);
+  // From 31.5 s every planning cycle fails: the robot is then 0.13 m up the west ramp (x = -2.5;
+  // 30 s before targets were held to T, when it walked faster).
+  const double fault_after = 31.5;
+  const RunOutput out = run("bridge", "sensed", "ptc", 120.0, fault_after);
   expect_planner_fault_after_failures(out);
   EXPECT_EQ(out.result.falls, 0);
   // Between the first failed cycle and the fault the robot kept walking up the ramp, and it stayed
@@ -297,13 +303,13 @@ TEST(NavSessionFaults, PlannerFailingOnTheRampWalksOnThenStops) {
   // and the trunk 0.17 m lower 1.3 s after the stop, 2026-12-25).
   const auto& tr = out.result.trajectory;
   ASSERT_FALSE(tr.empty());
-  Eigen::Vector3d at_first{0, 0, 0};  // the pose as the first cycle failed (30.1 s)
+  Eigen::Vector3d at_first{0, 0, 0};  // the pose as the first cycle failed (0.1 s after fault_after)
   for (const PoseSample& p : tr)
-    if (p.t <= 30.11) at_first = p.p_W;
+    if (p.t <= fault_after + 0.11) at_first = p.p_W;
   EXPECT_GT(at_first.z(), 0.4) << "not on the ramp when planning failed: the test no longer covers the case";
   double progress = 0.0, off = 0.0;
   for (const PoseSample& p : tr) {
-    if (p.t <= 30.11) continue;
+    if (p.t <= fault_after + 0.11) continue;
     if (p.t <= out.result.sim_time + 1e-9) progress = std::max(progress, p.p_W.x() - at_first.x());
     off = std::max(off, std::abs(p.p_W.y()));
   }

@@ -211,11 +211,17 @@ TEST(AppConfig, PaperLiteralSetsEverySwitch) {
   EXPECT_DOUBLE_EQ(c.narrow_terrain.line_up, 0.0);  // no staging target (an addition)
   EXPECT_FALSE(c.planner.optimizer.corridor_clearance);
   EXPECT_FALSE(c.planner.optimizer.guide_tube);  // an addition to (13)
+  EXPECT_DOUBLE_EQ(c.reactive.lag_compensation_s, 0.0);  // the law's output as it is
+  EXPECT_DOUBLE_EQ(c.kinematic.lag_compensation_s, 0.0);
+  EXPECT_TRUE(c.local_target.renew_at_T);                 // each target held to its T
+  EXPECT_FALSE(c.local_target.hold_plan_clock);
+  EXPECT_DOUBLE_EQ(c.local_target.retime_deviation, 0.0);
   const std::vector<std::string> keys = config_keys();
   for (const char* k : {"planner.literal", "planner.astar.cost_per_duration", "planner.astar.obstacle_count",
                         "planner.optimizer.waypoint_penalties", "planner.optimizer.sv_pairs", "narrow_terrain.heading_hold",
                         "narrow_terrain.steer_gain", "narrow_terrain.line_up", "planner.optimizer.corridor_clearance",
-                        "planner.optimizer.guide_tube", "sim.lidar.threads"})
+                        "planner.optimizer.guide_tube", "sim.lidar.threads", "reactive.lag_compensation_s",
+                        "local_target.renew_at_T", "local_target.hold_plan_clock", "local_target.retime_deviation"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
 }
 
