@@ -212,7 +212,10 @@ const std::vector<Variant> kAblation = {
     {"+ geodesic A* heuristic", {"planner.astar.geodesic_heuristic=true"}, true},
     {"law unmodified on narrow terrain", {"narrow_terrain.heading_hold=false"}, false},
     {"law unmodified, targets not steered", {"narrow_terrain.heading_hold=false", "narrow_terrain.steer_gain=0"}, false},
-    {"no lag lead", {"reactive.lag_compensation_s=0"}, false},
+    // The lead is per body: the A1's is 0 (reactive), the ideal body's 0.1 s (kinematic); each row
+    // is the other choice, and equal to ours on the other backend.
+    {"+ 0.1 s lead on the A1", {"reactive.lag_compensation_s=0.1"}, false},
+    {"no lead on the ideal body", {"kinematic.lag_compensation_s=0"}, false},
     {"plan clock not held", {"local_target.hold_plan_clock=false"}, false},
     {"no retime after a push", {"local_target.retime_deviation=0"}, false},
     {"+ targets renewed at arrival", {"local_target.renew_at_T=false"}, false},

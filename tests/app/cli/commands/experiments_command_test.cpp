@@ -115,8 +115,8 @@ TEST(ExperimentsCommand, AblationRunsEveryVariantOnTheScenarioAndTheDiscMaps) {
     variants.insert(row["variant"].get<std::string>());
     EXPECT_EQ(row["controller"], "ptc");  // the ablation is of the PT law's pipeline only
   }
-  EXPECT_EQ(run_rows, 17);  // ours, literal (all), fifteen single switches
-  EXPECT_EQ(variants.size(), 17u);
+  EXPECT_EQ(run_rows, 18);  // ours, literal (all), sixteen single switches
+  EXPECT_EQ(variants.size(), 18u);
   EXPECT_TRUE(variants.count("ours") && variants.count("literal (all)") && variants.count("m_o a count"));
   EXPECT_EQ(plan_rows, 11);  // every variant that changes the planner
   EXPECT_FALSE(planned.count("law unmodified on narrow terrain"));
