@@ -26,12 +26,12 @@ planner:
 # then (or on a new plan): the law runs every target's whole window, so the report's r(T) is the
 # distance left at T of every target not replaced by a replan (issue 14's promise). The price is
 # time: the robot keeps the plan's schedule and stands on each target from ~0.7 T (indoor on the
-# Bullet A1 202.5 s to its goals against 149.0 s with renew_at_T: false, which renews a target as
+# Bullet A1 201.6 s to its goals against 149.0 s with renew_at_T: false, which renews a target as
 # soon as the robot is within reach_radius, before T, so r(T) is observed only for targets still
 # short at T). A target held longer than the plan gave it holds the plan's clock back
-# (hold_plan_clock, the default: indoor 43 -> 28 replans, 212.9 -> 202.5 s). retime_deviation: a
+# (hold_plan_clock, the default: indoor 42 -> 28 replans, 210.5 -> 201.6 s). retime_deviation: a
 # target the robot was pushed 0.35 m farther from than the law's own solution gets a new window
-# from there (the disturbances run: 5 targets, on a run with 5 kicks and drags; 0 on indoor, grassland
+# from there (the disturbances run: 3 targets, on a run with 5 kicks and drags; 0 on indoor, grassland
 # and the bridges, whose body lag stays under it: 0.25 m retimed 43 indoor targets). Measured on the
 # Bullet A1: see README.md, "The arrival promise".
 local_target: {max_deviation: 0.6, renew_at_T: true, retime_deviation: 0.35}
