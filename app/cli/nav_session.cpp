@@ -213,7 +213,7 @@ RunOutput run_navigation(const RunRequest& req, const AppConfig& config,
                planner_name,
                req.fast,
                req.seed,
-               describe_law(req.controller, config.narrow_terrain),
+               describe_law(req.controller, config.narrow_terrain, law.lag_compensation_s),
                describe_narrow_rule(config.narrow_terrain),
                config.planner.literal};
   out.report = run_report_json(info, out.result, out.exit_code);

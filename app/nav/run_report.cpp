@@ -59,12 +59,17 @@ json goal_json(const GoalResult& g) {
 
 }  // namespace
 
-std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow) {
+std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow, double lag_lead_s) {
   std::string law = controller == "clf" ? "CLF law (9) with allocation (6)" : "PT law (7) with allocation (6), then (9) after T";
+  if (lag_lead_s > 0.0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; its output led by u + %.2f s u' for the body's lag (an addition)", lag_lead_s);
+    law += buf;
+  }
   if (narrow.enabled && narrow.heading_hold) {
     return law + "; on narrow terrain its omega is replaced by a heading hold and its translation scaled by cos^2 of the heading error (an addition)";
   }
-  return law + ", unmodified everywhere";
+  return law + (lag_lead_s > 0.0 ? "; otherwise unmodified everywhere" : ", unmodified everywhere");
 }
 
 std::string describe_narrow_rule(const NarrowTerrainParams& n) {

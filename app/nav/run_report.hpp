@@ -30,7 +30,8 @@ struct RunInfo {
 
 // What `law` and `narrow_terrain_rule` say: the law, whether narrow terrain modifies it, the rule's
 // targets and T (issue 17: a report states which law crossed the bridge).
-std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow);
+// lag_lead_s: the lead the controller applies to the law's output (0: none).
+std::string describe_law(const std::string& controller, const NarrowTerrainParams& narrow, double lag_lead_s = 0.0);
 std::string describe_narrow_rule(const NarrowTerrainParams& narrow);
 
 // RunResult::trajectory keeps at most this many samples (plus the pose at the end), so that a

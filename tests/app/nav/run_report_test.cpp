@@ -157,4 +157,19 @@ TEST(RunReport, ALongRunsTrajectoryIsBoundedAndEvenlySpaced) {
 }
 
 }  // namespace
+
+// The report's `law` says what ran: the lead on the law's output (an addition) when there is one,
+// and whether the law runs unmodified on narrow terrain.
+TEST(RunReport, TheLawStringNamesTheLeadAndTheNarrowTerrainOverride) {
+  NarrowTerrainParams hold;
+  NarrowTerrainParams law_only;
+  law_only.heading_hold = false;
+  EXPECT_EQ(describe_law("ptc", law_only), "PT law (7) with allocation (6), then (9) after T, unmodified everywhere");
+  const std::string led = describe_law("ptc", law_only, 0.1);
+  EXPECT_NE(led.find("led by u + 0.10 s u'"), std::string::npos) << led;
+  EXPECT_NE(led.find("otherwise unmodified everywhere"), std::string::npos) << led;
+  EXPECT_NE(describe_law("clf", hold).find("heading hold"), std::string::npos);
+  EXPECT_EQ(describe_law("clf", hold, 0.1).find("CLF law (9)"), 0u);
+}
+
 }  // namespace ptnav::app
