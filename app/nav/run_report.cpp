@@ -74,7 +74,7 @@ std::string describe_law(const std::string& controller, const NarrowTerrainParam
 
 std::string describe_narrow_rule(const NarrowTerrainParams& n) {
   if (!n.enabled) return "off: the trajectory's look-ahead target everywhere";
-  char buf[480];
+  char buf[1024];  // the longest rule (steered targets and the line-up) is ~800 characters
   if (n.heading_hold) {
     std::snprintf(buf, sizeof buf,
                   "centre-line target %.2f m on where the free width < %.2f m, T for an initial speed of %.2f m/s, renewed %s; "

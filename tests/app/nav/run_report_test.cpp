@@ -172,4 +172,16 @@ TEST(RunReport, TheLawStringNamesTheLeadAndTheNarrowTerrainOverride) {
   EXPECT_EQ(describe_law("clf", hold, 0.1).find("CLF law (9)"), 0u);
 }
 
+// The narrow-terrain rule is stated whole, also its longest form (steered targets and the line-up
+// with its via points): it was cut at 480 characters until 2026-12-25.
+TEST(RunReport, TheNarrowTerrainRuleIsStatedWhole) {
+  NarrowTerrainParams n;
+  n.heading_hold = false;
+  const std::string rule = describe_narrow_rule(n);
+  EXPECT_GT(rule.size(), 480u);
+  const std::string end = "(an addition to the target choice)";
+  ASSERT_GE(rule.size(), end.size());
+  EXPECT_EQ(rule.substr(rule.size() - end.size()), end) << rule;
+}
+
 }  // namespace ptnav::app
