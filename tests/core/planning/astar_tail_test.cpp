@@ -144,7 +144,7 @@ TEST(PlannerTail, DISABLED_TailFiguresOnTheDiscMaps) {
       PlanRequest req;
       req.start = {1, 1};
       req.goal = {19, 19};
-      PlanBudget b{1.0, cpu, cpu};
+      PlanBudget b{1.0, cpu, true, cpu};  // the CPU clock also splits search and optimisation
       const double c0 = cpu();
       const PlanResult r = plan(map, req, PlannerKind::kPtnav, pp, b);
       first.push_back(1e3 * (cpu() - c0));
