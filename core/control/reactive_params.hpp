@@ -59,10 +59,10 @@ struct ReactiveParams {
   double delta_hysteresis{0.1};
   // Lead compensation of a body that lags its velocity command by a first-order time constant
   // (core/control/lag_compensation.hpp), applied by the caller after the law; the laws ignore it.
-  // 0 = off here (the paper's law as it is); config/ptnav.yaml ships 0.1 s, measured with targets
-  // held to T (local_target.renew_at_T): r(T) on the kinematic body (0.15 s lag) 0.011 -> 0.003 m on
-  // indoor, on the Bullet A1 (mostly an acceleration limit) 0.0499 -> 0.0316 m on disturbances,
-  // 0.0085 -> 0.0103 m on indoor. The kinematic backend's lag is kinematic.lag_s.
+  // 0 = off (the paper's law as it is, and what config/ptnav.yaml ships for the A1: with targets
+  // held to T a 0.1 s lead made r(T) worse there, indoor 0.0073 -> 0.0104 m, disturbances 0.025 ->
+  // 0.036 m; its response is mostly an acceleration limit). The kinematic backend, whose lag is a
+  // known first-order kinematic.lag_s, uses kinematic.lag_compensation_s in its place (0.1 s).
   double lag_compensation_s{0.0};  // [s]
   bool operator==(const ReactiveParams&) const = default;
 };

@@ -115,7 +115,7 @@ NavTarget next_nav_target(const TargetRuleParams& params, const std::vector<Corr
   // A held target the robot was pushed away from (farther than the law's own solution by
   // retime_deviation): set again from here with a new T, the plan's time of it kept.
   if (params.local.renew_at_T && params.local.retime_deviation > 0.0 && cur.valid && !new_plan && !renew &&
-      !cur.final && !cur.narrow && cur.r0 > 0.0 && t > cur.t0 && t < cur.t0 + cur.T) {
+      !cur.final && !cur.narrow && cur.r0 > 0.0 && t > cur.t0) {  // (!renew: before t0 + T)
     const double tau = t - cur.t0;
     const double c = pt_rate_constant(params.k_r, params.m, cur.T);
     const double r_nom = cur.r0 * std::exp(-c * pt_phi_increment(params.m, cur.T, 0.0, tau));
